@@ -1,0 +1,162 @@
+"""Preprocess + parse throughput of glslx against glslangValidator.
+
+Both run over the same files in the same run: every shader of piglit's
+``glsl-1.10`` trees (compiler tests and the shader sections of the
+``.shader_test`` files), written out as files.  glslangValidator gets them
+in batches (one process per batch of files, its fastest use); glslx
+preprocesses and parses them all in one process.  Reported: lines/s and
+files/s of each and their ratio, and the cold start of ``glslx check`` on
+one small file (a new process each time, the grammar cache warm).
+
+    python benchmarks/parse.py            # writes benchmarks/results/parse.json
+                                          # and the parse section of RESULTS.md
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from glslx.piglit import compiler_tests, piglit_root, shader_tests  # noqa: E402
+
+TREES = ("tests/spec/glsl-1.10", "generated_tests/spec/glsl-1.10")
+SUFFIX = {"vertex": ".vert", "fragment": ".frag", "geometry": ".geom"}
+BATCH = 200
+REPEATS = 3
+
+
+def collect(workdir: Path) -> list[Path]:
+    root = piglit_root()
+    if root is None:
+        raise SystemExit("piglit is not installed; run scripts/setup")
+    files = []
+    for index, test in enumerate(compiler_tests(root, *TREES)):
+        path = workdir / f"c{index:05d}{SUFFIX[test.stage]}"
+        path.write_text(test.text, errors="surrogateescape")
+        files.append(path)
+    for index, test in enumerate(shader_tests(root, *TREES)):
+        for number, shader in enumerate(test.shaders):
+            path = workdir / f"s{index:05d}_{number}{SUFFIX[shader.stage]}"
+            path.write_text(shader.text, errors="surrogateescape")
+            files.append(path)
+    return files
+
+
+def time_glslang(files: list[Path]) -> float:
+    best = float("inf")
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        for i in range(0, len(files), BATCH):
+            subprocess.run(
+                ["glslangValidator", *map(str, files[i : i + BATCH])],
+                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False,
+            )
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def time_glslx(files: list[Path]) -> tuple[float, int]:
+    from glslx.frontend import front_end_bytes
+    from glslx.stages import stage_from_filename
+
+    data = [(str(p), p.read_bytes(), stage_from_filename(p.name)) for p in files]
+    front_end_bytes(*data[0])  # build the parser once, as a long-running process would
+    best, errors = float("inf"), 0
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        errors = sum(front_end_bytes(*item).has_errors for item in data)
+        best = min(best, time.perf_counter() - start)
+    return best, errors
+
+
+def cold_start(sample: Path) -> dict[str, float]:
+    command = [sys.executable, "-m", "glslx", "check", "--no-summary", str(sample)]
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    subprocess.run(command, env=env, capture_output=True, check=False)  # warms the grammar cache
+    times = []
+    for _ in range(7):
+        start = time.perf_counter()
+        subprocess.run(command, env=env, capture_output=True, check=False)
+        times.append(time.perf_counter() - start)
+    python_only = []
+    for _ in range(7):
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "pass"], capture_output=True, check=False)
+        python_only.append(time.perf_counter() - start)
+    return {"glslx_check_ms": 1000 * statistics.median(times), "python_startup_ms": 1000 * statistics.median(python_only)}
+
+
+def main() -> None:
+    if shutil.which("glslangValidator") is None:
+        raise SystemExit("glslangValidator is not installed (Debian package glslang-tools)")
+    with tempfile.TemporaryDirectory() as tmp:
+        files = collect(Path(tmp))
+        lines = sum(p.read_text(errors="surrogateescape").count("\n") + 1 for p in files)
+        glslang_s = time_glslang(files)
+        glslx_s, glslx_errors = time_glslx(files)
+    cold = cold_start(ROOT / "corpus" / "lambert" / "lambert.frag")
+    result = {
+        "files": len(files),
+        "lines": lines,
+        "glslang_seconds": round(glslang_s, 4),
+        "glslx_seconds": round(glslx_s, 4),
+        "glslang_lines_per_s": round(lines / glslang_s),
+        "glslx_lines_per_s": round(lines / glslx_s),
+        "glslang_files_per_s": round(len(files) / glslang_s),
+        "glslx_files_per_s": round(len(files) / glslx_s),
+        "ratio_glslx_to_glslang": round(glslang_s / glslx_s, 3),
+        "glslx_files_with_errors": glslx_errors,
+        "cold_check_ms": round(cold["glslx_check_ms"], 1),
+        "python_startup_ms": round(cold["python_startup_ms"], 1),
+        "python": platform.python_version(),
+        "cpus": os.cpu_count(),
+    }
+    out = Path(__file__).parent / "results"
+    out.mkdir(exist_ok=True)
+    (out / "parse.json").write_text(json.dumps(result, indent=2) + "\n")
+    write_results_section("parse", render_markdown(result))
+    print(json.dumps(result, indent=2))
+
+
+def render_markdown(r: dict) -> str:
+    return (
+        "## Preprocess + parse (`benchmarks/parse.py`)\n\n"
+        f"{r['files']} shaders, {r['lines']:,} lines: every shader of piglit's glsl-1.10 trees. "
+        f"Best of {REPEATS} runs; glslangValidator in batches of {BATCH} files per process, "
+        "glslx in one process (parser built once).\n\n"
+        "| tool | seconds | lines/s | files/s |\n|---|---:|---:|---:|\n"
+        f"| glslangValidator (compile) | {r['glslang_seconds']} | {r['glslang_lines_per_s']:,} | {r['glslang_files_per_s']:,} |\n"
+        f"| glslx (preprocess + parse) | {r['glslx_seconds']} | {r['glslx_lines_per_s']:,} | {r['glslx_files_per_s']:,} |\n\n"
+        f"**Ratio glslx / glslangValidator (lines/s): {r['ratio_glslx_to_glslang']}** (goal >= 0.5).\n\n"
+        f"Cold `glslx check lambert.frag` (new process, grammar cache warm, median of 7): "
+        f"**{r['cold_check_ms']} ms**, of which Python's own start-up is {r['python_startup_ms']} ms (goal < 100 ms).\n"
+    )
+
+
+def write_results_section(name: str, body: str) -> None:
+    """Replace the section ``name`` of RESULTS.md, keeping the others."""
+    path = Path(__file__).parent / "RESULTS.md"
+    text = path.read_text() if path.exists() else "# Benchmark results\n\nWritten by the scripts in `benchmarks/`; ratios, not absolute times.\n"
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    block = f"{begin}\n{body}{end}"
+    if begin in text:
+        head, rest = text.split(begin, 1)
+        text = head + block + rest.split(end, 1)[1]
+    else:
+        text = text.rstrip("\n") + "\n\n" + block + "\n"
+    path.write_text(text)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,19 @@
+"""glslx: check, link, translate and verify legacy GLSL programs.
+
+>>> import glslx
+>>> glslx.parse("void main() { gl_Position = ftransform(); }", stage="vertex").has_errors
+False
+"""
+
+__version__ = "0.1.0"
+
+__all__ = ["parse", "check", "__version__"]
+
+
+def __getattr__(name):
+    # Imported on first use so `import glslx` stays cheap for the hook.
+    if name in ("parse", "check"):
+        from . import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'glslx' has no attribute {name!r}")

@@ -1,0 +1,33 @@
+"""The Python API behind ``glslx.parse`` and ``glslx.check``."""
+
+from __future__ import annotations
+
+from .diagnostics import Diagnostic
+from .frontend import FrontEnd, front_end_bytes, run_front_end
+from .source import SourceFile
+
+
+def parse(text: str, path: str = "<string>", stage: str | None = None) -> FrontEnd:
+    """Preprocess and parse ``text``.
+
+    >>> result = parse("void main() { gl_FragColor = vec4(1.0); }", stage="fragment")
+    >>> result.has_errors
+    False
+    >>> type(result.unit).__name__
+    'TranslationUnit'
+    """
+    return run_front_end(SourceFile(path, text), stage)
+
+
+def check_bytes(path: str, data: bytes, stage: str | None) -> list[Diagnostic]:
+    """Every diagnostic glslx reports for one shader file."""
+    return front_end_bytes(path, data, stage).diagnostics
+
+
+def check(text: str, path: str = "<string>", stage: str | None = None) -> list[Diagnostic]:
+    """Every diagnostic glslx reports for the shader ``text``.
+
+    >>> [d.code for d in check("void main() { gl_FragColor = vec4(1.0) }", stage="fragment")]
+    ['S001']
+    """
+    return check_bytes(path, text.encode("utf-8", errors="surrogateescape"), stage)

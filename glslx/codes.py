@@ -1,0 +1,43 @@
+"""The registry of diagnostic codes.
+
+A code is a group letter and three digits; a code is never reused.
+
+=====  ==========================================================
+group  meaning
+=====  ==========================================================
+X      input and resource limits (encoding, size, nesting)
+P      preprocessor (directives, macros, ``#version``, ``#extension``)
+S      syntax (lexer and parser)
+E      semantic errors (types, scopes, built-ins)
+L      program link checks
+W      lint warnings (lecture rules)
+M      modernisation (translator)
+=====  ==========================================================
+
+Each phase declares its codes next to the code that reports them, as a
+``CODES`` dict of ``code -> (name, summary)``; :func:`all_codes` gathers them.
+"""
+
+from __future__ import annotations
+
+INPUT_CODES: dict[str, tuple[str, str]] = {
+    "X001": ("invalid-utf8", "the file is not valid UTF-8"),
+    "X002": ("file-too-large", "the file exceeds the size limit"),
+    "X003": ("nul-byte", "the file contains a NUL byte"),
+    "X004": ("nesting-too-deep", "brackets nest deeper than the limit"),
+    "X005": ("io-error", "the file could not be read"),
+    "X006": ("too-many-tokens", "the source has more tokens than the limit"),
+}
+
+
+def all_codes() -> dict[str, tuple[str, str]]:
+    """Every registered code with its name and summary."""
+    from .syntax import parser, preprocess
+
+    table: dict[str, tuple[str, str]] = {}
+    for part in (INPUT_CODES, preprocess.CODES, parser.CODES):
+        overlap = table.keys() & part.keys()
+        if overlap:
+            raise RuntimeError(f"diagnostic codes defined twice: {sorted(overlap)}")
+        table.update(part)
+    return dict(sorted(table.items()))

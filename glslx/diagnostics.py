@@ -1,0 +1,192 @@
+"""Diagnostics: what glslx reports, and how it is rendered.
+
+A :class:`Diagnostic` has a stable code (see :mod:`glslx.codes`), a
+severity, a primary span, related spans with labels, and help text.  Spans
+are offsets; line and column are computed only when rendering, through
+``#line`` directives and macro expansions.
+
+Two renderings: :func:`render_full` (source snippet with carets) and
+:func:`render_concise` (``path:line:col: severity: CODE message``).
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+from .source import SourceFile, Span
+
+
+class Severity(enum.IntEnum):
+    NOTE = 0
+    WARNING = 1
+    ERROR = 2
+
+    def __str__(self) -> str:
+        return self.name.lower()
+
+
+class Applicability(enum.Enum):
+    SAFE = "safe"
+    UNSAFE = "unsafe"
+    DISPLAY_ONLY = "display-only"
+
+
+@dataclass(frozen=True, slots=True)
+class Edit:
+    """Replace ``span`` of the original text with ``replacement``."""
+
+    span: Span
+    replacement: str
+
+
+@dataclass(frozen=True, slots=True)
+class Fix:
+    edits: tuple[Edit, ...]
+    applicability: Applicability = Applicability.UNSAFE
+    message: str = ""
+
+
+@dataclass(frozen=True, slots=True)
+class Label:
+    """A related span with a short explanation; ``source`` is set when the
+    span lies in another file (e.g. the other stage of a program)."""
+
+    span: Span
+    message: str
+    source: SourceFile | None = None
+
+
+@dataclass(slots=True)
+class Diagnostic:
+    code: str
+    severity: Severity
+    message: str
+    span: Span
+    source: SourceFile | None = None
+    labels: list[Label] = field(default_factory=list)
+    help: str | None = None
+    fix: Fix | None = None
+
+    @property
+    def is_error(self) -> bool:
+        return self.severity is Severity.ERROR
+
+    def location(self):
+        return self.source.location(self.span.start) if self.source else None
+
+
+class DiagnosticSink:
+    """Collects diagnostics for one source; never raises."""
+
+    def __init__(self, source: SourceFile | None = None, limit: int = 1000):
+        self.source = source
+        self.items: list[Diagnostic] = []
+        self.limit = limit
+        self.truncated = False
+
+    def report(
+        self,
+        code: str,
+        severity: Severity,
+        span: Span,
+        message: str,
+        *,
+        labels: list[Label] | None = None,
+        help: str | None = None,
+        fix: Fix | None = None,
+    ) -> Diagnostic | None:
+        if len(self.items) >= self.limit:
+            self.truncated = True
+            return None
+        diagnostic = Diagnostic(code, severity, message, span, self.source, labels or [], help, fix)
+        self.items.append(diagnostic)
+        return diagnostic
+
+    def error(self, code: str, span: Span, message: str, **kw) -> Diagnostic | None:
+        return self.report(code, Severity.ERROR, span, message, **kw)
+
+    def warning(self, code: str, span: Span, message: str, **kw) -> Diagnostic | None:
+        return self.report(code, Severity.WARNING, span, message, **kw)
+
+    def note(self, code: str, span: Span, message: str, **kw) -> Diagnostic | None:
+        return self.report(code, Severity.NOTE, span, message, **kw)
+
+    @property
+    def has_errors(self) -> bool:
+        return any(d.is_error for d in self.items)
+
+
+def sort_key(diagnostic: Diagnostic) -> tuple:
+    path = diagnostic.source.path if diagnostic.source else ""
+    return (path, diagnostic.span.start, diagnostic.code)
+
+
+# -- rendering -------------------------------------------------------------
+
+
+def _position(source: SourceFile | None, span: Span) -> str:
+    if source is None:
+        return "<unknown>"
+    loc = source.location(span.start)
+    prefix = f"{loc.source}:" if loc.source else ""
+    return f"{source.path}:{prefix}{loc.line}:{loc.column}"
+
+
+def render_concise(diagnostic: Diagnostic) -> str:
+    """``path:line:col: severity: CODE message``."""
+    return f"{_position(diagnostic.source, diagnostic.span)}: {diagnostic.severity}: {diagnostic.code} {diagnostic.message}"
+
+
+def _snippet(source: SourceFile, span: Span, marker: str, label: str = "") -> list[str]:
+    line, column = source.physical_line_col(span.start)
+    end_line, end_column = source.physical_line_col(max(span.start, span.end - 1))
+    text = source.line_text(line)
+    # Keep snippets readable on hostile input (huge lines, control bytes).
+    shown = "".join(ch if ch.isprintable() or ch == "\t" else "\ufffd" for ch in text[:200])
+    if len(text) > 200:
+        shown += " ..."
+    width = len(str(line))
+    gutter = " " * width
+    if end_line == line:
+        length = max(1, end_column - column + 1)
+    else:
+        length = max(1, len(text) - column + 1)
+    start = min(column - 1, len(shown))
+    length = max(1, min(length, len(shown) - start + 1))
+    prefix = "".join("\t" if ch == "\t" else " " for ch in shown[:start])
+    caret_line = f"{gutter} | {prefix}{marker * length}"
+    if label:
+        caret_line += f" {label}"
+    return [f"{gutter} |", f"{line} | {shown}", caret_line]
+
+
+def render_full(diagnostic: Diagnostic) -> str:
+    """Multi-line form with source snippets, carets and labels::
+
+        error[E102]: operands of `+` must be numeric
+         --> blur.frag:3:14
+          |
+        3 | varying vec3 vUv;
+          |              ^^^
+    """
+    lines = [f"{diagnostic.severity}[{diagnostic.code}]: {diagnostic.message}"]
+    source = diagnostic.source
+    lines.append(f" --> {_position(source, diagnostic.span)}")
+    if source is not None:
+        lines.extend(_snippet(source, diagnostic.span, "^"))
+    for label in diagnostic.labels:
+        label_source = label.source or source
+        if label_source is None:
+            continue
+        if label.source is not None and label.source is not source:
+            lines.append(f" ::: {_position(label_source, label.span)}")
+        lines.extend(_snippet(label_source, label.span, "-", label.message))
+    expansion = diagnostic.span.expansion
+    if expansion is not None and source is not None:
+        for exp in expansion.chain():
+            where = f" (defined at {_position(source, exp.definition)})" if exp.definition else ""
+            lines.append(f"  = note: in expansion of macro `{exp.macro}`{where}")
+    if diagnostic.help:
+        lines.append(f"  = help: {diagnostic.help}")
+    return "\n".join(lines)

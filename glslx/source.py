@@ -1,0 +1,155 @@
+"""Source text, spans and locations.
+
+A :class:`SourceFile` owns the decoded text of one shader.  Every token and AST
+node carries a :class:`Span` of offsets into that text; line and column are
+only computed when a diagnostic is rendered, and they honour ``#line``
+directives recorded by the preprocessor.
+
+Offsets index the decoded text (code points).  GLSL sources are ASCII, where
+code points and bytes coincide; :meth:`SourceFile.byte_offset` converts for
+formats that want bytes.
+"""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True, slots=True)
+class Expansion:
+    """Where a macro expansion came from.
+
+    ``invocation`` is the span of the macro use (name and arguments) in the
+    original file, ``definition`` the span of the macro's ``#define``.
+    ``parent`` is the expansion this one happened inside, for nested macros.
+    """
+
+    macro: str
+    definition: "Span | None"
+    invocation: "Span"
+    parent: "Expansion | None" = None
+
+    def chain(self) -> list["Expansion"]:
+        """This expansion and its parents, innermost first."""
+        out: list[Expansion] = []
+        node: Expansion | None = self
+        while node is not None:
+            out.append(node)
+            node = node.parent
+        return out
+
+
+@dataclass(frozen=True, slots=True)
+class Span:
+    """Half-open range ``[start, end)`` of offsets into a :class:`SourceFile`.
+
+    Text produced by a macro expansion maps to the span of the outermost
+    invocation; ``expansion`` then records which macro produced it.
+    """
+
+    start: int
+    end: int
+    expansion: Expansion | None = None
+
+    def __post_init__(self) -> None:
+        if self.end < self.start:
+            raise ValueError(f"span end {self.end} before start {self.start}")
+
+    def join(self, other: "Span") -> "Span":
+        """The smallest span covering both (keeps this span's expansion)."""
+        return Span(min(self.start, other.start), max(self.end, other.end), self.expansion or other.expansion)
+
+    def __len__(self) -> int:
+        return self.end - self.start
+
+
+@dataclass(frozen=True, slots=True)
+class LineDirective:
+    """A ``#line`` directive: the line starting at ``offset`` is numbered
+    ``line`` and belongs to source string ``source`` (None: unchanged)."""
+
+    offset: int
+    line: int
+    source: int | None
+
+
+@dataclass(frozen=True, slots=True)
+class Location:
+    """A rendered position: 1-based line and column.
+
+    ``line`` is the presumed line (after ``#line``); ``physical_line`` the
+    line in the file as stored.  ``source`` is the GLSL source-string number
+    set by ``#line L S`` (0 by default).
+    """
+
+    line: int
+    column: int
+    physical_line: int
+    source: int = 0
+
+
+@dataclass(eq=False)
+class SourceFile:
+    """The text of one shader and how to turn offsets into locations."""
+
+    path: str
+    text: str
+    line_directives: list[LineDirective] = field(default_factory=list)
+    _line_starts: list[int] | None = field(default=None, repr=False)
+
+    @classmethod
+    def from_bytes(cls, path: str, data: bytes) -> "SourceFile":
+        """Decode UTF-8; undecodable bytes become lone surrogates (one code
+        point per byte), so nothing is lost and the lexer reports them."""
+        return cls(path, data.decode("utf-8", errors="surrogateescape"))
+
+    @property
+    def line_starts(self) -> list[int]:
+        if self._line_starts is None:
+            starts = [0]
+            text = self.text
+            find = text.find
+            i = find("\n")
+            while i != -1:
+                starts.append(i + 1)
+                i = find("\n", i + 1)
+            self._line_starts = starts
+        return self._line_starts
+
+    def physical_line_col(self, offset: int) -> tuple[int, int]:
+        """1-based physical line and column of ``offset``."""
+        starts = self.line_starts
+        index = bisect.bisect_right(starts, offset) - 1
+        return index + 1, offset - starts[index] + 1
+
+    def location(self, offset: int) -> Location:
+        """Location of ``offset``, with ``#line`` directives applied."""
+        line, column = self.physical_line_col(offset)
+        source = 0
+        presumed = line
+        if self.line_directives:
+            keys = [d.offset for d in self.line_directives]
+            index = bisect.bisect_right(keys, offset) - 1
+            if index >= 0:
+                for directive in self.line_directives[: index + 1]:
+                    if directive.source is not None:
+                        source = directive.source
+                directive = self.line_directives[index]
+                directive_line, _ = self.physical_line_col(directive.offset)
+                presumed = directive.line + (line - directive_line)
+        return Location(presumed, column, line, source)
+
+    def line_text(self, physical_line: int) -> str:
+        """The text of a physical line, without its newline."""
+        starts = self.line_starts
+        start = starts[physical_line - 1]
+        end = starts[physical_line] - 1 if physical_line < len(starts) else len(self.text)
+        return self.text[start:end].rstrip("\r")
+
+    def byte_offset(self, offset: int) -> int:
+        """Byte offset in the UTF-8 encoding of the text."""
+        return len(self.text[:offset].encode("utf-8", errors="surrogateescape"))
+
+    def slice(self, span: Span) -> str:
+        return self.text[span.start : span.end]

@@ -30,6 +30,7 @@ class FrontEnd:
     stage: str | None
     preprocessed: Preprocessed | None = None
     unit: object | None = None  # glslx.ast.nodes.TranslationUnit
+    analysis: object | None = None  # glslx.semantic.Analysis, when the syntax is sound
     diagnostics: list[Diagnostic] = field(default_factory=list)
 
     @property
@@ -65,8 +66,13 @@ def source_from_bytes(path: str, data: bytes) -> tuple[SourceFile, list[Diagnost
     return source, sink.items
 
 
-def run_front_end(source: SourceFile, stage: str | None = None) -> FrontEnd:
-    """Preprocess and parse ``source``; never raises on bad input."""
+def run_front_end(source: SourceFile, stage: str | None = None, *, semantic: bool = True) -> FrontEnd:
+    """Preprocess, parse and (unless ``semantic`` is false) analyse ``source``.
+
+    The semantic checker runs only on a syntactically sound unit: on a
+    recovered, partial tree it would report errors that are not there.
+    Never raises on bad input.
+    """
     from .syntax.parser import parse
 
     result = FrontEnd(source, stage)
@@ -76,6 +82,12 @@ def run_front_end(source: SourceFile, stage: str | None = None) -> FrontEnd:
     parsed = parse(pp)
     result.unit = parsed.unit
     result.diagnostics.extend(parsed.diagnostics)
+    if semantic and parsed.unit is not None and not result.has_errors:
+        from .semantic import analyze
+
+        analysis = analyze(parsed.unit, stage or "fragment", pp.version, source, extensions=pp.extensions)
+        result.analysis = analysis
+        result.diagnostics.extend(analysis.diagnostics)
     return result
 
 

@@ -1,0 +1,76 @@
+"""What a lint rule sees of one shader, and how it reports."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from ..diagnostics import Diagnostic, Fix, Label, Severity
+from ..source import SourceFile, Span
+
+if TYPE_CHECKING:
+    from ..version import Version
+    from .registry import Rule
+
+
+@dataclass(eq=False)
+class RuleContext:
+    """One shader as the rules see it.
+
+    ``unit`` is the AST (:class:`glslx.ast.nodes.TranslationUnit`); rules
+    only run on shaders without errors, so it is sound.  ``analysis`` is the
+    semantic checker's result (types and symbols) when it ran, else None:
+    a rule that needs it must return quietly without it.
+    """
+
+    source: SourceFile
+    stage: str | None
+    version: "Version | None"
+    unit: object
+    analysis: object | None = None
+    rule: "Rule | None" = None
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+    def report(
+        self,
+        span: Span,
+        message: str,
+        *,
+        labels: list[Label] | None = None,
+        help: str | None = None,
+        fix: Fix | None = None,
+    ) -> Diagnostic:
+        """Report the current rule's finding at ``span``."""
+        if self.rule is None:
+            raise RuntimeError("RuleContext.report called outside a rule")
+        diagnostic = Diagnostic(
+            self.rule.code, self.rule.severity, message, span, self.source, list(labels or []), help, fix
+        )
+        self.diagnostics.append(diagnostic)
+        return diagnostic
+
+    @property
+    def severity(self) -> Severity:
+        return self.rule.severity if self.rule else Severity.WARNING
+
+    def walk(self) -> Iterator[object]:
+        """Every AST node of the unit, parents before children, in source order."""
+        return walk(self.unit)
+
+
+def walk(root: object) -> Iterator[object]:
+    """Iterate over ``root`` and every node below it (iteratively: trees can be deep)."""
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        yield node
+        children = []
+        for item in dataclasses.fields(node):
+            value = getattr(node, item.name)
+            if isinstance(value, list):
+                children.extend(child for child in value if dataclasses.is_dataclass(child))
+            elif dataclasses.is_dataclass(value) and not isinstance(value, Span):
+                children.append(value)
+        stack.extend(reversed(children))

@@ -1,0 +1,1 @@
+"""``W`` rules: lint warnings, mostly the lecture's advice on legacy GLSL."""

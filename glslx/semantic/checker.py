@@ -1,0 +1,214 @@
+"""Entry point of the semantic checker: :func:`analyze`.
+
+The checker walks the translation unit once, in source order (GLSL 1.10
+§4.2: a name must be declared before it is used), and fills an
+:class:`~glslx.semantic.analysis.Analysis`.  It never mutates the AST and
+never raises: an expression with an error gets ``ERROR_TYPE``, and
+operators, calls and declarations that see ``ERROR_TYPE`` report nothing
+more, so one mistake gives one diagnostic.
+
+The work is split by concern: :mod:`.decls` (declarations, types,
+qualifiers, functions), :mod:`.exprs` (operators, l-values, swizzles,
+indexing), :mod:`.calls` (overload resolution and constructors) and
+:mod:`.stmts` (statements and whole-shader rules).
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Iterable, Optional
+
+from ..ast import nodes as ast
+from ..diagnostics import DiagnosticSink, Label
+from ..source import SourceFile, Span
+from ..types import ERROR_TYPE, Type
+from ..version import Version
+from .analysis import Analysis, FunctionInfo, Symbol, Use
+from .calls import CallChecks
+from .decls import DeclarationChecks
+from .exprs import ExpressionChecks
+from .scope import BuiltinScope, Scope
+from .stmts import StatementChecks
+
+#: Extension behaviours that make an extension's features available.
+_ENABLING = ("enable", "require", "warn")
+
+
+class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks):
+    """State of one analysis; the check methods live in the mixins."""
+
+    def __init__(self, stage: str, version: Version, source: Optional[SourceFile],
+                 extensions: Iterable = ()):
+        self.stage = stage
+        self.version = version
+        self.es = version.is_es
+        self.number = version.number
+        enabled: set[str] = set()
+        for ext in extensions or ():
+            name = getattr(ext, "name", ext)
+            behavior = getattr(ext, "behavior", "enable")
+            if name == "all":
+                continue
+            if behavior in _ENABLING:
+                enabled.add(name)
+            else:
+                enabled.discard(name)
+        self.extensions = frozenset(enabled)
+        self.sink = DiagnosticSink(source)
+        self.analysis = Analysis(stage, version, extensions=tuple(sorted(enabled)))
+        self.builtin_scope = BuiltinScope(version, stage, self.extensions)
+        self.global_scope = Scope(self.builtin_scope, is_global=True)
+        self.scope: Scope = self.global_scope
+        self.function: Optional[FunctionInfo] = None
+        self.loop_depth = 0
+        self.switch_depth = 0
+        #: Expressions that are constant expressions (GLSL 1.10 §4.3.3).
+        self.constant_nodes: set[ast.Node] = set()
+        #: Value of each ``const`` variable whose initializer folded.
+        self.symbol_values: dict[Symbol, object] = {}
+        #: Symbols that are constant expressions when named (const variables
+        #: with constant initializers, built-in constants).
+        self.constant_symbols: set[Symbol] = set()
+        #: The Use recorded for each Identifier node.
+        self.use_of: dict[ast.Identifier, Use] = {}
+        #: Largest constant index used on each unsized array symbol.
+        self.max_index: dict[Symbol, tuple[int, Span]] = {}
+        self._builtin_symbols_seen: set[Symbol] = set()
+
+    # -- version helpers ------------------------------------------------
+    def at_least(self, desktop: Optional[int], es: Optional[int] = None) -> bool:
+        """Whether the shader's version is at least ``desktop`` (desktop
+        GLSL) or ``es`` (GLSL ES); ``None`` means never."""
+        needed = es if self.es else desktop
+        return needed is not None and self.number >= needed
+
+    @property
+    def implicit_conversions(self) -> bool:
+        """GLSL 1.20 §4.1.10; ES 1.00 §4.1.10 "There are no implicit
+        conversions between types"."""
+        return not self.es and self.number >= 120
+
+    # -- diagnostics ----------------------------------------------------
+    def error(self, code: str, span: Span, message: str, help: str, labels: Optional[list[Label]] = None):
+        self.sink.error(code, span, message, help=help, labels=labels)
+
+    def warning(self, code: str, span: Span, message: str, help: str, labels: Optional[list[Label]] = None):
+        self.sink.warning(code, span, message, help=help, labels=labels)
+
+    # -- scopes ------------------------------------------------------------
+    def push_scope(self) -> Scope:
+        self.scope = Scope(self.scope)
+        return self.scope
+
+    def pop_scope(self) -> None:
+        if self.scope.parent is not None and self.scope is not self.global_scope:
+            self.scope = self.scope.parent
+
+    def lookup(self, name: str) -> Optional[Symbol]:
+        """The variable or struct ``name`` refers to here, honouring
+        function hiding in GLSL 1.20+ (returns ``None`` when a function
+        name hides it or it is undeclared)."""
+        scope: Optional[Scope] = self.scope
+        separate = self.separate_function_namespace
+        while scope is not None:
+            if isinstance(scope, BuiltinScope):
+                scope.fill(name)
+            symbol = scope.names.get(name)
+            if symbol is not None:
+                return symbol
+            if not separate and name in scope.functions:
+                return None
+            scope = scope.parent
+        return None
+
+    def lookup_function_scope(self, name: str):
+        """What a call of ``name`` refers to: ``("struct", Symbol)``,
+        ``("functions", [FunctionGroup, ...])`` (user group first, then the
+        built-in one it does not hide), ``("variable", Symbol)`` when a
+        variable hides the name, or ``(None, None)``."""
+        scope: Optional[Scope] = self.scope
+        separate = self.separate_function_namespace
+        while scope is not None:
+            if isinstance(scope, BuiltinScope):
+                scope.fill(name)
+            symbol = scope.names.get(name)
+            if symbol is not None and symbol.kind == "struct":
+                return "struct", symbol
+            group = scope.functions.get(name)
+            if group is not None:
+                groups = [group]
+                if scope is self.global_scope and self.es:
+                    # ES: user signatures add overloads to the built-in ones.
+                    self.builtin_scope.fill(name)
+                    builtin = self.builtin_scope.functions.get(name)
+                    if builtin is not None:
+                        groups.append(builtin)
+                return "functions", groups
+            if symbol is not None and not separate:
+                return "variable", symbol
+            scope = scope.parent
+        return None, None
+
+    @property
+    def separate_function_namespace(self) -> bool:
+        """GLSL 1.10 keeps function names apart from variables; 1.20 and ES
+        1.00 §4.2.6 do not."""
+        return not self.es and self.number < 120
+
+    # -- recording -------------------------------------------------------
+    def record_symbol(self, symbol: Symbol, node: Optional[ast.Node]) -> None:
+        self.analysis.symbols.append(symbol)
+        if node is not None:
+            self.analysis.symbol_of[node] = symbol
+
+    def record_use(self, symbol: Symbol, node: ast.Identifier) -> Use:
+        use = Use(node, node.span)
+        symbol.uses.append(use)
+        self.analysis.symbol_of[node] = symbol
+        self.use_of[node] = use
+        if symbol.kind == "builtin" and symbol not in self._builtin_symbols_seen:
+            self._builtin_symbols_seen.add(symbol)
+            self.analysis.symbols.append(symbol)
+        return use
+
+    def set_type(self, node: ast.Node, type_: Type) -> Type:
+        self.analysis.types[node] = type_
+        return type_
+
+    # -- driver ------------------------------------------------------------
+    def run(self, unit: ast.TranslationUnit) -> Analysis:
+        for declaration in unit.declarations:
+            self.external_declaration(declaration)
+        self.finish_unit(unit)
+        self.analysis.diagnostics = self.sink.items
+        return self.analysis
+
+
+def analyze(unit: ast.TranslationUnit, stage: str, version: Version, source: Optional[SourceFile] = None,
+            *, extensions: Iterable = ()) -> Analysis:
+    """Check ``unit`` as a ``stage`` shader of GLSL ``version``.
+
+    ``extensions`` are the preprocessor's ``#extension`` directives (objects
+    with ``name`` and ``behavior``, or plain names); an enabled extension
+    makes its types and built-ins available.  Never raises: an internal
+    failure becomes a single E299 diagnostic.
+    """
+    checker = Checker(stage or "fragment", version, source, extensions)
+    old_limit = sys.getrecursionlimit()
+    try:
+        sys.setrecursionlimit(max(old_limit, 12000))
+        return checker.run(unit)
+    except RecursionError:
+        span = getattr(unit, "span", Span(0, 0))
+        checker.sink.error("E299", Span(span.start, span.start),
+                           "the shader nests expressions or statements too deeply to analyse",
+                           help="split long expressions and deeply nested blocks into smaller parts")
+    except Exception as exc:  # last resort: never raise on any input
+        span = getattr(unit, "span", Span(0, 0))
+        checker.sink.error("E299", Span(span.start, span.start),
+                           f"internal checker error ({type(exc).__name__}: {exc})",
+                           help="please report this shader; the checker could not analyse it")
+    finally:
+        sys.setrecursionlimit(old_limit)
+    checker.analysis.diagnostics = checker.sink.items
+    return checker.analysis

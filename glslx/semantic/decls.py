@@ -1,0 +1,750 @@
+"""Declarations: types, qualifiers, variables, structs, functions.
+
+Spec sections quoted at each check; "1.10" is GLSL 1.10.59, "1.20" GLSL
+1.20.8, "ES" GLSL ES 1.00.17.  Where a spec is unclear Mesa's compiler is
+the reference (the piglit tests are written against it).
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+from ..ast import nodes as ast
+from ..diagnostics import Label
+from ..source import Span
+from ..types import (ERROR_TYPE, ArrayType, StructField, StructType, Type, type_available,
+                     type_by_name, type_extension)
+from .analysis import FUNCTION, PARAMETER, STRUCT, VARIABLE, FunctionInfo, ParameterInfo, Symbol
+from .scope import FunctionGroup, unsized_builtin_bound
+
+STORAGE_WORDS = ("const", "attribute", "varying", "uniform", "in", "out", "inout", "buffer", "shared")
+PRECISION_WORDS = ("highp", "mediump", "lowp")
+INTERPOLATION_WORDS = ("flat", "smooth", "noperspective")
+
+
+def _is_float_vec_or_mat(t: Type) -> bool:
+    return t.is_float_based and (t.is_scalar or t.is_vector or t.is_matrix)
+
+
+class DeclarationChecks:
+    """Mixin of :class:`~glslx.semantic.checker.Checker`."""
+
+    # ------------------------------------------------------------------
+    # Types
+
+    def resolve_type(self, spec: ast.TypeSpecifier, *, in_struct: bool = False) -> Type:
+        """The type a specifier names (struct definitions are declared in
+        the current scope); ``ERROR_TYPE`` after reporting a problem."""
+        if spec.struct is not None:
+            base = self.define_struct(spec.struct, nested=in_struct)
+        else:
+            base = self.type_from_name(spec.name or "", spec.span)
+        if spec.array is not None and not base.is_error:
+            # ES 1.00 grammar: "type_specifier_no_prec: type_specifier_nonarray
+            # | type_specifier_nonarray [ constant_expression ]" (Mesa accepts
+            # the sized form in 1.10 too); the unsized "float[]" is 1.20 §4.1.9.
+            unsized = not spec.array.sizes or spec.array.sizes[0] is None
+            if unsized and not self.at_least(120, 300):
+                self.error("E032", spec.array.span,
+                           f"unsized array type `{spec.name}[]` needs GLSL 1.20",
+                           help="give the array a size: `float[3]`")
+                return ERROR_TYPE
+            return self.array_type(base, spec.array, allow_unsized=True)
+        return base
+
+    def type_from_name(self, name: str, span: Span) -> Type:
+        builtin = type_by_name(name)
+        if builtin is not None:
+            if not type_available(name, self.version, self.extensions):
+                ext = type_extension(name, self.version)
+                if ext:
+                    help = f"add `#extension {ext} : enable` before using `{name}`"
+                else:
+                    help = f"`{name}` is not a type in GLSL {self.version}; use a type that exists there"
+                self.error("E008", span, f"type `{name}` is not available in GLSL {self.version}", help=help)
+                return ERROR_TYPE
+            return builtin
+        symbol = self.lookup(name)
+        if symbol is not None and symbol.kind == STRUCT:
+            return symbol.type
+        self.error("E007", span, f"unknown type `{name}`",
+                   help="declare the struct before this use, or check the spelling")
+        return ERROR_TYPE
+
+    def array_type(self, element: Type, array: ast.ArraySpecifier, *, allow_unsized: bool) -> Type:
+        """``element`` with the dimensions of ``array``.
+
+        1.10 §4.1.9: "Only one-dimensional arrays may be declared"; arrays
+        of arrays arrive with GLSL 4.30.  1.10 §4.1.9: "the array size must
+        be an integral constant expression greater than zero"."""
+        if element.is_error:
+            return ERROR_TYPE
+        if len(array.sizes) > 1 or element.is_array:
+            self.error("E032", array.span, "arrays of arrays are not allowed in this GLSL version",
+                       help="use a one-dimensional array, or a struct holding an array")
+            return ERROR_TYPE
+        size_expr = array.sizes[0] if array.sizes else None
+        if size_expr is None:
+            if not allow_unsized:
+                self.error("E031", array.span, "this array needs an explicit size",
+                           help="write the size between the brackets")
+                return ERROR_TYPE
+            return ArrayType(element, None)
+        size = self.constant_int(size_expr, "an array size")
+        if size is None:
+            return ERROR_TYPE
+        if size <= 0:
+            self.error("E030", size_expr.span, f"array size must be greater than zero, not {size}",
+                       help="give the array at least one element")
+            return ERROR_TYPE
+        return ArrayType(element, size)
+
+    def constant_int(self, expr: ast.Expr, what: str) -> Optional[int]:
+        """The value of an integral constant expression, or ``None`` after
+        reporting why it is not one."""
+        t = self.expr(expr)
+        if t.is_error:
+            return None
+        if not (t.is_scalar and t.is_integer_based) or expr not in self.constant_nodes:
+            self.error("E029", expr.span, f"{what} must be an integral constant expression",
+                       help="use an int literal, a const int, or an expression of them")
+            return None
+        value = self.analysis.constants.get(expr)
+        if value is None:
+            self.error("E029", expr.span, f"{what} could not be evaluated as a constant",
+                       help="use an int literal, a const int, or an expression of them")
+            return None
+        try:
+            return int(value.data[0])
+        except (AttributeError, IndexError, TypeError, ValueError):
+            return None
+
+    # ------------------------------------------------------------------
+    # Names
+
+    def check_name(self, name: str, span: Span, what: str) -> bool:
+        """1.10 §3.7: "Identifiers starting with "gl_" are reserved for use
+        by OpenGL, and may not be declared in a shader as either a variable
+        or a function."  §3.7 (1.20, ES 1.00 §3.8): names containing two
+        consecutive underscores "are reserved as possible future keywords"
+        (Mesa warns)."""
+        if name.startswith("gl_"):
+            self.error("E003", span, f"{what} `{name}` uses the reserved prefix `gl_`",
+                       help="rename it; names starting with `gl_` belong to OpenGL")
+            return False
+        if "__" in name:
+            self.warning("E004", span, f"{what} `{name}` contains `__`, which is reserved",
+                         help="rename it without two consecutive underscores")
+        return True
+
+    def declare(self, symbol: Symbol, name_span: Span, node: Optional[ast.Node]) -> bool:
+        """Enter ``symbol`` in the current scope; 1.10 §4.2.7 (1.20
+        §4.2.7): "Within one scope ... it is an error to redeclare a
+        variable name"; in 1.20+ a global variable may not reuse a
+        function's name either (one namespace, §4.2.6)."""
+        scope = self.scope
+        existing = scope.names.get(symbol.name)
+        clash_function = (not self.separate_function_namespace and symbol.name in scope.functions
+                          and scope.functions[symbol.name].has_user)
+        if existing is not None or clash_function:
+            labels = [Label(existing.span, "first declared here")] if existing is not None and existing.span else []
+            self.error("E002", name_span, f"`{symbol.name}` is already declared in this scope",
+                       help="rename one of them, or remove the second declaration", labels=labels)
+            self.record_symbol(symbol, node)
+            return False
+        scope.names[symbol.name] = symbol
+        self.record_symbol(symbol, node)
+        return True
+
+    # ------------------------------------------------------------------
+    # Structs
+
+    def define_struct(self, struct: ast.StructSpecifier, *, nested: bool = False) -> Type:
+        """1.10 §4.1.8: "Structures must have at least one member
+        declaration.  Member declarators cannot contain initializers ...
+        Member declarators can contain arrays.  Such arrays must have a
+        size specified, and the size must be an integral constant
+        expression greater than zero."  Bit fields and qualifiers on
+        members are not supported (ES 1.00 allows precision qualifiers)."""
+        fields: list[StructField] = []
+        seen: dict[str, Span] = {}
+        broken = False
+        if nested and self.at_least(120, 100):
+            # 1.20 §4.1.8 / ES 1.00 §4.1.8: "Embedded structure definitions
+            # are not supported" (Mesa: from 1.20 and in ES).
+            self.error("E035", struct.span, "struct definitions cannot be nested inside a struct",
+                       help="define the inner struct first, then use its name as the member type")
+            broken = True
+        if not struct.members:
+            self.error("E035", struct.span, "a struct must have at least one member",
+                       help="add a member declaration")
+            broken = True
+        for member in struct.members:
+            for q in member.type.qualifiers:
+                word = getattr(q, "word", None)
+                if word in PRECISION_WORDS:
+                    continue
+                self.error("E035", q.span, f"struct members cannot have the qualifier `{word or 'layout'}`",
+                           help="remove the qualifier; qualify the variable of the struct type instead")
+            mtype = self.resolve_type(member.type.specifier, in_struct=True)
+            if mtype.is_void:
+                self.error("E034", member.type.specifier.span, "a struct member cannot be void",
+                           help="give the member a value type")
+                mtype = ERROR_TYPE
+            if self.es and mtype.is_float_based and not self.has_precision(member.type):
+                self.require_float_precision(member.type.specifier.span)
+            for declarator in member.declarators:
+                ftype = mtype
+                if declarator.array is not None:
+                    ftype = self.array_type(mtype, declarator.array, allow_unsized=False)
+                elif ftype.is_array and not ftype.is_sized:
+                    self.error("E031", member.type.specifier.span, "struct members must have a sized array type",
+                               help="write the size between the brackets")
+                    ftype = ERROR_TYPE
+                if declarator.name in seen:
+                    self.error("E035", declarator.name_span, f"duplicate struct member `{declarator.name}`",
+                               help="rename one of the members",
+                               labels=[Label(seen[declarator.name], "first declared here")])
+                    continue
+                seen[declarator.name] = declarator.name_span
+                if declarator.name.startswith("gl_"):
+                    self.check_name(declarator.name, declarator.name_span, "struct member")
+                fields.append(StructField(declarator.name, ftype))
+        name = struct.name or f"<anonymous@{struct.span.start}>"
+        stype = StructType(name, tuple(fields), struct.span.start)
+        if struct.name is not None:
+            self.check_name(struct.name, struct.span, "struct")
+            symbol = Symbol(struct.name, STRUCT, stype, (), struct, struct.span, is_global=self.scope.is_global)
+            self.declare(symbol, struct.span, struct)
+        return ERROR_TYPE if broken else stype
+
+    # ------------------------------------------------------------------
+    # Qualifiers
+
+    def has_precision(self, full: ast.FullySpecifiedType) -> bool:
+        return any(w in PRECISION_WORDS for w in full.words)
+
+    def check_precision_target(self, full: ast.FullySpecifiedType, t: Type) -> None:
+        """ES 1.00 §4.5.2: precision qualifiers apply to "floating point,
+        integer and sampler" types; "bool" and structs take none."""
+        if t.is_error or not self.has_precision(full):
+            return
+        element = t.element if isinstance(t, ArrayType) else t
+        if element.is_sampler or (element.base is not None and not element.is_bool_based):
+            return
+        word = next(w for w in full.words if w in PRECISION_WORDS)
+        self.error("E036", full.span, f"precision qualifier `{word}` cannot apply to `{t}`",
+                   help="precision qualifiers apply to float, int and sampler types only; remove it")
+
+    def require_float_precision(self, span: Span) -> None:
+        """ES 1.00 §4.5.3: "The fragment language has no default precision
+        qualifier for floating point types.  Hence for float, floating point
+        vector and matrix variable declarations, either the declaration must
+        include a precision qualifier or the default float precision must
+        have been previously declared."""
+        if self.stage != "fragment" or self.scope.default_precision("float") is not None:
+            return
+        self.error("E037", span, "no precision for this float type in an ES fragment shader",
+                   help="add `precision mediump float;` at the top of the shader, or qualify the declaration")
+
+    def check_qualifier_words(self, full: ast.FullySpecifiedType, *, where: str) -> tuple[str, ...]:
+        """Check the qualifier keywords of a declaration (``where`` is
+        ``global``, ``local``, ``parameter`` or ``return``) and return them."""
+        words = full.words
+        for q in full.qualifiers:
+            if isinstance(q, ast.LayoutQualifier) and not self.at_least(140, 300):
+                self.error("E020", q.span, "layout qualifiers need GLSL 1.40 or ES 3.00",
+                           help="remove the layout qualifier")
+        storage = [w for w in words if w in STORAGE_WORDS]
+        if len(storage) > 1 and where != "parameter":
+            span = full.qualifiers[words.index(storage[1])].span
+            self.error("E040", span, f"`{storage[0]}` and `{storage[1]}` cannot be combined",
+                       help="keep one storage qualifier")
+        for i, word in enumerate(words):
+            span = [q for q in full.qualifiers if isinstance(q, ast.Qualifier)][i].span
+            if word in PRECISION_WORDS and self.es is False and self.number < 130:
+                # Precision qualifiers are GLSL 1.30 / ES keywords; Mesa accepts
+                # them in 1.10 and 1.20 through ARB_ES2_compatibility.
+                pass
+            elif word in INTERPOLATION_WORDS and not self.at_least(130, 300):
+                self.error("E020", span, f"`{word}` needs GLSL 1.30",
+                           help="remove the interpolation qualifier")
+            elif word in ("buffer", "shared") and not self.at_least(430, 310):
+                self.error("E020", span, f"`{word}` is not a storage qualifier in GLSL {self.version}",
+                           help="remove the qualifier")
+        return words
+
+    # ------------------------------------------------------------------
+    # Variables
+
+    def variable_declaration(self, decl: ast.VariableDeclaration) -> None:
+        is_global = self.scope.is_global
+        full = decl.type
+        words = self.check_qualifier_words(full, where="global" if is_global else "local")
+        base = self.resolve_type(full.specifier)
+        self.check_precision_target(full, base)
+        storage = next((w for w in words if w in STORAGE_WORDS), None)
+        if not decl.declarators:
+            if storage is not None and full.specifier.struct is None:
+                self.warning("E020", full.span, "this declaration declares nothing",
+                             help="add a variable name, or remove the declaration")
+            return
+        self.check_storage(full, words, storage, is_global, base)
+        for declarator in decl.declarators:
+            self.variable_declarator(decl, declarator, words, storage, base, is_global)
+
+    def check_storage(self, full: ast.FullySpecifiedType, words: tuple[str, ...], storage: Optional[str],
+                      is_global: bool, base: Type) -> None:
+        span = full.span
+        if storage in ("in", "out", "inout") and not self.at_least(130, 300):
+            # 1.10 §4.3: the storage qualifiers are const, attribute, uniform
+            # and varying; in/out/inout qualify function parameters only.
+            self.error("E020", span, f"`{storage}` can only qualify function parameters in GLSL {self.version}",
+                       help="use `attribute` or `varying` for shader inputs and outputs")
+        if storage in ("attribute", "varying", "uniform", "in", "out") and not is_global:
+            # 1.10 §4.3.3-4.3.5: attribute, uniform and varying "must be
+            # declared at global scope".
+            if storage not in ("in", "out") or self.at_least(130, 300):
+                self.error("E022", span, f"`{storage}` variables must be declared at global scope",
+                           help="move the declaration outside the function")
+        if storage == "attribute" and self.stage != "vertex":
+            # 1.10 §4.3.3: "It is an error to use the attribute qualifier in a
+            # fragment shader."
+            self.error("E021", span, f"`attribute` is not allowed in a {self.stage} shader",
+                       help="attributes are vertex inputs; use `varying` to receive values in this stage")
+        if "centroid" in words and "varying" not in words and not self.at_least(130, 300):
+            # 1.20 §4.3.6: "centroid varying".
+            self.error("E039", span, "`centroid` can only qualify a varying",
+                       help="write `centroid varying`, or remove `centroid`")
+        if "invariant" in words and storage not in ("varying", "out") and not (
+                storage == "in" and self.stage == "fragment"):
+            # 1.20 §4.6.1: "Only variables output from a shader can be
+            # candidates for invariance" (varyings, also as fragment inputs).
+            self.error("E038", span, "`invariant` can only qualify varyings and shader outputs",
+                       help="remove `invariant`, or apply it to a varying")
+        if base.is_error:
+            return
+        if storage == "attribute":
+            # 1.10 §4.3.3: "The attribute qualifier can be used only with the
+            # data types float, vec2, vec3, vec4, mat2, mat3, and mat4.
+            # Attribute variables cannot be declared as arrays or structures."
+            if not _is_float_vec_or_mat(base):
+                self.error("E023", full.specifier.span, f"an attribute cannot have type `{base}`",
+                           help="use float, vec2-4 or mat2-4 (convert in the shader)")
+        if storage == "varying":
+            # 1.10 §4.3.6: "The varying qualifier can be used only with the
+            # data types float, vec2, vec3, vec4, mat2, mat3, and mat4, or
+            # arrays of these.  Structures cannot be varying."
+            element = base.element if isinstance(base, ArrayType) else base
+            if not _is_float_vec_or_mat(element):
+                self.error("E024", full.specifier.span, f"a varying cannot have type `{base}`",
+                           help="use float, vec2-4, mat2-4 or arrays of them")
+
+    def variable_declarator(self, decl: ast.VariableDeclaration, declarator: ast.Declarator,
+                            words: tuple[str, ...], storage: Optional[str], base: Type, is_global: bool) -> None:
+        full = decl.type
+        name = declarator.name
+        vtype = base
+        if declarator.array is not None and not base.is_error:
+            if base.is_array:
+                self.array_type(base, declarator.array, allow_unsized=True)
+                vtype = ERROR_TYPE
+            else:
+                vtype = self.array_type(base, declarator.array, allow_unsized=True)
+        if not vtype.is_error:
+            self.check_variable_type(full, declarator, vtype, storage, is_global)
+        if self.es and not vtype.is_error and vtype.is_float_based or (
+                self.es and isinstance(vtype, ArrayType) and vtype.element.is_float_based):
+            if not self.has_precision(full):
+                self.require_float_precision(declarator.name_span)
+        # The initializer is checked before the name comes into scope
+        # (1.10 §4.2.2: "the scope of a name starts immediately after the
+        # initializer if present").
+        init_type = None
+        if declarator.initializer is not None:
+            init_type = self.expr(declarator.initializer)
+        if name.startswith("gl_"):
+            if self.builtin_redeclaration(declarator, words, storage, vtype):
+                return
+            self.check_name(name, declarator.name_span, "variable")
+        else:
+            self.check_name(name, declarator.name_span, "variable")
+        if declarator.initializer is not None and not vtype.is_error:
+            vtype = self.check_initializer(declarator, vtype, init_type, storage, is_global)
+        if storage == "const" and declarator.initializer is None:
+            # 1.10 §4.3.2: "A const variable must be initialized in its declaration."
+            self.error("E025", declarator.name_span, f"const variable `{name}` has no initializer",
+                       help="give it a value: `const float x = 1.0;`")
+        if self.redeclare_unsized_array(declarator, vtype):
+            return
+        qualifiers = tuple(w for w in words)
+        symbol = Symbol(name, VARIABLE, vtype, qualifiers, declarator, declarator.name_span,
+                        is_global=is_global)
+        self.declare(symbol, declarator.name_span, declarator)
+        init = declarator.initializer
+        if storage == "const" and init is not None and init in self.constant_nodes:
+            self.constant_symbols.add(symbol)
+            value = self.analysis.constants.get(init)
+            if value is not None:
+                value = self.convert_constant(value, vtype)
+                if value is not None:
+                    self.symbol_values[symbol] = value
+
+    def check_variable_type(self, full: ast.FullySpecifiedType, declarator: ast.Declarator, vtype: Type,
+                            storage: Optional[str], is_global: bool) -> None:
+        if vtype.is_void or (isinstance(vtype, ArrayType) and vtype.element.is_void):
+            # 1.10 §4.1: "void ... can only be used as the return type of a function".
+            self.error("E034", full.specifier.span, "variables cannot have type void",
+                       help="give the variable a value type")
+            return
+        if vtype.contains_sampler and storage != "uniform":
+            # 1.10 §4.1.7: "Samplers can only be declared as function
+            # parameters or uniforms."
+            self.error("E033", declarator.name_span,
+                       f"`{declarator.name}` has a sampler type but is not a uniform",
+                       help="declare samplers as `uniform` globals or pass them as parameters")
+            return
+        if storage == "attribute" and vtype.is_array:
+            self.error("E023", declarator.name_span, "attributes cannot be arrays",
+                       help="declare one attribute per element")
+
+    def convert_constant(self, value, target: Type):
+        """``value`` converted to ``target`` (1.20 implicit conversions of
+        constant initializers), or ``None``."""
+        if value.type == target:
+            return value
+        try:
+            from .constant import convert_value
+            return convert_value(value, target)
+        except Exception:  # noqa: BLE001 - an unknown value is harmless
+            return None
+
+    def check_initializer(self, declarator: ast.Declarator, vtype: Type, init_type: Type,
+                          storage: Optional[str], is_global: bool) -> Type:
+        """Initializer rules; returns the variable's type (an unsized array
+        takes the initializer's size, 1.20 §4.1.9)."""
+        init = declarator.initializer
+        if storage in ("attribute", "varying", "in", "out"):
+            # 1.10 §4.3.3/4.3.6: "Attribute [and varying] variables ... cannot
+            # be initialized" (declarations cannot have initializers).
+            self.error("E027", init.span, f"{storage} variables cannot have an initializer",
+                       help="assign the value in main() instead")
+            return vtype
+        if storage == "uniform" and not self.at_least(120, None):
+            # 1.10 §4.3.5: "uniform ... cannot be initialized"; 1.20 §4.3.5
+            # allows "uniform vec4 u = vec4(1.0);" with a constant initializer.
+            self.error("E027", init.span, f"uniforms cannot have an initializer in GLSL {self.version}",
+                       help="set the value from the application (glUniform), or use GLSL 1.20")
+            return vtype
+        if init_type.is_error:
+            return vtype
+        if init_type.is_void:
+            self.error("E114", init.span, "the initializer has no value (void)",
+                       help="initialize with an expression that has a value")
+            return vtype
+        if vtype.is_array and not self.at_least(120, 300):
+            self.error("E113", init.span, f"arrays cannot be initialized in GLSL {self.version}",
+                       help="assign the elements one by one")
+            return vtype
+        if isinstance(vtype, ArrayType) and vtype.size is None and isinstance(init_type, ArrayType) \
+                and init_type.element == vtype.element:
+            vtype = init_type
+        if not self.convertible(init_type, vtype):
+            self.error("E028", init.span, f"cannot initialize a `{vtype}` with a `{init_type}`",
+                       help=f"convert the value with a constructor: `{vtype}(...)`" if not vtype.is_array
+                       else "make the array sizes and element types agree")
+            return vtype
+        must_be_constant = storage in ("const", "uniform") or (self.es and is_global)
+        if must_be_constant and init not in self.constant_nodes:
+            # 1.10 §4.3.2: const initializers must be constant expressions;
+            # ES 1.00 §4.3: "Initializers for global variables must be
+            # constant expressions"; 1.20 §4.3.5: uniform initializers too.
+            what = "const variable" if storage == "const" else (
+                "uniform" if storage == "uniform" else "global variable")
+            self.error("E026", init.span, f"the initializer of a {what} must be a constant expression",
+                       help="use literals, const variables and constructors of them"
+                       + (", or drop `const`" if storage == "const" else ""))
+        return vtype
+
+    def redeclare_unsized_array(self, declarator: ast.Declarator, vtype: Type) -> bool:
+        """1.10 §4.1.9: "It is legal to declare an array without a size and
+        then later re-declare the same name as an array of the same type and
+        specify a size."  Returns True when ``declarator`` was such a
+        redeclaration (handled here)."""
+        existing = self.scope.names.get(declarator.name)
+        if existing is None or existing.kind != VARIABLE or not isinstance(existing.type, ArrayType):
+            return False
+        if existing.type.size is not None or not isinstance(vtype, ArrayType) or vtype.size is None:
+            return False
+        if existing.type.element != vtype.element:
+            return False
+        used = self.max_index.get(existing)
+        if used is not None and used[0] >= vtype.size:
+            self.error("E042", declarator.name_span,
+                       f"`{declarator.name}` is sized {vtype.size} but index {used[0]} was used before",
+                       help="make the size larger than every index used", labels=[Label(used[1], "used here")])
+        existing.type = vtype
+        self.analysis.symbol_of[declarator] = existing
+        return True
+
+    def builtin_redeclaration(self, declarator: ast.Declarator, words: tuple[str, ...], storage: Optional[str],
+                              vtype: Type) -> bool:
+        """1.10 §7.6: gl_TexCoord may be redeclared with a size: "The size
+        can be at most gl_MaxTextureCoords" and as a varying of the same
+        type.  Returns True when ``declarator`` is an allowed redeclaration
+        (reported here if broken), False for any other gl_ name."""
+        name = declarator.name
+        builtin = self.lookup(name)
+        row = getattr(builtin, "row", None) if builtin is not None and builtin.kind == "builtin" else None
+        if row is None or not hasattr(row, "can_redeclare") or not row.can_redeclare("size", self.version):
+            return False
+        bound = unsized_builtin_bound(row, self.version)
+        expected = row.type_in(self.version)
+        element = expected.element if isinstance(expected, ArrayType) else expected
+        ok = True
+        if storage != row.storage and not (storage in ("in", "out") and self.at_least(130, 300)):
+            self.error("E010", declarator.name_span,
+                       f"`{name}` can only be redeclared as `{row.storage} {element} {name}[]`",
+                       help=f"write `{row.storage} {element} {name}[N];`")
+            ok = False
+        elif not isinstance(vtype, ArrayType) or vtype.element != element:
+            if not vtype.is_error:
+                self.error("E010", declarator.name_span,
+                           f"`{name}` must keep its type `{element}[]` when redeclared",
+                           help=f"write `{row.storage} {element} {name}[N];`")
+            ok = False
+        elif vtype.size is not None and bound is not None and vtype.size > bound:
+            self.error("E010", declarator.array.span if declarator.array else declarator.name_span,
+                       f"`{name}` can have at most {bound} elements", help=f"use a size of at most {bound}")
+            ok = False
+        if ok and vtype.size is not None:
+            builtin.type = vtype
+            builtin.declaration = declarator
+            builtin.span = declarator.name_span
+        self.analysis.symbol_of[declarator] = builtin
+        return True
+
+    # ------------------------------------------------------------------
+    # Qualifier-only and precision declarations
+
+    def qualifier_declaration(self, decl: ast.QualifierDeclaration) -> None:
+        """1.20 §4.6.1: "invariant gl_Position;" makes already declared
+        varyings (built-in or user) invariant."""
+        words = [q.word for q in decl.qualifiers if isinstance(q, ast.Qualifier)]
+        if not self.scope.is_global and "invariant" in words:
+            self.error("E038", decl.span, "`invariant` redeclarations must be at global scope",
+                       help="move the declaration outside the function")
+        for ident in decl.names:
+            symbol = self.lookup(ident.name)
+            if symbol is None:
+                self.error("E001", ident.span, f"`{ident.name}` is not declared",
+                           help="declare the variable before qualifying it")
+                continue
+            self.analysis.symbol_of[ident] = symbol
+            if "invariant" in words:
+                row = symbol.row
+                if symbol.kind == "builtin":
+                    if not (hasattr(row, "can_redeclare") and row.can_redeclare("invariant", self.version)):
+                        self.error("E038", ident.span, f"`{ident.name}` cannot be declared invariant",
+                                   help="only built-in outputs (gl_Position, gl_PointSize ...) can be invariant")
+                elif symbol.storage not in ("varying", "out"):
+                    self.error("E038", ident.span, f"`{ident.name}` is not a varying or output",
+                               help="only varyings and shader outputs can be invariant")
+                elif any(u for u in symbol.uses):
+                    # 1.20 §4.6.1: "must be made invariant before any use"
+                    self.error("E038", ident.span, f"`{ident.name}` is used before it is declared invariant",
+                               help="put the invariant declaration before the first use")
+                if "invariant" not in symbol.qualifiers:
+                    symbol.qualifiers = symbol.qualifiers + ("invariant",)
+
+    def precision_declaration(self, decl: ast.PrecisionDeclaration) -> None:
+        """ES 1.00 §4.5.3: "precision precision-qualifier type;" where "the
+        type ... can be int or float" (and the sampler types, which have
+        default precisions)."""
+        spec = decl.type
+        t = self.resolve_type(spec) if spec.struct is None else ERROR_TYPE
+        if t.is_error:
+            return
+        ok = spec.array is None and (t == type_by_name("float") or t == type_by_name("int") or t.is_sampler)
+        if not ok:
+            self.error("E036", spec.span, f"default precision cannot be set for `{t}`",
+                       help="use `precision <qualifier> float;` or `... int;`")
+            return
+        self.scope.precisions[spec.name] = decl.precision
+
+    # ------------------------------------------------------------------
+    # Functions
+
+    def function_prototype(self, proto: ast.FunctionPrototype, definition: Optional[ast.FunctionDefinition]
+                           ) -> Optional[FunctionInfo]:
+        if not self.scope.is_global:
+            self.error("E058", proto.name_span, "functions can only be declared at global scope",
+                       help="move the function outside the enclosing function")
+            return None
+        words = self.check_qualifier_words(proto.return_type, where="return")
+        for q in proto.return_type.qualifiers:
+            word = getattr(q, "word", None)
+            if word in STORAGE_WORDS or word in ("invariant", "centroid") or word in INTERPOLATION_WORDS:
+                self.error("E020", q.span, f"a return type cannot be qualified `{word}`",
+                           help="remove the qualifier")
+        return_type = self.resolve_type(proto.return_type.specifier)
+        self.check_precision_target(proto.return_type, return_type)
+        if not return_type.is_error:
+            if return_type.contains_sampler:
+                # 1.10 §4.1.7: samplers can only be uniforms or parameters.
+                self.error("E061", proto.return_type.span, "functions cannot return samplers",
+                           help="pass the sampler as a parameter instead")
+            elif isinstance(return_type, ArrayType) and return_type.size is None:
+                self.error("E031", proto.return_type.span, "a function cannot return an unsized array",
+                           help="give the array type a size: `vec4[6]`")
+            elif return_type.is_array and not self.at_least(120, 300):
+                self.error("E061", proto.return_type.span, f"functions cannot return arrays in GLSL {self.version}",
+                           help="return a struct holding the array, or write through an out parameter")
+            elif self.es and return_type.is_float_based and not self.has_precision(proto.return_type):
+                self.require_float_precision(proto.return_type.span)
+        params = [self.parameter(p) for p in proto.parameters]
+        name = proto.name
+        if name.startswith("gl_") or "__" in name:
+            self.check_name(name, proto.name_span, "function")
+        if name == "main":
+            # 1.10 §7 / §2.x: "void main()" - Mesa: "main() must return void"
+            # and "main() must not take any parameters".
+            if not return_type.is_error and not return_type.is_void:
+                self.error("E054", proto.return_type.span, "`main` must return void",
+                           help="declare it as `void main()`")
+            if params:
+                self.error("E054", proto.name_span, "`main` cannot take parameters",
+                           help="declare it as `void main()`")
+        param_types = tuple(p.type for p in params)
+        group = self.global_scope.functions.get(name)
+        if group is None:
+            if not self.separate_function_namespace:
+                existing = self.global_scope.names.get(name)
+                if existing is not None:
+                    self.error("E002", proto.name_span, f"`{name}` is already declared as a {existing.kind}",
+                               help="rename the function or the other declaration",
+                               labels=[Label(existing.span, "declared here")] if existing.span else [])
+                    return None
+            group = FunctionGroup(name)
+            self.global_scope.functions[name] = group
+        if self.es:
+            self.check_builtin_redeclared(proto, param_types)
+        info = next((f for f in group.user if f.parameter_types == param_types), None)
+        if info is None:
+            symbol = Symbol(name, FUNCTION, return_type, tuple(words), proto, proto.name_span, is_global=True)
+            info = FunctionInfo(name, return_type, tuple(params), symbol)
+            group.user.append(info)
+            self.analysis.functions.append(info)
+            self.record_symbol(symbol, proto)
+        else:
+            self.analysis.symbol_of[proto] = info.symbol
+            first = info.definition.prototype if info.definition else info.prototypes[0]
+            if not return_type.is_error and not info.return_type.is_error and return_type != info.return_type:
+                # 1.10 §6.1: "a function cannot be overloaded by return type alone"
+                self.error("E052", proto.return_type.span,
+                           f"`{name}` was declared returning `{info.return_type}`, here `{return_type}`",
+                           help="functions cannot differ only by return type; make the declarations agree",
+                           labels=[Label(first.name_span, "earlier declaration")])
+            elif self.es and self.precision_of(proto.return_type) != self.precision_of(first.return_type):
+                # ES 1.00 §6.1: a definition must match its prototype,
+                # precision qualifiers included (Mesa).
+                self.error("E051", proto.return_type.span,
+                           f"the return precision of `{name}` differs from an earlier declaration",
+                           help="write the same precision qualifier in the prototype and the definition",
+                           labels=[Label(first.name_span, "earlier declaration")])
+            elif tuple(p.qualifier for p in params) != tuple(p.qualifier for p in info.parameters):
+                self.error("E051", proto.name_span,
+                           f"parameter qualifiers of `{name}` differ from an earlier declaration",
+                           help="use the same in/out/inout qualifiers in every declaration",
+                           labels=[Label(first.name_span, "earlier declaration")])
+            if definition is None and self.es and self.number < 300 and info.prototypes:
+                # ES 1.00 §4.2.7 (Mesa, glslang): a function prototype may not
+                # be repeated.
+                self.error("E062", proto.name_span, f"`{info.signature}` is already declared",
+                           help="remove the repeated prototype",
+                           labels=[Label(info.prototypes[0].name_span, "first declaration")])
+            if definition is not None and info.definition is not None:
+                # 1.10 §6.1: "A function can ... only [have] one definition."
+                self.error("E050", proto.name_span, f"`{info.signature}` is already defined",
+                           help="remove one of the definitions, or change its parameters",
+                           labels=[Label(info.definition.prototype.name_span, "first definition")])
+                return None
+        if definition is not None:
+            info.definition = definition
+            info.parameters = tuple(params)
+        else:
+            info.prototypes.append(proto)
+        return info
+
+    def precision_of(self, full: ast.FullySpecifiedType) -> str:
+        """The explicit precision word, or the default in scope for the type."""
+        for w in full.words:
+            if w in PRECISION_WORDS:
+                return w
+        return self.scope.default_precision(full.specifier.name or "") or ""
+
+    def check_builtin_redeclared(self, proto: ast.FunctionPrototype, param_types: tuple[Type, ...]) -> None:
+        """ES 1.00 §6.1: built-in functions may be overloaded but "it is an
+        error to redefine ... a built-in function" (Mesa, glslang)."""
+        self.builtin_scope.fill(proto.name)
+        builtin = self.builtin_scope.functions.get(proto.name)
+        if builtin is None:
+            return
+        for sig in builtin.builtins:
+            if sig.param_types == param_types:
+                self.error("E060", proto.name_span, f"`{proto.name}` redefines a built-in function",
+                           help="rename the function; built-in functions cannot be redeclared in GLSL ES")
+                return
+
+    def parameter(self, param: ast.Parameter) -> ParameterInfo:
+        """1.10 §6.1.1: parameter qualifiers are ``const``, ``in``, ``out``,
+        ``inout``; "const ... cannot be used with out or inout"."""
+        words = self.check_qualifier_words(param.type, where="parameter")
+        qualifier = "in"
+        for w in words:
+            if w in ("out", "inout"):
+                qualifier = w
+        is_const = "const" in words
+        for q in param.type.qualifiers:
+            word = getattr(q, "word", None)
+            if word in ("attribute", "varying", "uniform", "invariant", "centroid", "buffer", "shared") \
+                    or word in INTERPOLATION_WORDS:
+                self.error("E041", q.span, f"a parameter cannot be qualified `{word}`",
+                           help="parameters take only const, in, out, inout and precision qualifiers")
+        if is_const and qualifier != "in":
+            self.error("E041", param.type.span, f"a `const` parameter cannot be `{qualifier}`",
+                       help="remove `const`, or make the parameter `in`")
+            is_const = False  # reported once; writes to it are not errors too
+        t = self.resolve_type(param.type.specifier)
+        self.check_precision_target(param.type, t)
+        if param.array is not None and not t.is_error:
+            t = self.array_type(t, param.array, allow_unsized=False)
+        elif isinstance(t, ArrayType) and t.size is None:
+            self.error("E031", param.type.specifier.span, "array parameters need a size",
+                       help="write the size between the brackets")
+            t = ERROR_TYPE
+        if t.is_void:
+            self.error("E034", param.type.specifier.span, "a parameter cannot be void",
+                       help="remove the parameter, or give it a value type")
+            t = ERROR_TYPE
+        if not t.is_error and t.is_array and qualifier != "in" and not self.at_least(120, 100):
+            # 1.10 §5.8: "non-dereferenced arrays ... cannot be l-values", so
+            # they cannot be out or inout parameters (allowed from 1.20; Mesa).
+            self.error("E041", param.type.span, f"an array parameter cannot be `{qualifier}` in GLSL {self.version}",
+                       help="pass a struct holding the array, or use GLSL 1.20")
+        if not t.is_error and t.contains_sampler and qualifier != "in":
+            # 1.10 §4.1.7: "[samplers] cannot be used as out or inout function parameters."
+            self.error("E041", param.type.span, f"a sampler parameter cannot be `{qualifier}`",
+                       help="pass samplers as `in` parameters")
+        if self.es and not t.is_error and t.is_float_based and not self.has_precision(param.type):
+            self.require_float_precision(param.type.specifier.span)
+        return ParameterInfo(param.name, t, qualifier, is_const)
+
+    def declare_parameters(self, proto: ast.FunctionPrototype, info: FunctionInfo) -> None:
+        for param, pinfo in zip(proto.parameters, info.parameters):
+            if param.name is None:
+                continue
+            self.check_name(param.name, param.span, "parameter")
+            qualifiers = (("const",) if pinfo.is_const else ()) + (pinfo.qualifier,)
+            symbol = Symbol(param.name, PARAMETER, pinfo.type, qualifiers, param, param.span)
+            self.declare(symbol, param.span, param)

@@ -1,0 +1,157 @@
+"""Inline suppressions: ``glslx:`` directives and ``noqa`` in comments."""
+
+from __future__ import annotations
+
+import pytest
+
+from glslx.cli import main
+from glslx.diagnostics import Diagnostic, Severity
+from glslx.source import LineDirective, SourceFile, Span
+from glslx.suppress import CODES, apply_suppressions, comments
+
+TABLE = {"W007": ("bool-uniform", ""), "E102": ("operand-not-numeric", ""), **CODES}
+
+
+def at_line(source: SourceFile, line: int, code: str = "W007") -> Diagnostic:
+    start = source.line_starts[line - 1]
+    return Diagnostic(code, Severity.WARNING, "m", Span(start, start + 1), source)
+
+
+def run(text: str, found: list[tuple[int, str]], **kw) -> tuple[list[tuple[int, str]], int, list[Diagnostic]]:
+    source = SourceFile("s.frag", text)
+    kept, silenced = apply_suppressions(source, [at_line(source, n, c) for n, c in found], table=TABLE, **kw)
+    lines = [(source.physical_line_col(d.span.start)[0], d.code) for d in kept]
+    return lines, silenced, kept
+
+
+def test_comments_are_found_and_slashes_inside_block_comments_are_not_line_comments():
+    text = "a; /* x // y */ b; // z\n/* multi\nline */ // w\n"
+    assert [(c.text, c.block) for c in comments(text)] == [(" x // y ", True), (" z", False), (" multi\nline ", True), (" w", False)]
+
+
+def test_a_backslash_newline_continues_a_line_comment():
+    assert [c.text for c in comments("// a \\\n b\nc // d")] == [" a \\\n b", " d"]
+
+
+def test_ignore_silences_the_named_codes_on_its_line_only():
+    lines, silenced, _ = run("x; // glslx: ignore[W007]\ny;\n", [(1, "W007"), (1, "E102"), (2, "W007")])
+    assert (lines, silenced) == ([(1, "E102"), (2, "W007")], 1)
+
+
+def test_codes_may_be_rule_names_and_several():
+    lines, silenced, _ = run("x; // glslx: ignore[bool-uniform, E102]\n", [(1, "W007"), (1, "E102")])
+    assert (lines, silenced) == ([], 2)
+
+
+def test_ignore_next_line_silences_the_following_line():
+    lines, _, _ = run("// glslx: ignore-next-line[W007]\nx;\ny;\n", [(2, "W007"), (3, "W007")])
+    assert lines == [(3, "W007")]
+
+
+def test_disable_and_enable_bound_a_region():
+    text = "a;\n// glslx: disable[W007]\nb;\nc;\n// glslx: enable[W007]\nd;\n"
+    lines, silenced, _ = run(text, [(1, "W007"), (3, "W007"), (4, "W007"), (6, "W007")])
+    assert (lines, silenced) == ([(1, "W007"), (6, "W007")], 2)
+
+
+def test_disable_without_enable_runs_to_the_end_of_the_file():
+    lines, _, _ = run("a;\n// glslx: disable[W007]\nb;\nc;", [(4, "W007")])
+    assert lines == []
+
+
+def test_a_region_of_several_codes_ends_each_where_it_is_enabled():
+    text = "// glslx: disable[W007, E102]\na;\n// glslx: enable[W007]\nb;\n"
+    lines, _, _ = run(text, [(2, "W007"), (2, "E102"), (4, "W007"), (4, "E102")])
+    assert lines == [(4, "W007")]
+
+
+def test_file_ignore_silences_a_code_everywhere():
+    lines, _, _ = run("a;\nb;\n// glslx: file-ignore[W007]\n", [(1, "W007"), (2, "W007"), (2, "E102")])
+    assert lines == [(2, "E102")]
+
+
+def test_noqa_with_codes_and_bare_noqa():
+    lines, _, _ = run("a; // noqa: W007\nb; // NOQA\nc; // noqa:W007\n", [(1, "W007"), (1, "E102"), (2, "E102"), (3, "W007")])
+    assert lines == [(1, "E102")]
+
+
+def test_a_directive_may_follow_prose_after_a_second_slash_pair_and_take_trailing_text():
+    text = "a; // set with glUniform1i // glslx: ignore[W007] -- by the app\nb; /* glslx: ignore[W007] */\n"
+    lines, _, _ = run(text, [(1, "W007"), (2, "W007")])
+    assert lines == []
+
+
+def test_noqa_inside_prose_is_not_a_directive():
+    lines, _, _ = run("a; // this is not noqa\nb; // noqaxyz\n", [(1, "W007")])
+    assert lines == [(1, "W007")]
+
+
+def test_matching_uses_the_physical_line_not_the_line_directive():
+    source = SourceFile("s.frag", "#line 100\nx; // glslx: ignore[W007]\n", [LineDirective(0, 100, None)])
+    assert source.location(source.line_starts[1]).line != 2
+    kept, silenced = apply_suppressions(source, [at_line(source, 2)], table=TABLE)
+    assert (kept, silenced) == ([], 1)
+
+
+def test_an_unused_suppression_is_reported_at_the_comment():
+    lines, _, kept = run("a; // glslx: ignore[W007]\nb; // noqa\n", [])
+    assert lines == [(1, "W090"), (2, "W090")]
+    assert "W007 (bool-uniform)" in kept[0].message and "noqa" in kept[1].message
+    assert kept[0].source.slice(kept[0].span) == "glslx: ignore[W007]"
+
+
+def test_only_the_unused_codes_of_a_suppression_are_reported():
+    _, _, kept = run("a; // glslx: ignore[W007, E102]\n", [(1, "W007")])
+    assert [d.code for d in kept] == ["W090"] and "E102" in kept[0].message and "W007" not in kept[0].message
+
+
+def test_suppressions_of_unselected_or_impossible_codes_are_not_reported_as_unused():
+    text = "a; // glslx: ignore[W007]\n"
+    assert run(text, [], is_enabled=lambda code: code != "W007")[0] == []
+    assert run(text, [], report_unused=lambda code: code != "W007")[0] == []
+
+
+def test_unknown_codes_are_reported_with_a_close_match():
+    lines, _, kept = run("a; // glslx: ignore[W07, bool-uniformz]\n", [])
+    assert lines == [(1, "W091"), (1, "W091")]
+    assert "`W07`" in kept[0].message and "W007" in kept[0].message
+    assert "bool-uniform" in kept[1].message
+
+
+@pytest.mark.parametrize("comment", ["// glslx: ignor[W007]", "// glslx: ignore W007", "// glslx: ignore[]",
+                                     "// glslx: ignore[W007", "// noqa:"])
+def test_malformed_directives_are_reported(comment):
+    lines, _, _ = run(f"a; {comment}\n", [(1, "W007")])
+    assert lines == [(1, "W007"), (1, "W092")]
+
+
+def test_enable_without_disable_is_reported():
+    lines, _, _ = run("// glslx: enable[W007]\n", [])
+    assert lines == [(1, "W093")]
+
+
+def test_the_suppressions_own_findings_obey_file_ignore_and_selection():
+    assert run("a; // noqa\n// glslx: file-ignore[W090]\n", [])[0] == []
+    assert run("a; // noqa\n", [], is_enabled=lambda code: code != "W090")[0] == []
+
+
+def test_diagnostics_of_other_files_are_not_suppressed():
+    source = SourceFile("s.frag", "a; // noqa\n")
+    other = SourceFile("t.frag", "a;\n")
+    kept, silenced = apply_suppressions(source, [at_line(other, 1)], table=TABLE)
+    assert silenced == 0 and [d.code for d in kept] == ["W007", "W090"]
+
+
+def test_the_check_command_applies_suppressions(tmp_path, capsys):
+    path = tmp_path / "s.frag"
+    path.write_text("uniform bool a; // glslx: ignore[W007]\nuniform bool b;\nvoid main() { gl_FragColor = vec4(1.0); }\n")
+    assert main(["check", "--output-format", "concise", "--no-summary", str(path)]) == 1
+    assert capsys.readouterr().out.splitlines() == [
+        f"{path}:2:14: warning: W007 `b` is a `uniform bool`: set it with glUniform1i"]
+
+
+def test_unused_rule_suppressions_are_not_reported_in_files_with_errors(tmp_path, capsys):
+    path = tmp_path / "s.frag"
+    path.write_text("uniform bool a; // glslx: ignore[W007]\nvoid main() { gl_FragColor = vec4(1.0) }\n")
+    main(["check", "--output-format", "concise", "--no-summary", str(path)])
+    assert [line.split(": ")[2].split()[0] for line in capsys.readouterr().out.splitlines()] == ["S001"]

@@ -5,7 +5,8 @@ Both run over the same files in the same run: every shader of piglit's
 ``.shader_test`` files), written out as files.  glslangValidator gets them
 in batches (one process per batch of files, its fastest use); glslx
 preprocesses and parses them all in one process.  Reported: lines/s and
-files/s of each and their ratio, and the cold start of ``glslx check`` on
+files/s of each and their ratio (glslx's front end alone, and the full check
+with semantic analysis), and the cold start of ``glslx check`` on
 one small file (a new process each time, the grammar cache warm).
 
     python benchmarks/parse.py            # writes benchmarks/results/parse.json
@@ -66,23 +67,37 @@ def time_glslang(files: list[Path]) -> float:
     return best
 
 
-def time_glslx(files: list[Path]) -> tuple[float, int]:
-    from glslx.frontend import front_end_bytes
+def time_glslx(files: list[Path], semantic: bool) -> tuple[float, int]:
+    """Best time to run the front end over ``files`` in this process:
+    preprocess + parse, and with ``semantic`` the analysis too."""
+    from glslx.frontend import run_front_end
+    from glslx.source import SourceFile
     from glslx.stages import stage_from_filename
 
     data = [(str(p), p.read_bytes(), stage_from_filename(p.name)) for p in files]
-    front_end_bytes(*data[0])  # build the parser once, as a long-running process would
+
+    def once() -> int:
+        return sum(
+            run_front_end(SourceFile.from_bytes(path, raw), stage, semantic=semantic).has_errors
+            for path, raw, stage in data
+        )
+
+    run_front_end(SourceFile.from_bytes(*data[0][:2]), data[0][2])  # build tables once, as a long-running process would
     best, errors = float("inf"), 0
     for _ in range(REPEATS):
         start = time.perf_counter()
-        errors = sum(front_end_bytes(*item).has_errors for item in data)
+        errors = once()
         best = min(best, time.perf_counter() - start)
     return best, errors
 
 
 def cold_start(sample: Path) -> dict[str, float]:
+    """Median wall time of ``glslx check`` in a new process, with byte code
+    compiled as an installed package has it (pip compiles on install)."""
     command = [sys.executable, "-m", "glslx", "check", "--no-summary", str(sample)]
     env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "glslx")], env=env, capture_output=True, check=False)
     subprocess.run(command, env=env, capture_output=True, check=False)  # warms the grammar cache
     times = []
     for _ in range(7):
@@ -104,7 +119,8 @@ def main() -> None:
         files = collect(Path(tmp))
         lines = sum(p.read_text(errors="surrogateescape").count("\n") + 1 for p in files)
         glslang_s = time_glslang(files)
-        glslx_s, glslx_errors = time_glslx(files)
+        glslx_s, glslx_errors = time_glslx(files, semantic=False)
+        check_s, check_errors = time_glslx(files, semantic=True)
     cold = cold_start(ROOT / "corpus" / "lambert" / "lambert.frag")
     result = {
         "files": len(files),
@@ -117,6 +133,10 @@ def main() -> None:
         "glslx_files_per_s": round(len(files) / glslx_s),
         "ratio_glslx_to_glslang": round(glslang_s / glslx_s, 3),
         "glslx_files_with_errors": glslx_errors,
+        "check_seconds": round(check_s, 4),
+        "check_lines_per_s": round(lines / check_s),
+        "ratio_check_to_glslang": round(glslang_s / check_s, 3),
+        "check_files_with_errors": check_errors,
         "cold_check_ms": round(cold["glslx_check_ms"], 1),
         "python_startup_ms": round(cold["python_startup_ms"], 1),
         "python": platform.python_version(),
@@ -138,7 +158,10 @@ def render_markdown(r: dict) -> str:
         "| tool | seconds | lines/s | files/s |\n|---|---:|---:|---:|\n"
         f"| glslangValidator (compile) | {r['glslang_seconds']} | {r['glslang_lines_per_s']:,} | {r['glslang_files_per_s']:,} |\n"
         f"| glslx (preprocess + parse) | {r['glslx_seconds']} | {r['glslx_lines_per_s']:,} | {r['glslx_files_per_s']:,} |\n\n"
-        f"**Ratio glslx / glslangValidator (lines/s): {r['ratio_glslx_to_glslang']}** (goal >= 0.5).\n\n"
+        f"| glslx check (preprocess + parse + semantic analysis) | {r['check_seconds']} | {r['check_lines_per_s']:,} | |\n\n"
+        f"**Ratio glslx / glslangValidator (lines/s): preprocess + parse {r['ratio_glslx_to_glslang']}, "
+        f"full check {r['ratio_check_to_glslang']}** (goal >= 0.5 for each). glslangValidator does the full compile "
+        "(preprocess, parse, semantic checks, intermediate tree) in both comparisons.\n\n"
         f"Cold `glslx check lambert.frag` (new process, grammar cache warm, median of 7): "
         f"**{r['cold_check_ms']} ms**, of which Python's own start-up is {r['python_startup_ms']} ms (goal < 100 ms).\n"
     )

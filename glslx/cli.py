@@ -1,7 +1,9 @@
 """The ``glslx`` command line.
 
-``glslx check FILE... [-]`` reports preprocessor, syntax, semantic and lint
-diagnostics; ``glslx rule CODE|NAME`` (or ``--all``) prints rule pages.
+``glslx check FILE... [-]`` reports preprocessor, syntax, semantic, lint and
+link diagnostics (files with one stem form a program, see
+:mod:`glslx.link.grouping`; ``--program`` makes all files one program,
+``--no-link`` checks each file alone); ``glslx rule CODE|NAME`` (or ``--all``) prints rule pages.
 Exit status: 0 clean, 1 findings at or above ``--fail-on``, 2 usage,
 configuration or I/O error.
 
@@ -38,6 +40,11 @@ def _stage_arg(value: str) -> str:
     return stage
 
 
+def _stages_arg(value: str) -> list[str]:
+    """``vert`` (every file) or ``vert,frag`` (one stage per file, in order)."""
+    return [_stage_arg(item.strip()) for item in value.split(",") if item.strip()] or [_stage_arg(value)]
+
+
 def _selectors(value: str) -> list[str]:
     return [item.strip() for item in value.split(",") if item.strip()]
 
@@ -45,7 +52,11 @@ def _selectors(value: str) -> list[str]:
 def _add_check_parser(commands) -> None:
     check = commands.add_parser("check", help="report problems in shaders")
     check.add_argument("files", nargs="*", metavar="FILE", help="shader files; '-' reads standard input")
-    check.add_argument("--stage", type=_stage_arg, help="stage of every file (default: from the extension)")
+    check.add_argument("--stage", type=_stages_arg,
+                       help="stage of every file, or a comma-separated stage per file (default: from the extension)")
+    check.add_argument("--program", action="store_true",
+                       help="link all the files given as one program (default: files with the same stem)")
+    check.add_argument("--no-link", action="store_true", help="check each file alone, without linking")
     check.add_argument("--stdin-filename", help="file name to report for standard input (also sets the stage)")
     check.add_argument("--output-format", choices=OUTPUT_FORMATS, help="report format (default: full)")
     check.add_argument(
@@ -137,16 +148,19 @@ class _Settings:
         return self.config_for(os.path.join(os.curdir, "-"))
 
     def selection_for(self, path: str):
+        from .rules.runner import full_code_table
         from .rules.selection import Selection, SelectionError, parse_per_file_ignore, per_file_ignore
 
+        table = full_code_table()
         config = self.config_for(path)
         selection = self._selections.get(id(config))
         if selection is None:
             args = self.args
             cli_select = _flatten(args.select) if args.select is not None else None
             try:
-                ignores = [per_file_ignore(glob, codes, base=config.directory) for glob, codes in config.per_file_ignores]
-                ignores += [parse_per_file_ignore(text) for text in args.per_file_ignores]
+                ignores = [per_file_ignore(glob, codes, table, base=config.directory)
+                           for glob, codes in config.per_file_ignores]
+                ignores += [parse_per_file_ignore(text, table) for text in args.per_file_ignores]
                 if cli_select is not None:
                     select, extend, ignore = cli_select, [], []
                 else:
@@ -156,6 +170,7 @@ class _Settings:
                     extend_select=extend + _flatten(args.extend_select),
                     ignore=ignore + _flatten(args.ignore),
                     per_file_ignores=ignores,
+                    table=table,
                 )
             except SelectionError as error:
                 where = f" (in {config.path})" if config.path else ""
@@ -171,9 +186,13 @@ def _inputs(args: argparse.Namespace) -> list[tuple[str, bytes, str]]:
     if names.count("-") > 1:
         raise UsageError("'-' may be given only once")
     inputs = []
-    for name in names:
+    stages = args.stage or []
+    if len(stages) > 1 and len(stages) != len(names):
+        raise UsageError(f"--stage names {len(stages)} stages for {len(names)} files; give one, or one per file")
+    for index, name in enumerate(names):
         path, data = _read(name, args.stdin_filename)
-        stage = args.stage or stage_from_filename(path)
+        given = stages[index] if len(stages) > 1 else (stages[0] if stages else None)
+        stage = given or stage_from_filename(path)
         if stage is None:
             raise UsageError(f"cannot tell the stage of {path}; name it *.vert/*.frag/... or pass --stage")
         inputs.append((path, data, stage))
@@ -182,8 +201,7 @@ def _inputs(args: argparse.Namespace) -> list[tuple[str, bytes, str]]:
 
 def run_check(args: argparse.Namespace, out=None) -> int:
     from . import output
-    from .rules.runner import check_file
-    from .rules.selection import code_table
+    from .rules.runner import check_files, full_code_table
 
     out = out or sys.stdout
     settings = _Settings(args)
@@ -193,13 +211,15 @@ def run_check(args: argparse.Namespace, out=None) -> int:
     output_format = args.output_format or global_config.output_format or "full"
     floor = _severity_floor(args.fail_on or global_config.fail_on or "warning")
 
-    diagnostics = []
-    for (path, data, stage), selection in zip(inputs, selections):
-        diagnostics += check_file(path, data, stage, selection).diagnostics
+    reports = check_files(
+        inputs, settings.selection_for, link=not args.no_link, one_program=args.program,
+        config_for=None if args.isolated else settings.config_for,
+    )
+    diagnostics = [d for report in reports for d in report.diagnostics]
 
     target = None if args.output_file is None else args.output_file
     color = False if target else output.use_color(args.color, out)
-    context = output.OutputContext(table=code_table(), color=color)
+    context = output.OutputContext(table=full_code_table(), color=color)
     if args.statistics:
         report = output.statistics(output_format, diagnostics, context)
     else:

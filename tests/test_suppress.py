@@ -144,7 +144,7 @@ def test_diagnostics_of_other_files_are_not_suppressed():
 
 def test_the_check_command_applies_suppressions(tmp_path, capsys):
     path = tmp_path / "s.frag"
-    path.write_text("uniform bool a; // glslx: ignore[W007]\nuniform bool b;\nvoid main() { gl_FragColor = vec4(1.0); }\n")
+    path.write_text("uniform bool a; // glslx: ignore[W007]\nuniform bool b;\nvoid main() { gl_FragColor = vec4(float(a || b)); }\n")
     assert main(["check", "--output-format", "concise", "--no-summary", str(path)]) == 1
     assert capsys.readouterr().out.splitlines() == [
         f"{path}:2:14: warning: W007 `b` is a `uniform bool`: set it with glUniform1i"]

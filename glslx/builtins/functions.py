@@ -59,12 +59,28 @@ RESERVED_NAMES: tuple[ReservedFunctionName, ...] = (
 
 
 @lru_cache(maxsize=1)
-def _index() -> dict[str, tuple[FunctionSignature, ...]]:
-    by_name: dict[str, list[FunctionSignature]] = {}
+def _rows_by_name() -> dict[str, tuple[Builtin, ...]]:
+    by_name: dict[str, list[Builtin]] = {}
     for row in FUNCTION_ROWS:
-        for sig in row.expand():
-            by_name.setdefault(sig.name, []).append(sig)
-    return {name: tuple(sigs) for name, sigs in by_name.items()}
+        by_name.setdefault(row.name, []).append(row)
+    return {name: tuple(rows) for name, rows in by_name.items()}
+
+
+_OVERLOADS: dict[str, tuple[FunctionSignature, ...]] = {}
+
+
+def _overloads(name: str) -> tuple[FunctionSignature, ...]:
+    """The expanded overloads of one name, in row order; expanded on first lookup."""
+    sigs = _OVERLOADS.get(name)
+    if sigs is None:
+        sigs = tuple(sig for row in _rows_by_name().get(name, ()) for sig in row.expand())
+        _OVERLOADS[name] = sigs
+    return sigs
+
+
+@lru_cache(maxsize=1)
+def _index() -> dict[str, tuple[FunctionSignature, ...]]:
+    return {name: _overloads(name) for name in _rows_by_name()}
 
 
 def _applies(row: Builtin, version: Version, stage: Optional[Stage],
@@ -82,7 +98,7 @@ def lookup_functions(name: str, version: Version, stage: "Stage | str | None",
     ``stage`` (``None``: any stage), with rows behind an extension included
     only when that extension is in ``extensions``.  Each overload's ``row``
     gives its columns (``constant``, ``deprecated_in`` ...)."""
-    sigs = _index().get(name)
+    sigs = _overloads(name)
     if not sigs:
         return []
     st = as_stage(stage) if stage is not None else None
@@ -94,14 +110,14 @@ def all_overloads(name: str) -> tuple[FunctionSignature, ...]:
     """Every overload of ``name`` in any version, stage or extension: for
     diagnostics such as "texture2DLod is vertex-only in GLSL 1.10" or
     "dFdx needs GL_OES_standard_derivatives"."""
-    return _index().get(name, ())
+    return _overloads(name)
 
 
 def is_builtin_function_name(name: str, version: Version, *, include_extensions: bool = True) -> bool:
     """Whether ``name`` names a built-in function in ``version`` in any stage
     (so a user function of that name would hide or clash with it).  With
     ``include_extensions`` (the default) extension-only names count too."""
-    for sig in _index().get(name, ()):
+    for sig in _overloads(name):
         row = sig.row
         if row.in_version(version) and (include_extensions or row.extension is None):
             return True

@@ -1,18 +1,24 @@
-"""Checking one file: front end, lint rules, selection, suppressions.
+"""Checking files: front end, lint rules, linking, selection, suppressions.
 
 1. :func:`front_end` (the same call :func:`glslx.api.check_bytes` makes):
    preprocessor, parser and, once the front end runs it, the semantic
    checker (its result is read from ``front.analysis`` when present);
 2. the selected lint rules, only on files with no error (they need a sound
    AST);
-3. the selection (``select``/``ignore``/``per-file-ignores``);
-4. inline suppressions (:mod:`glslx.suppress`), whose own findings obey
+3. (:func:`check_files`) the program linker over the programs the files
+   form (see :mod:`glslx.link.grouping`), partners found on disk included;
+4. the selection (``select``/``ignore``/``per-file-ignores``);
+5. inline suppressions (:mod:`glslx.suppress`), whose own findings obey
    the selection too.
+
+A link diagnostic belongs to the file of its primary span: that file's
+selection and suppressions decide it, even when the file is a partner read
+from disk (then only link diagnostics are taken from it).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic, sort_key
@@ -20,6 +26,13 @@ from ..suppress import apply_suppressions
 from .context import RuleContext
 from .registry import Rule, all_rules
 from .selection import FileSelection, Selection, code_table
+
+
+def full_code_table() -> dict[str, tuple[str, str]]:
+    """:func:`code_table` with the linker's ``L`` codes."""
+    from ..link.codes import CODES as LINK_CODES
+
+    return dict(sorted({**code_table(), **LINK_CODES}.items()))
 
 
 def front_end(path: str, data: bytes, stage: str | None):
@@ -56,24 +69,96 @@ class FileReport:
     suppressed: int = 0
 
 
-def check_file(path: str, data: bytes, stage: str | None, selection: Selection | FileSelection) -> FileReport:
-    """Every diagnostic reported for one file, after selection and suppressions, sorted."""
-    if isinstance(selection, Selection):
-        selection = selection.for_path(path)
-    table = code_table()
-    front = front_end(path, data, stage)
+def _report(front, selection: FileSelection, diagnostics: list[Diagnostic], *, rules_ran: bool,
+            linked: bool, table: dict) -> FileReport:
+    rule_codes = {rule.code for rule in all_rules()}
+    diagnostics = selection.filter(diagnostics)
+
+    def could_report(code: str) -> bool:
+        if code.startswith("L"):
+            return linked
+        return rules_ran or code not in rule_codes
+
+    kept, suppressed = apply_suppressions(
+        front.source, diagnostics, table=table, is_enabled=selection.is_enabled, report_unused=could_report)
+    return FileReport(front.source.path, sorted(kept, key=sort_key), suppressed)
+
+
+def _own_diagnostics(front, selection: FileSelection) -> tuple[list[Diagnostic], bool]:
     diagnostics = list(front.diagnostics)
-    rules = all_rules()
     rules_ran = not front.has_errors and front.unit is not None
     if rules_ran:
-        diagnostics += run_rules([rule for rule in rules if selection.is_enabled(rule.code)], front)
-    diagnostics = selection.filter(diagnostics)
-    rule_codes = {rule.code for rule in rules}
-    kept, suppressed = apply_suppressions(
-        front.source,
-        diagnostics,
-        table=table,
-        is_enabled=selection.is_enabled,
-        report_unused=lambda code: rules_ran or code not in rule_codes,
-    )
-    return FileReport(path, sorted(kept, key=sort_key), suppressed)
+        diagnostics += run_rules([rule for rule in all_rules() if selection.is_enabled(rule.code)], front)
+    return diagnostics, rules_ran
+
+
+def check_file(path: str, data: bytes, stage: str | None, selection: Selection | FileSelection) -> FileReport:
+    """Every diagnostic reported for one file, not linked, after selection and suppressions, sorted."""
+    if isinstance(selection, Selection):
+        selection = selection.for_path(path)
+    front = front_end(path, data, stage)
+    diagnostics, rules_ran = _own_diagnostics(front, selection)
+    return _report(front, selection, diagnostics, rules_ran=rules_ran, linked=False, table=full_code_table())
+
+
+def _read_partner(path: str) -> bytes | None:
+    try:
+        with open(path, "rb") as handle:
+            return handle.read()
+    except OSError:
+        return None
+
+
+def check_files(
+    inputs: Sequence[tuple[str, bytes, str]],
+    selection_for: Callable[[str], FileSelection],
+    *,
+    link: bool = True,
+    one_program: bool = False,
+    config_for: Callable[[str], object] | None = None,
+) -> list[FileReport]:
+    """Check and link ``inputs`` (``(path, data, stage)``): one report per
+    given file, then one per partner file that a reported link diagnostic
+    points into."""
+    from ..link import Program, link as link_program
+    from ..link.grouping import group_files
+
+    table = full_code_table()
+    fronts = {path: front_end(path, data, stage) for path, data, stage in inputs}
+    link_found: dict[str, list[Diagnostic]] = {path: [] for path in fronts}
+    partner_fronts: dict[str, object] = {}
+    linked: set[str] = set()
+    if link:
+        groups = group_files([(path, stage) for path, _, stage in inputs], one_program=one_program,
+                             config_for=config_for)
+        for group in groups:
+            shaders = [fronts[path] for path in group.given]
+            for path, stage in group.partners:
+                data = _read_partner(path) if stage else None
+                if data is not None:
+                    partner_fronts.setdefault(path, front_end(path, data, stage))
+                    shaders.append(partner_fronts[path])
+            program = Program(shaders, name=group.name)
+            given_sources = {id(fronts[path].source) for path in group.given}
+            path_of = {id(s.source): s.source.path for s in shaders}
+            found = link_program(program)
+            if program.is_analysed and not any(s.has_errors for s in shaders):
+                linked.update(group.given)
+            for diagnostic in found:
+                sources = {id(diagnostic.source)} | {id(l.source) for l in diagnostic.labels if l.source is not None}
+                if sources & given_sources:
+                    link_found.setdefault(path_of[id(diagnostic.source)], []).append(diagnostic)
+    reports = []
+    for path, front in fronts.items():
+        selection = selection_for(path)
+        diagnostics, rules_ran = _own_diagnostics(front, selection)
+        diagnostics += link_found.get(path, [])
+        reports.append(_report(front, selection, diagnostics, rules_ran=rules_ran, linked=path in linked,
+                               table=table))
+    for path, front in partner_fronts.items():
+        found = link_found.get(path, [])
+        if found:
+            report = _report(front, selection_for(path), found, rules_ran=False, linked=False, table=table)
+            report.diagnostics = [d for d in report.diagnostics if d.code.startswith("L")]
+            reports.append(report)
+    return reports

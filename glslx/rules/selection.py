@@ -20,7 +20,6 @@ selected: they need a sound syntax tree.  By default everything is selected.
 
 from __future__ import annotations
 
-import difflib
 import fnmatch
 import os
 import re
@@ -86,6 +85,8 @@ def resolve(text: str, table: dict[str, tuple[str, str]] | None = None) -> Selec
 def unknown_message(what: str, text: str, table: dict[str, tuple[str, str]]) -> str:
     """``unknown selector 'W07'; did you mean W007 (bool-uniform)?``"""
     words = list(table) + [name for name, _ in table.values()]
+    import difflib  # only for a selector that names no code
+
     close = difflib.get_close_matches(text.upper() if _CODE_PREFIX.fullmatch(text) else text.lower(), words, n=3, cutoff=0.6)
     names = {name: code for code, (name, _) in table.items()}
     shown = [f"{word} ({table[word][0]})" if word in table else f"{word} ({names[word]})" for word in close]

@@ -21,7 +21,7 @@ from typing import Iterable, Optional
 from ..ast import nodes as ast
 from ..diagnostics import DiagnosticSink, Label
 from ..source import SourceFile, Span
-from ..types import ERROR_TYPE, Type
+from ..types import Type
 from ..version import Version
 from .analysis import Analysis, FunctionInfo, Symbol, Use
 from .calls import CallChecks

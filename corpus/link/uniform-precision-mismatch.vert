@@ -1,0 +1,6 @@
+#version 100
+uniform float scale;
+attribute vec4 position;
+void main() {
+    gl_Position = position * scale;
+}

@@ -1,0 +1,4 @@
+varying vec3 normal;
+void main() {
+    gl_Position = ftransform();
+}

@@ -1,0 +1,44 @@
+"""The program linker: checks that need every shader of a program.
+
+``link(program)`` returns the link diagnostics (codes ``L001``-``L099``, see
+:mod:`.codes`).  Each check lives in its own module:
+
+* :mod:`.varyings` -- the vertex -> fragment interface;
+* :mod:`.uniforms` -- one uniform per name across the program;
+* :mod:`.globals` -- globals shared by the shaders of one stage;
+* :mod:`.functions` -- ``main``, functions defined twice or nowhere;
+* :mod:`.stage_rules` -- gl_Position, fragment outputs, versions.
+
+A program whose shaders did not all get a semantic analysis (a shader with
+a syntax error, say) is not linked: its compile errors come first, and
+linking a partial program would report problems that are not there.
+``attribute`` in a fragment shader is a compile error already (E021).
+"""
+
+from __future__ import annotations
+
+from ..diagnostics import Diagnostic
+from .codes import CODES
+from .functions import check_functions
+from .globals import check_stage_globals
+from .program import Program
+from .stage_rules import check_fragment_outputs, check_position_written, check_versions
+from .uniforms import check_uniforms
+from .varyings import check_varyings
+
+CHECKS = (check_versions, check_functions, check_stage_globals, check_uniforms,
+          check_varyings, check_position_written, check_fragment_outputs)
+
+__all__ = ["CODES", "CHECKS", "Program", "link"]
+
+
+def link(program: Program) -> list[Diagnostic]:
+    """Every link diagnostic of ``program`` (empty when it cannot be linked)."""
+    if not program.is_analysed or any(s.has_errors for s in program.shaders):
+        return []
+    if check_versions(program):
+        return check_versions(program)
+    found: list[Diagnostic] = []
+    for check in CHECKS[1:]:
+        found += check(program)
+    return found

@@ -1,0 +1,34 @@
+"""Diagnostic codes of the program linker (group ``L``).
+
+A code is never reused: retire a code by leaving its row here and no longer
+reporting it.  ``CODES`` maps a code to its kebab-case name and a one-line
+summary, like the other phases' tables.
+"""
+
+from __future__ import annotations
+
+CODES: dict[str, tuple[str, str]] = {
+    # -- the vertex -> fragment interface (varyings) -----------------------
+    "L001": ("varying-not-declared-in-vertex", "the fragment stage reads a varying the vertex stage does not declare"),
+    "L002": ("varying-type-mismatch", "a varying has different types or array sizes in the two stages"),
+    "L003": ("varying-not-written", "the fragment stage reads a varying the vertex stage never writes"),
+    "L004": ("varying-not-read", "the vertex stage writes a varying the fragment stage never reads"),
+    "L005": ("invariant-mismatch", "a varying is `invariant` in one stage only"),
+    "L006": ("centroid-mismatch", "a varying is `centroid` in one stage only"),
+    # -- uniforms ----------------------------------------------------------
+    "L010": ("uniform-type-mismatch", "a uniform has different types in two shaders of the program"),
+    "L011": ("uniform-precision-mismatch", "a uniform has different precisions in two shaders (GLSL ES)"),
+    # -- globals shared by the shaders of one stage -------------------------
+    "L020": ("global-type-mismatch", "a global variable has different types in two shaders of one stage"),
+    "L021": ("global-initializer-mismatch", "a global variable is initialised to different values"),
+    "L022": ("global-non-constant-initializers", "a global variable has initializers in two shaders, not both constant"),
+    "L023": ("global-qualifier-mismatch", "a global variable has different storage qualifiers in two shaders"),
+    # -- functions ------------------------------------------------------
+    "L030": ("missing-main", "a stage has no `main` function"),
+    "L031": ("function-defined-twice", "two shaders of one stage define the same function"),
+    "L032": ("unresolved-function", "a function called from `main` is defined in no shader of the stage"),
+    # -- stage rules ---------------------------------------------------------
+    "L040": ("position-not-written", "the vertex stage never writes gl_Position"),
+    "L041": ("fragment-output-conflict", "the fragment stage writes both gl_FragColor and gl_FragData"),
+    "L042": ("version-mismatch", "shaders of one program use incompatible GLSL versions"),
+}

@@ -1,0 +1,135 @@
+"""Globals shared by several shaders of one stage.
+
+GLSL 1.10 §4.2 ("Scoping"): "Shared globals are global variables declared
+with the same name in independently compiled units (shaders) of the same
+language (vertex or fragment) that are linked together into a single
+program.  Shared globals share the same namespace, and must be declared with
+the same type. ... An array implicitly sized in one shader can be explicitly
+sized by another shader. ... Structures must have the same name, sequence of
+type names, and type definitions, and field names to be considered the same
+type. ... All initializers for a shared global must have the same value, or a
+link error will result."  Mesa
+(and piglit ``global-initializer-*``) accepts a variable initialised in one
+shader only, rejects differing constant initializers and rejects two
+initializers that are not both constant expressions (piglit
+``global-initializer-matched-expression``: even textually identical
+non-constant expressions are an error).
+
+Uniforms are compared program-wide in :mod:`.uniforms`.
+"""
+
+from __future__ import annotations
+
+from ..diagnostics import Diagnostic
+from .program import Declared, Program, globals_by_name
+from .report import error, label
+from .type_match import describe_pair, same_or_implicitly_sized
+
+
+def check_stage_globals(program: Program) -> list[Diagnostic]:
+    found: list[Diagnostic] = []
+    for stage in program.stages:
+        shaders = program.shaders_of(stage)
+        if len(shaders) < 2:
+            continue
+        for name, declarations in globals_by_name(shaders).items():
+            declarations = [d for d in declarations if d.symbol.storage != "uniform"]
+            if len({id(d.shader) for d in declarations}) < 2:
+                continue
+            found += check_shared(name, declarations, type_code="L020", what="global variable")
+    return found
+
+
+def check_shared(name: str, declarations: list[Declared], *, type_code: str, what: str) -> list[Diagnostic]:
+    """Type, storage and initializer agreement of one name's declarations."""
+    first = declarations[0]
+    found: list[Diagnostic] = []
+    for other in declarations[1:]:
+        if other.shader is first.shader:
+            continue
+        if _storage(first) != _storage(other):
+            found.append(error(
+                "L023", other.shader, other.span,
+                f"{what} `{name}` is {_storage_words(other)} {_here(other, first)} but {_storage_words(first)} "
+                f"{_there(first, other)}",
+                labels=[label(first.shader, first.span, f"{_storage_words(first)} declaration")],
+                help="declare the variable with the same qualifiers in every shader that shares it",
+            ))
+        elif not same_or_implicitly_sized(first.type, other.type):
+            mine, theirs = describe_pair(other.type, first.type)
+            found.append(error(
+                type_code, other.shader, other.span,
+                f"{what} `{name}` is {mine} {_here(other, first)} but {theirs} {_there(first, other)}",
+                labels=[label(first.shader, first.span, f"{_where(first, other)} declaration ({theirs})")],
+                help="shaders linked together share one variable per name: declare it with the same type everywhere",
+            ))
+    found += _initializers(name, declarations, what)
+    return found
+
+
+def _storage(declared: Declared) -> str:
+    return declared.symbol.storage or ""
+
+
+def _storage_words(declared: Declared) -> str:
+    storage = _storage(declared)
+    return f"`{storage}`" if storage else "a plain global"
+
+
+def _here(declared: Declared, other: Declared) -> str:
+    return f"in the {declared.stage} shader" if declared.stage != other.stage else "here"
+
+
+def _there(declared: Declared, other: Declared) -> str:
+    if declared.stage != other.stage:
+        return f"in the {declared.stage} shader"
+    return f"in another {declared.stage} shader"
+
+
+def _where(declared: Declared, other: Declared) -> str:
+    if declared.stage != other.stage:
+        return f"{declared.stage} shader"
+    return "other"
+
+
+def _initializers(name: str, declarations: list[Declared], what: str) -> list[Diagnostic]:
+    initialised = [d for d in declarations if getattr(d.declarator, "initializer", None) is not None]
+    if len(initialised) < 2:
+        return []
+    first = initialised[0]
+    first_value = _constant(first)
+    found = []
+    for other in initialised[1:]:
+        if other.shader is first.shader:
+            continue
+        value = _constant(other)
+        first_init, other_init = first.declarator.initializer, other.declarator.initializer
+        if first_value is None or value is None:
+            found.append(error(
+                "L022", other.shader, other_init.span,
+                f"{what} `{name}` is initialised in two shaders, and not both initializers are constant",
+                labels=[label(first.shader, first_init.span, "other initializer")],
+                help="initialise the variable in one shader only (declare it without an initializer in the others)",
+            ))
+        elif value != first_value:
+            found.append(error(
+                "L021", other.shader, other_init.span,
+                f"{what} `{name}` is initialised to {_show(value)} {_here(other, first)} but to {_show(first_value)} "
+                f"{_there(first, other)}",
+                labels=[label(first.shader, first_init.span, f"initialised to {_show(first_value)}")],
+                help="give every declaration the same initializer, or initialise it in one shader only",
+            ))
+    return found
+
+
+def _constant(declared: Declared):
+    initializer = declared.declarator.initializer
+    return declared.shader.analysis.constants.get(initializer)
+
+
+def _show(value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)

@@ -1,0 +1,130 @@
+"""The vertex -> fragment interface: user-declared varyings.
+
+GLSL 1.10 §4.3.6 ("Varying"): "varying variables provide the interface
+between the vertex shader, the fragment shader, and the fixed functionality
+between them ... The vertex shader computes values per vertex (such as color,
+texture coordinates, etc.) and writes them to variables declared with the
+varying qualifier. ... A fragment shader ... reads the interpolated values.
+Only those varying variables used (i.e. read) in the fragment shader must be
+declared in the vertex shader; declaring superfluous varying variables in the
+vertex shader is permissible."  And: "varying variables ... must have the
+same type" in both stages (GLSL 1.20 §4.3.6: "The type and presence of the
+invariant qualifiers of varying variables with the same name declared in
+linked vertex and fragments shaders must match, otherwise the link command
+will fail").
+
+Built-in varyings (``gl_TexCoord``, ``gl_Color`` ...) are not compared: GLSL
+1.10 §7.6 lets ``gl_TexCoord`` be redeclared with a different size in each
+stage (piglit ``glsl-link-varying-TexCoord``, ``glsl-link-varyings-2``).
+
+The checks run only when the program has both a vertex and a fragment
+stage: a fragment-only program is fed by fixed-function vertex processing.
+"""
+
+from __future__ import annotations
+
+from ..diagnostics import Diagnostic, Severity
+from .program import Program, first_read, first_write, globals_by_name
+from .report import diagnostic, error, label, warning
+from .type_match import describe_pair, same_type
+
+
+def check_varyings(program: Program) -> list[Diagnostic]:
+    vertex, fragment = program.shaders_of("vertex"), program.shaders_of("fragment")
+    if not vertex or not fragment:
+        return []
+    outputs = globals_by_name(vertex, "varying")
+    inputs = globals_by_name(fragment, "varying")
+    found: list[Diagnostic] = []
+    for name, declarations in inputs.items():
+        used = [d for d in declarations if d.symbol.uses]
+        frag = used[0] if used else declarations[0]
+        if name not in outputs:
+            if used:
+                found.append(_not_declared(name, frag))
+            continue
+        vert = outputs[name][0]
+        if not same_type(vert.type, frag.type):
+            found.append(_type_mismatch(name, vert, frag))
+            continue
+        found += _qualifier_mismatches(program, name, vert, frag)
+        read = first_read(declarations)
+        if read is not None and first_write(outputs[name]) is None:
+            found.append(_not_written(program, name, vert, *read))
+    for name, declarations in outputs.items():
+        write = first_write(declarations)
+        if write is None:
+            continue
+        if not any(d.symbol.uses for d in inputs.get(name, [])):
+            found.append(_not_read(name, write, inputs.get(name, [None])[0]))
+    return found
+
+
+def _not_declared(name, frag) -> Diagnostic:
+    use = frag.symbol.uses[0]
+    return error(
+        "L001", frag.shader, use.span,
+        f"varying `{name}` is read by the fragment shader but not declared in the vertex shader",
+        labels=[label(frag.shader, frag.span, "fragment declaration")],
+        help=f"declare `varying {frag.type} {name};` in the vertex shader and assign it there "
+             "(GLSL 1.10 §4.3.6: varyings read in the fragment shader must be declared in the vertex shader)",
+    )
+
+
+def _type_mismatch(name, vert, frag) -> Diagnostic:
+    vert_type, frag_type = describe_pair(vert.type, frag.type)
+    return error(
+        "L002", frag.shader, frag.span,
+        f"varying `{name}` is {vert_type} in the vertex shader, {frag_type} in the fragment shader",
+        labels=[label(vert.shader, vert.span, f"vertex declaration ({vert_type})")],
+        help="declare the varying with the same type and array size in both stages",
+    )
+
+
+def _qualifier_mismatches(program, name, vert, frag) -> list[Diagnostic]:
+    """GLSL 1.20 §4.6.1: "For variables leaving one shader and coming into
+    another shader, the invariant keyword has to be used in both shaders, or
+    a link error will result." (ES 1.00 §4.6.1 says the same.)  ``centroid``
+    (GLSL 1.20 §4.3.6) must match as well: a varying is sampled either at
+    the pixel centre or inside the primitive, not both."""
+    found = []
+    for word, code in (("invariant", "L005"), ("centroid", "L006")):
+        in_vert, in_frag = word in vert.qualifiers, word in frag.qualifiers
+        if in_vert == in_frag:
+            continue
+        where, missing = ("vertex", "fragment") if in_vert else ("fragment", "vertex")
+        found.append(error(
+            code, frag.shader, frag.span,
+            f"varying `{name}` is `{word}` in the {where} shader but not in the {missing} shader",
+            labels=[label(vert.shader, vert.span, "vertex declaration" + (f" (`{word}`)" if in_vert else f" (not `{word}`)"))],
+            help=f"use `{word}` on both declarations of `{name}`, or on neither",
+        ))
+    return found
+
+
+def _not_written(program, name, vert, frag, use) -> Diagnostic:
+    """GLSL 1.20 §4.3.6: "Only those varying variables used (i.e. read) in
+    the fragment shader executable must be written to by the vertex shader
+    executable."  Mesa makes reading an unwritten varying a link error for
+    GLSL 1.10/1.20 (piglit ``varying-read-but-not-written``); in ES 1.00 the
+    value is only undefined, so it is a warning there."""
+    severity = Severity.WARNING if program.is_es else Severity.ERROR
+    return diagnostic(
+        "L003", severity, frag.shader, use.span,
+        f"varying `{name}` is read by the fragment shader but never written by the vertex shader",
+        labels=[label(vert.shader, vert.span, "vertex declaration, never assigned")],
+        help=f"assign `{name}` in the vertex shader's `main` (its value is undefined otherwise)",
+    )
+
+
+def _not_read(name, write, frag) -> Diagnostic:
+    vert, use = write
+    labels = [label(frag.shader, frag.span, "fragment declaration, never read")] if frag is not None else []
+    where = "declares but never reads it" if frag is not None else "does not declare it"
+    return warning(
+        "L004", vert.shader, use.span,
+        f"varying `{name}` is written by the vertex shader but the fragment shader {where}",
+        labels=labels,
+        help="remove the varying, or read it in the fragment shader; an unused varying still takes "
+             "interpolator slots (gl_MaxVaryingFloats)",
+    )

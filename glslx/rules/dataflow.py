@@ -1,0 +1,746 @@
+"""What each value of a shader is derived from: the data flow behind the lecture rules.
+
+The lecture's advice is about *kinds* of values, not spellings: "Store a
+position in space as a vec3 unless you are gl_Vertex, gl_Position ...";
+"we store a normal vector in a vec3, and we generally make sure it has length
+1"; "the normal matrix" is "the transpose of the inverse" of the model/view
+matrix's upper-left 3x3; "we do Lambertian illumination by multiplying the
+surface color by the maximum of the Lambert cosine and zero".  This module
+computes, for every expression, a set of abstract *facts* (:data:`NORMAL`,
+:data:`LIGHT_DIRECTION`, :data:`NORMALIZED`, ...) and records the events the
+rules judge (every ``dot``, every matrix-vector product, every ``.xyz`` of a
+homogeneous position).
+
+Choices, made to keep false positives low:
+
+* **Flow-insensitive per variable.**  A local variable's facts are the union
+  of the facts of every value assigned to it anywhere in its function
+  (initialiser, ``=``, ``op=``, ``out`` arguments), iterated to a fixed
+  point.  ``vec3 n = gl_Normal; n = normalize(n);`` makes ``n`` both
+  :data:`NORMAL` and :data:`NORMALIZED`, so a ``dot`` on it is not flagged
+  even where it comes before the ``normalize``: the rules only report what
+  holds on every assignment.  Facts are "may" facts; the rules flag a
+  missing fact (not normalised, not clamped, not divided) only when no
+  assignment supplies it.
+* **Context-sensitive calls.**  A call into a user function evaluates its
+  body with the facts of the actual arguments (memoised by arguments; GLSL
+  forbids recursion); the result is the union of its ``return`` values and
+  ``out``/``inout`` parameters are written back to the argument variables.
+  Functions that ``main`` never calls are evaluated once with unknown
+  parameters.
+* **Roles of user inputs are inferred in a first pass.**  A user
+  ``attribute`` that flows into ``gl_Position`` is a position; an
+  ``attribute`` (vertex) or ``varying`` (fragment) that is multiplied by
+  ``gl_NormalMatrix`` or dotted with a light direction is a normal.  A second
+  pass seeds those inputs with the role.  Names are never looked at.
+* **Only built-in matrices are known.**  ``gl_ModelViewMatrix`` and its
+  inverse/transpose variants and ``gl_NormalMatrix`` are tracked through
+  ``mat3()``, ``inverse()``, ``transpose()`` and locals; a user
+  ``uniform mat4`` is an unknown matrix (it might be a projection).
+* **Interpolation.**  In the fragment stage every stage input carries
+  :data:`INTERPOLATED` and never :data:`NORMALIZED`: "interpolate normals,
+  and then do the lighting computations at the fragment level" -- a
+  linear blend of unit vectors is shorter than 1.
+
+Everything is iterative (statements with an explicit stack, expressions in
+post-order), so deep operator chains do not recurse.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass, field
+from typing import Optional
+
+from ..ast import nodes as ast
+from ..semantic.analysis import BUILTIN, Analysis, FunctionInfo, Symbol
+from ..types import ERROR_TYPE
+
+Facts = frozenset
+
+#: A vec4 point in homogeneous form: ``gl_Vertex``, ``M * gl_Vertex``, ``ftransform()``.
+POSITION_HOMOGENEOUS = "position-homogeneous"
+#: The point came out of a product with a 4x4 matrix: its w need not be 1.
+POSITION_W_UNKNOWN = "position-w-unknown"
+#: The product was with a matrix that is not the model-view (projection,
+#: texture matrix, a user matrix): a clip-space or projective coordinate.
+PROJECTIVE = "projective"
+#: ``p.xyz`` (or ``vec3(p)``) of a homogeneous point, not yet divided by ``p.w``.
+POSITION_XYZ = "position-xyz"
+#: ``p.w`` of a homogeneous point.
+POSITION_W = "position-w"
+#: ``1.0 / p.w``.
+POSITION_W_RECIPROCAL = "position-w-reciprocal"
+#: A point in ordinary (non-homogeneous) form: ``p.xyz / p.w``.
+POSITION_DIVIDED = "position-divided"
+#: A surface normal: ``gl_Normal``, or an input in the role of one.
+NORMAL = "normal"
+#: Unit length: ``normalize(v)`` or ``v / length(v)``.
+NORMALIZED = "normalized"
+#: Multiplied by the model-view matrix (or a wrong variant of its inverse/transpose).
+TRANSFORMED_BY_MODELVIEW = "transformed-by-modelview"
+#: Multiplied by the normal matrix (or an equivalent inverse transpose).
+TRANSFORMED_BY_NORMAL_MATRIX = "transformed-by-normal-matrix"
+#: A direction towards the light: ``gl_LightSource[i].position``, ``lightpos - vertexpos``.
+LIGHT_DIRECTION = "light-direction"
+#: ``gl_LightSource[i]`` (the struct).
+LIGHT_SOURCE = "light-source"
+#: The result of ``length()`` or ``distance()``.
+LENGTH = "length"
+#: Read from a stage input of the fragment shader: interpolated across the primitive.
+INTERPOLATED = "interpolated"
+#: Went through a matrix-vector product somewhere (carried through everything).
+THROUGH_MATRIX = "through-matrix"
+
+_POSITIONS = frozenset({POSITION_HOMOGENEOUS, POSITION_XYZ, POSITION_DIVIDED})
+_ROLE_FACTS = frozenset({NORMAL, LIGHT_DIRECTION, TRANSFORMED_BY_MODELVIEW, TRANSFORMED_BY_NORMAL_MATRIX})
+
+#: Tagged facts (tuples) ride along with a value through every operation.
+INPUT = "input"  # (INPUT, symbol): derived from this user stage input
+XYZ = "xyz"  # (XYZ, node): derived from this undivided ``p.xyz``
+LAMBERT = "lambert"  # (LAMBERT, node): derived from this Lambert cosine ``dot(L, N)``
+MATRIX = "matrix"  # (MATRIX, inverted, transposed): the model-view matrix, possibly inverted/transposed
+
+_CARRIED_TAGS = (INPUT, XYZ, LAMBERT)
+
+#: The built-in model-view family as (inverted, transposed); the normal
+#: matrix is the inverse transpose of its upper-left 3x3.
+_MATRIX_STATE = {
+    "gl_ModelViewMatrix": (False, False),
+    "gl_ModelViewMatrixInverse": (True, False),
+    "gl_ModelViewMatrixTranspose": (False, True),
+    "gl_ModelViewMatrixInverseTranspose": (True, True),
+    "gl_NormalMatrix": (True, True),
+}
+#: Built-in 4x4 matrices that make a clip-space or projective coordinate.
+_PROJECTIVE_MATRICES = frozenset({
+    "gl_ModelViewProjectionMatrix", "gl_ProjectionMatrix", "gl_TextureMatrix",
+    "gl_ModelViewProjectionMatrixInverse", "gl_ModelViewProjectionMatrixTranspose",
+    "gl_ModelViewProjectionMatrixInverseTranspose", "gl_ProjectionMatrixInverse",
+})
+_CLAMPS_AT_ZERO = frozenset({"abs", "smoothstep"})
+_TEXTURE_PREFIXES = ("texture", "shadow")
+_MAX_ROUNDS = 8
+_MAX_LOCAL_ITERATIONS = 12
+
+
+def builtin_facts(name: str, stage: str) -> Facts:
+    """The facts of a read of the built-in variable ``name``."""
+    if name == "gl_Vertex":
+        return frozenset({POSITION_HOMOGENEOUS})
+    if name == "gl_Normal":
+        return frozenset({NORMAL})
+    if name == "gl_Position" and stage == "vertex":
+        return frozenset({POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, PROJECTIVE})
+    if name == "gl_LightSource":
+        return frozenset({LIGHT_SOURCE})
+    if name in _MATRIX_STATE:
+        return frozenset({(MATRIX, *_MATRIX_STATE[name])})
+    return frozenset()
+
+
+def carried(facts: Facts) -> Facts:
+    """The facts that survive any operation: provenance and tags."""
+    return frozenset(f for f in facts
+                     if (isinstance(f, tuple) and f[0] in _CARRIED_TAGS) or f in (INTERPOLATED, THROUGH_MATRIX))
+
+
+def matrix_states(facts: Facts) -> set[tuple[bool, bool]]:
+    """The (inverted, transposed) variants of the model-view matrix a value may be."""
+    return {(f[1], f[2]) for f in facts if isinstance(f, tuple) and f[0] == MATRIX}
+
+
+def inputs_of(facts: Facts) -> set[Symbol]:
+    return {f[1] for f in facts if isinstance(f, tuple) and f[0] == INPUT}
+
+
+def lamberts_of(facts: Facts) -> set[ast.Node]:
+    return {f[1] for f in facts if isinstance(f, tuple) and f[0] == LAMBERT}
+
+
+def is_position(facts: Facts) -> bool:
+    return bool(facts & _POSITIONS)
+
+
+def is_direction(facts: Facts) -> bool:
+    """A normal or a light direction: a vector whose length the lighting equation assumes is 1."""
+    return NORMAL in facts or LIGHT_DIRECTION in facts
+
+
+# -- events the rules judge ---------------------------------------------------
+
+
+@dataclass(frozen=True)
+class DotUse:
+    """One evaluation of ``dot(left, right)`` with the operands' facts."""
+
+    node: ast.Call
+    left: Facts
+    right: Facts
+
+    @property
+    def is_lambert(self) -> bool:
+        """``dot(L, N)`` in either order: the Lambert cosine."""
+        return ((NORMAL in self.left and LIGHT_DIRECTION in self.right)
+                or (LIGHT_DIRECTION in self.left and NORMAL in self.right))
+
+
+@dataclass(frozen=True)
+class MatrixProduct:
+    """``M * v`` (``vector_first`` for ``v * M``, which multiplies by the transpose)."""
+
+    node: ast.BinaryOp
+    matrix: Facts
+    vector: Facts
+    vector_first: bool
+
+    @property
+    def states(self) -> set[tuple[bool, bool]]:
+        """The model-view variants ``M`` may be, as applied to a column vector."""
+        states = matrix_states(self.matrix)
+        return {(inv, not tr) for inv, tr in states} if self.vector_first else states
+
+
+@dataclass
+class Flow:
+    """The data flow of one shader (see the module docstring)."""
+
+    #: Facts of every expression, unioned over all evaluations.
+    values: dict[ast.Node, Facts] = field(default_factory=dict)
+    dots: list[DotUse] = field(default_factory=list)
+    products: list[MatrixProduct] = field(default_factory=list)
+    #: ``p.xyz``/``vec3(p)`` of a homogeneous point whose w may not be 1, with the point's facts.
+    position_swizzles: dict[ast.Node, Facts] = field(default_factory=dict)
+    #: The swizzles of :attr:`position_swizzles` whose value is divided by a ``.w`` somewhere.
+    divided: set[ast.Node] = field(default_factory=set)
+    #: Lambert ``dot`` nodes clamped (``max``, ``clamp``, ``abs``, ``smoothstep``) or compared with a constant.
+    clamped: set[ast.Node] = field(default_factory=set)
+    #: Facts of everything written to each global variable (varyings, outputs, built-ins).
+    written: dict[Symbol, Facts] = field(default_factory=dict)
+    #: Inferred roles of user inputs (first pass).
+    position_inputs: set[Symbol] = field(default_factory=set)
+    #: Position inputs written to ``gl_Position`` without a matrix: already in clip space.
+    clip_space_inputs: set[Symbol] = field(default_factory=set)
+    normal_inputs: set[Symbol] = field(default_factory=set)
+
+    def merge(self, other: "Flow") -> None:
+        for node, facts in other.values.items():
+            self.values[node] = self.values.get(node, frozenset()) | facts
+        self.dots += other.dots
+        self.products += other.products
+        for node, facts in other.position_swizzles.items():
+            self.position_swizzles[node] = self.position_swizzles.get(node, frozenset()) | facts
+        self.divided |= other.divided
+        self.clamped |= other.clamped
+        self.position_inputs |= other.position_inputs
+        self.normal_inputs |= other.normal_inputs
+
+    def facts(self, node: ast.Node) -> Facts:
+        return self.values.get(node, frozenset())
+
+
+_CACHE: "weakref.WeakKeyDictionary[Analysis, Flow]" = weakref.WeakKeyDictionary()
+
+
+def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
+    """The data flow of a checked shader (computed once per analysis)."""
+    flow = _CACHE.get(analysis)
+    if flow is None:
+        first = _Evaluator(analysis, unit, {}).run()
+        seeds = _seeds_from(first, analysis)
+        flow = _Evaluator(analysis, unit, seeds).run() if seeds else first
+        _CACHE[analysis] = flow
+    return flow
+
+
+def _seeds_from(flow: Flow, analysis: Analysis) -> dict[Symbol, Facts]:
+    """Roles for user inputs, inferred from how the first pass saw them used."""
+    seeds: dict[Symbol, Facts] = {}
+    for symbol in flow.normal_inputs:
+        seeds[symbol] = frozenset({NORMAL})
+    if analysis.stage == "vertex":
+        for symbol in flow.position_inputs - flow.normal_inputs:
+            size = getattr(symbol.type, "size", 0)
+            role = {POSITION_HOMOGENEOUS if size == 4 else POSITION_DIVIDED}
+            seeds[symbol] = frozenset(role)
+    for symbol in flow.clip_space_inputs:
+        # Sent in clip coordinates (normally with w = 1): not a point in space to pass on.
+        seeds[symbol] = seeds.get(symbol, frozenset()) | {PROJECTIVE}
+    return seeds
+
+
+def _is_float_vector(symbol: Symbol, sizes=(3, 4)) -> bool:
+    t = symbol.type
+    return t.is_vector and t.is_float_based and getattr(t, "size", 0) in sizes
+
+
+# -- the evaluator ------------------------------------------------------------
+
+
+class _Evaluator:
+    def __init__(self, analysis: Analysis, unit: ast.TranslationUnit, seeds: dict[Symbol, Facts]):
+        self.analysis = analysis
+        self.unit = unit
+        self.seeds = seeds
+        self.stage = analysis.stage
+        self.inputs = set(analysis.inputs)
+        self.globals: dict[Symbol, Facts] = {}
+        self.memo: dict = {}
+        self.active: set[int] = set()
+
+    # -- driving -----------------------------------------------------------
+    def run(self) -> Flow:
+        result = Flow()
+        for _ in range(_MAX_ROUNDS):
+            before = dict(self.globals)
+            self.memo = {}
+            result = Flow()
+            self._global_initialisers(result)
+            main = self.analysis.main
+            if main is not None:
+                _, _, events = self.call(main, ())
+                result.merge(events)
+            reached = {key[0] for key in self.memo}
+            for info in self.analysis.functions:
+                if info.definition is not None and id(info) not in reached:
+                    args = tuple(frozenset() for _ in info.parameters)
+                    result.merge(self.call(info, args)[2])
+            if self.globals == before:
+                break
+        result.written = dict(self.globals)
+        for symbol, facts in self.globals.items():
+            if symbol.kind == BUILTIN and symbol.name == "gl_Position":
+                found = {s for s in inputs_of(facts) if self.is_role_input(s)}
+                result.position_inputs |= found
+                if THROUGH_MATRIX not in facts:
+                    # ``gl_Position = gl_Vertex``: the application sends clip coordinates.
+                    result.clip_space_inputs |= found
+                    if POSITION_HOMOGENEOUS in facts:
+                        result.clip_space_inputs |= {s for s in self.analysis.builtin_symbols
+                                                     if s.name == "gl_Vertex"}
+        return result
+
+    def _global_initialisers(self, record: Flow) -> None:
+        env: dict[Symbol, Facts] = {}
+        for declaration in self.unit.declarations:
+            if isinstance(declaration, ast.VariableDeclaration):
+                for declarator in declaration.declarators:
+                    if declarator.initializer is not None:
+                        value = self.expression(declarator.initializer, env, record)
+                        self.assign_symbol(self.analysis.symbol_of.get(declarator), value, env, whole=True)
+
+    def call(self, info: FunctionInfo, args: tuple) -> tuple[Facts, tuple, Flow]:
+        """Evaluate ``info``'s body for these argument facts: (return, out params, events)."""
+        key = (id(info), args)
+        if key in self.memo:
+            return self.memo[key]
+        if id(info) in self.active or info.definition is None:
+            return frozenset(), tuple(frozenset() for _ in args), Flow()
+        self.active.add(id(info))
+        symbols = [self.analysis.symbol_of.get(p) for p in info.definition.prototype.parameters]
+        env: dict[Symbol, Facts] = {}
+        for symbol, parameter, value in zip(symbols, info.parameters, args):
+            if symbol is not None and parameter.qualifier != "out":
+                env[symbol] = value
+        returned: Facts = frozenset()
+        events = Flow()
+        for _ in range(_MAX_LOCAL_ITERATIONS):
+            before = dict(env)
+            events = Flow()
+            returned = self.body(info.definition.body, env, events)
+            if env == before:
+                break
+        outs = tuple(env.get(symbol, frozenset()) if symbol is not None else frozenset() for symbol in symbols)
+        self.active.discard(id(info))
+        self.memo[key] = (returned, outs, events)
+        return self.memo[key]
+
+    # -- statements ----------------------------------------------------------
+    def body(self, statement: ast.Stmt, env: dict, record: Flow) -> Facts:
+        """Evaluate every expression under ``statement``; the union of its returns."""
+        returned: Facts = frozenset()
+        stack: list = [statement]
+        while stack:
+            node = stack.pop()
+            if isinstance(node, ast.CompoundStatement):
+                stack.extend(reversed(node.statements))
+            elif isinstance(node, ast.DeclarationStatement):
+                if isinstance(node.declaration, ast.VariableDeclaration):
+                    for declarator in node.declaration.declarators:
+                        if declarator.initializer is not None:
+                            value = self.expression(declarator.initializer, env, record)
+                            self.assign_symbol(self.analysis.symbol_of.get(declarator), value, env, whole=True)
+            elif isinstance(node, ast.ExpressionStatement):
+                self.expression(node.expression, env, record)
+            elif isinstance(node, ast.IfStatement):
+                self.expression(node.condition, env, record)
+                stack.extend(s for s in (node.else_statement, node.then_statement) if s is not None)
+            elif isinstance(node, ast.ForStatement):
+                stack.append(node.body)
+                if node.step is not None:
+                    stack.append(ast.ExpressionStatement(node.step, node.step.span))
+                if node.condition is not None:
+                    stack.append(node.condition)
+                stack.append(node.init)
+            elif isinstance(node, (ast.WhileStatement, ast.DoWhileStatement)):
+                stack.extend([node.body, node.condition])
+            elif isinstance(node, ast.ConditionDeclaration):
+                value = self.expression(node.initializer, env, record)
+                self.assign_symbol(self.analysis.symbol_of.get(node), value, env, whole=True)
+            elif isinstance(node, ast.SwitchStatement):
+                self.expression(node.selector, env, record)
+                stack.extend(reversed(node.statements))
+            elif isinstance(node, ast.ReturnStatement):
+                if node.value is not None:
+                    returned |= self.expression(node.value, env, record)
+            elif isinstance(node, ast.Expr):
+                self.expression(node, env, record)
+        return returned
+
+    # -- assignments ----------------------------------------------------------
+    def assign_symbol(self, symbol: Optional[Symbol], value: Facts, env: dict, *, whole: bool) -> None:
+        if symbol is None:
+            return
+        if symbol.is_global or symbol.kind == BUILTIN:
+            self.globals[symbol] = self.globals.get(symbol, frozenset()) | value
+        else:
+            env[symbol] = env.get(symbol, frozenset()) | value
+
+    def assign_target(self, target: ast.Expr, value: Facts, env: dict) -> None:
+        root = target
+        while isinstance(root, (ast.FieldAccess, ast.Index)):
+            root = root.base
+        if isinstance(root, ast.Identifier):
+            self.assign_symbol(self.analysis.symbol_of.get(root), value, env, whole=root is target)
+
+    # -- expressions --------------------------------------------------------
+    def expression(self, root: ast.Expr, env: dict, record: Flow) -> Facts:
+        """The facts of ``root``, evaluating its subexpressions in post-order."""
+        values: dict[ast.Node, Facts] = {}
+        stack: list = [(root, False)]
+        while stack:
+            node, ready = stack.pop()
+            if ready:
+                facts = self.node_facts(node, values, env, record)
+                values[node] = facts
+                record.values[node] = record.values.get(node, frozenset()) | facts
+                continue
+            stack.append((node, True))
+            stack.extend((child, False) for child in reversed(_operands(node)))
+        return values.get(root, frozenset())
+
+    def node_facts(self, node, values: dict, env: dict, record: Flow) -> Facts:
+        get = lambda child: values.get(child, frozenset())  # noqa: E731
+        if isinstance(node, ast.Identifier):
+            return self.read(node, env)
+        if isinstance(node, ast.FieldAccess):
+            return self.field(node, get(node.base), record)
+        if isinstance(node, ast.Index):
+            base = get(node.base)
+            return base if self.type(node.base).is_array else carried(base)
+        if isinstance(node, ast.UnaryOp):
+            operand = get(node.operand)
+            if node.op == "+":
+                return operand
+            if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
+                return operand - _POSITIONS - {POSITION_W_UNKNOWN, PROJECTIVE}
+            if node.op in ("++", "--"):
+                return operand - {NORMALIZED}
+            return carried(operand)
+        if isinstance(node, ast.PostfixOp):
+            return get(node.operand) - {NORMALIZED}
+        if isinstance(node, ast.BinaryOp):
+            return self.binary(node, get(node.left), get(node.right), record)
+        if isinstance(node, ast.Assignment):
+            value = get(node.value)
+            if node.op != "=":
+                value = self.binary(_as_binary(node), get(node.target), value, record)
+            self.assign_target(node.target, value, env)
+            return value
+        if isinstance(node, ast.Conditional):
+            return get(node.if_true) | get(node.if_false)
+        if isinstance(node, ast.Sequence):
+            return get(node.expressions[-1])
+        if isinstance(node, ast.Constructor):
+            return self.constructor(node, [get(a) for a in node.arguments], record)
+        if isinstance(node, ast.Call):
+            return self.function_call(node, [get(a) for a in node.arguments], env, record)
+        if isinstance(node, (ast.MethodCall, ast.InitializerList)):
+            return frozenset().union(*(carried(values.get(c, frozenset())) for c in _operands(node)))
+        return frozenset()
+
+    def type(self, node):
+        return self.analysis.types.get(node, ERROR_TYPE)
+
+    def read(self, node: ast.Identifier, env: dict) -> Facts:
+        symbol = self.analysis.symbol_of.get(node)
+        if symbol is None:
+            return frozenset()
+        if symbol.kind == BUILTIN:
+            facts = (builtin_facts(symbol.name, self.stage) | self.globals.get(symbol, frozenset())
+                     | self.seeds.get(symbol, frozenset()))
+            if self.stage == "fragment" and symbol.storage in ("varying", "in"):
+                facts = (facts - {NORMALIZED}) | {INTERPOLATED}
+            return facts
+        if symbol in self.inputs:
+            facts = {(INPUT, symbol)} | self.seeds.get(symbol, frozenset())
+            if self.stage == "fragment":
+                facts = (facts - {NORMALIZED}) | {INTERPOLATED}
+            return frozenset(facts)
+        if symbol.is_global:
+            return self.globals.get(symbol, frozenset())
+        return env.get(symbol, frozenset())
+
+    def constant(self, node) -> Optional[float]:
+        value = self.analysis.constants.get(node)
+        try:
+            return float(value.scalar()) if value is not None and value.type.is_scalar else None
+        except (TypeError, ValueError, AttributeError):
+            return None
+
+    # -- swizzles ---------------------------------------------------------
+    def field(self, node: ast.FieldAccess, base: Facts, record: Flow) -> Facts:
+        base_type = self.type(node.base)
+        if base_type.is_struct:
+            if LIGHT_SOURCE in base and node.field == "position":
+                return carried(base) | {LIGHT_DIRECTION}
+            return carried(base)
+        if not base_type.is_vector:
+            return carried(base)
+        return self.swizzle(node, base, base_type.size, node.field, record)
+
+    def swizzle(self, node, base: Facts, size: int, components: str, record: Flow) -> Facts:
+        count = len(components)
+        facts = set(carried(base)) | (base & _ROLE_FACTS)
+        if count == size:
+            facts |= base
+        if POSITION_HOMOGENEOUS in base and size == 4:
+            if count >= 2 and not set(components) & set("wqa"):
+                facts |= {POSITION_XYZ, (XYZ, node)} | (base & {PROJECTIVE})
+                if POSITION_W_UNKNOWN in base:
+                    record.position_swizzles[node] = record.position_swizzles.get(node, frozenset()) | base
+            elif components in ("w", "a", "q"):
+                facts.add(POSITION_W)
+        elif POSITION_XYZ in base and count == size:
+            facts.add(POSITION_XYZ)
+        return frozenset(facts)
+
+    # -- operators --------------------------------------------------------
+    def binary(self, node: ast.BinaryOp, left: Facts, right: Facts, record: Flow) -> Facts:
+        op = node.op
+        tags = carried(left) | carried(right)
+        if op in ("<", ">", "<=", ">="):
+            # A comparison of a Lambert cosine with a constant guards it
+            # (``if (d > 0.0)``, ``d < 0.0 ? 0.0 : d``).
+            for value, other in ((left, node.right), (right, node.left)):
+                if self.constant(other) is not None:
+                    record.clamped |= lamberts_of(value)
+            return frozenset()
+        if op in ("==", "!=", "&&", "||", "^^"):
+            return frozenset()
+        left_type, right_type = self.type(node.left), self.type(node.right)
+        if op == "*":
+            if left_type.is_matrix and right_type.is_vector:
+                return self.product(node, left, right, left_type, vector_first=False, record=record)
+            if left_type.is_vector and right_type.is_matrix:
+                return self.product(node, right, left, right_type, vector_first=True, record=record)
+            if left_type.is_matrix or right_type.is_matrix:
+                return tags
+            if POSITION_W_RECIPROCAL in left | right and POSITION_XYZ in left | right:
+                return self.divide_position(left | right, tags, record)
+            both = (left | right) - _scalar_positions(left_type, right_type)
+            return both - {NORMALIZED, POSITION_W, LENGTH, POSITION_W_RECIPROCAL} - _matrices(both)
+        if op == "/":
+            if POSITION_W in right:
+                if POSITION_XYZ in left or _xyz_of(left):
+                    return self.divide_position(left, tags, record)
+                if POSITION_HOMOGENEOUS in left:
+                    return left - {POSITION_W_UNKNOWN}
+                return tags | {POSITION_W_RECIPROCAL}
+            if LENGTH in right:
+                return left | {NORMALIZED}
+            return (left - {NORMALIZED} - _scalar_positions(left_type, right_type)) | carried(right)
+        if op in ("+", "-"):
+            if op == "-" and self.points_away(left, right, node.right):
+                return (tags | (left & {LIGHT_DIRECTION})) | {LIGHT_DIRECTION}
+            both = (left | right) - _scalar_positions(left_type, right_type)
+            if op == "-" and is_position(left) and is_position(right):
+                return tags
+            return both - {NORMALIZED, POSITION_W, LENGTH, POSITION_W_RECIPROCAL} - _matrices(both)
+        return tags
+
+    def points_away(self, left: Facts, right: Facts, right_node: ast.Expr) -> bool:
+        """``lightpos - vertexpos``: a fixed point minus the surface point."""
+        if is_position(left) or INTERPOLATED in left or NORMAL in right or LIGHT_DIRECTION in right:
+            return False
+        if is_position(right) and PROJECTIVE not in right:
+            return True
+        # Fragment stage: the surface point arrives as an interpolated vec3/vec4.
+        right_type = self.type(right_node)
+        return (self.stage == "fragment" and INTERPOLATED in right and right_type.is_vector
+                and right_type.is_float_based and right_type.size in (3, 4)
+                and not any(isinstance(f, tuple) and f[0] == LAMBERT for f in right))
+
+    def divide_position(self, value: Facts, tags: Facts, record: Flow) -> Facts:
+        record.divided |= _xyz_of(value)
+        return (value - {POSITION_XYZ, POSITION_W_RECIPROCAL, POSITION_W}) | tags | {POSITION_DIVIDED}
+
+    def product(self, node, matrix: Facts, vector: Facts, matrix_type, *, vector_first: bool, record: Flow) -> Facts:
+        event = MatrixProduct(node, matrix, vector, vector_first)
+        record.products.append(event)
+        facts = set(carried(matrix) | carried(vector)) | {THROUGH_MATRIX}
+        states = event.states
+        if (True, True) in states:
+            facts |= {NORMAL, TRANSFORMED_BY_NORMAL_MATRIX}
+            record.normal_inputs |= {s for s in inputs_of(vector) if self.is_role_input(s)}
+        if NORMAL in vector:
+            facts.add(NORMAL)
+            if states - {(True, True)}:
+                facts.add(TRANSFORMED_BY_MODELVIEW)
+        if LIGHT_DIRECTION in vector:
+            facts.add(LIGHT_DIRECTION)
+        if POSITION_HOMOGENEOUS in vector and matrix_type.cols == 4 and NORMAL not in vector:
+            facts |= {POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN} | (vector & {PROJECTIVE})
+            if states:
+                facts.add(TRANSFORMED_BY_MODELVIEW)
+            else:
+                facts.add(PROJECTIVE)
+        return frozenset(facts)
+
+    def is_role_input(self, symbol: Symbol) -> bool:
+        return symbol in self.inputs and _is_float_vector(symbol)
+
+    # -- constructors and calls -----------------------------------------------
+    def constructor(self, node: ast.Constructor, args: list[Facts], record: Flow) -> Facts:
+        result_type = self.type(node)
+        tags = frozenset().union(*(carried(a) for a in args)) if args else frozenset()
+        if result_type.is_matrix:
+            if len(args) == 1 and self.type(node.arguments[0]).is_matrix:
+                return args[0]
+            return tags
+        if result_type.is_scalar:
+            return args[0] if len(args) == 1 else tags
+        if not result_type.is_vector or not args:
+            return tags
+        first_type = self.type(node.arguments[0])
+        if len(args) == 1 and first_type.is_vector:
+            if first_type.size == result_type.size:
+                return args[0]
+            if first_type.size > result_type.size:
+                return self.swizzle(node, args[0], first_type.size, "xyzw"[: result_type.size], record)
+        if len(args) == 1:
+            return tags
+        union = frozenset().union(*args)
+        facts = set(tags) | (union & {NORMAL, LIGHT_DIRECTION, TRANSFORMED_BY_NORMAL_MATRIX, TRANSFORMED_BY_MODELVIEW})
+        if (len(args) == 2 and result_type.size == 4 and first_type.is_vector and first_type.size == 3
+                and args[0] & {POSITION_DIVIDED, POSITION_XYZ}):
+            facts.add(POSITION_HOMOGENEOUS)  # vec4(p, 1.0): back to homogeneous form
+        return frozenset(facts)
+
+    def function_call(self, node: ast.Call, args: list[Facts], env: dict, record: Flow) -> Facts:
+        callee = self.analysis.callee_of.get(node)
+        if isinstance(callee, FunctionInfo):
+            returned, outs, events = self.call(callee, tuple(args))
+            record.merge(events)
+            for parameter, argument, out in zip(callee.parameters, node.arguments, outs):
+                if parameter.qualifier in ("out", "inout"):
+                    self.assign_target(argument, out, env)
+            return returned
+        tags = frozenset().union(*(carried(a) for a in args)) if args else frozenset()
+        if callee is None or not hasattr(callee, "name"):
+            return tags  # a struct constructor, or unresolved
+        return self.builtin_call(node, node.callee.name, args, tags, record)
+
+    def builtin_call(self, node: ast.Call, name: str, args: list[Facts], tags: Facts, record: Flow) -> Facts:
+        if name == "normalize" and args:
+            return (args[0] - _POSITIONS - {LENGTH, POSITION_W_UNKNOWN, PROJECTIVE}) | {NORMALIZED}
+        if name == "faceforward" and args:
+            return args[0]
+        if name == "dot" and len(args) == 2:
+            return self.dot(node, args[0], args[1], tags, record)
+        if name in ("length", "distance"):
+            return tags | {LENGTH}
+        if name == "ftransform":
+            return frozenset({POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, PROJECTIVE, THROUGH_MATRIX})
+        if name in ("inverse", "transpose") and args:
+            flip = (lambda inv, tr: (not inv, tr)) if name == "inverse" else (lambda inv, tr: (inv, not tr))
+            return carried(args[0]) | {(MATRIX, *flip(inv, tr)) for inv, tr in matrix_states(args[0])}
+        if name.startswith(_TEXTURE_PREFIXES):
+            return frozenset()
+        if name in ("max", "clamp") and len(args) >= 2:
+            self.clamp(node, args, record)
+            return frozenset().union(*args) - {NORMALIZED} - _matrices(frozenset().union(*args))
+        if name in _CLAMPS_AT_ZERO and args:
+            record.clamped |= lamberts_of(args[-1])
+            return tags
+        if name in ("min", "mix") and args:
+            union = frozenset().union(*args)
+            return (union & (_ROLE_FACTS | _POSITIONS)) | tags
+        return tags
+
+    def dot(self, node: ast.Call, left: Facts, right: Facts, tags: Facts, record: Flow) -> Facts:
+        use = DotUse(node, left, right)
+        record.dots.append(use)
+        for one, other in ((left, right), (right, left)):
+            if LIGHT_DIRECTION in one and LIGHT_DIRECTION not in other:
+                record.normal_inputs |= {s for s in inputs_of(other) if self.is_role_input(s)}
+        return tags | {(LAMBERT, node)} if use.is_lambert else tags
+
+    def clamp(self, node: ast.Call, args: list[Facts], record: Flow) -> None:
+        """``max(x, 0.)``/``max(0., x)``/``clamp(x, 0., 1.)``: clamping at (or above) zero."""
+        name = node.callee.name
+        if name == "clamp":
+            low = self.constant(node.arguments[1])
+            if low is not None and low >= 0.0:
+                record.clamped |= lamberts_of(args[0])
+            return
+        for value, other in ((args[0], node.arguments[1]), (args[1], node.arguments[0])):
+            bound = self.constant(other)
+            if bound is not None and bound >= 0.0:
+                record.clamped |= lamberts_of(value)
+
+
+def _scalar_positions(left_type, right_type) -> frozenset:
+    """Position facts lost in arithmetic with a scalar: ``(gl_Vertex + 1.0) / 2.0``
+    is a texture coordinate or a colour made from a point, not a point."""
+    if left_type.is_scalar or right_type.is_scalar:
+        return _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
+    return frozenset()
+
+
+def _matrices(facts: Facts) -> set:
+    return {f for f in facts if isinstance(f, tuple) and f[0] == MATRIX}
+
+
+def _xyz_of(facts: Facts) -> set[ast.Node]:
+    return {f[1] for f in facts if isinstance(f, tuple) and f[0] == XYZ}
+
+
+def _as_binary(node: ast.Assignment) -> ast.BinaryOp:
+    """``a op= b`` as the ``a op b`` it stands for (same operand nodes, so types are known)."""
+    return ast.BinaryOp(node.op[:-1], node.target, node.value, node.span)
+
+
+def _operands(node) -> list:
+    """The subexpressions evaluated before ``node`` (post-order children)."""
+    if isinstance(node, (ast.UnaryOp, ast.PostfixOp)):
+        return [node.operand]
+    if isinstance(node, ast.BinaryOp):
+        return [node.left, node.right]
+    if isinstance(node, ast.Assignment):
+        return [node.target, node.value]
+    if isinstance(node, ast.Conditional):
+        return [node.condition, node.if_true, node.if_false]
+    if isinstance(node, ast.Sequence):
+        return list(node.expressions)
+    if isinstance(node, ast.FieldAccess):
+        return [node.base]
+    if isinstance(node, ast.Index):
+        return [node.base, node.index]
+    if isinstance(node, (ast.Call, ast.Constructor)):
+        return list(node.arguments)
+    if isinstance(node, ast.MethodCall):
+        return [node.base, *node.arguments]
+    if isinstance(node, ast.InitializerList):
+        return list(node.items)
+    return []

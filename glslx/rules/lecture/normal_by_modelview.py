@@ -1,0 +1,80 @@
+"""## What it does
+Flags a normal (`gl_Normal`, or an input used as one) multiplied by the
+model-view matrix -- `gl_ModelViewMatrix`, `mat3(gl_ModelViewMatrix)`, or a
+variant that is only inverted or only transposed -- instead of the normal
+matrix.
+
+## Why is this bad?
+The lecture: "To find the proper transformation matrix, we begin with the
+3x3 matrix consisting of all but the right-hand column and bottom row of the
+model/view matrix. Then we find the transpose of the inverse of this matrix.
+The result is the normal matrix."  The model-view matrix itself keeps a
+normal perpendicular to its surface only for rotations and uniform scaling;
+a non-uniform scale or a shear tilts it, and the lighting goes wrong.  "In a
+GLSL shader, we do not need to compute the normal matrix ourselves. It is in
+the predefined variable gl_NormalMatrix."
+
+Accepted as the normal matrix: `gl_NormalMatrix`,
+`gl_ModelViewMatrixInverseTranspose`, `transpose(inverse(M))` and
+`inverse(transpose(M))` of the model-view (or its `mat3`), and `n * Minv`
+(a row vector times the inverse is the inverse transpose times the column
+vector).  User matrices (`uniform mat4 modelView`) are unknown and not
+flagged.
+
+## Example
+```glsl
+vec3 n = normalize(mat3(gl_ModelViewMatrix) * gl_Normal);
+```
+
+## Use instead
+```glsl
+vec3 n = normalize(gl_NormalMatrix * gl_Normal);
+```
+
+## Fix safety
+No fix: a model-view that is known to be a pure rotation is fine, and only
+the author knows.
+"""
+
+from __future__ import annotations
+
+from ..context import RuleContext
+from ..dataflow import NORMAL
+from ._common import once, shader_flow, text_of
+
+CODE = "W003"
+NAME = "normal-by-modelview"
+
+_NORMAL_MATRIX = (True, True)
+_DESCRIBE = {
+    (False, False): "the model-view matrix",
+    (True, False): "the inverse of the model-view matrix (not transposed)",
+    (False, True): "the transpose of the model-view matrix (not inverted)",
+}
+
+
+def check(ctx: RuleContext) -> None:
+    flow = shader_flow(ctx)
+    if flow is None:
+        return
+    wrong: dict = {}
+    vector_first: dict = {}
+    right: set = set()
+    for product in flow.products:
+        states = product.states
+        if NORMAL not in product.vector or not states:
+            continue
+        if _NORMAL_MATRIX in states:
+            right.add(product.node)
+        else:
+            wrong.setdefault(product.node, set()).update(states)
+            vector_first[product.node] = product.vector_first
+    for node in once(n for n in wrong if n not in right):
+        operand = node.left if vector_first[node] else node.right
+        what = " or ".join(sorted(_DESCRIBE[s] for s in wrong[node]))
+        ctx.report(
+            node.span,
+            f"normal `{text_of(ctx, operand)}` is transformed by {what}: use gl_NormalMatrix",
+            help="the normal matrix is the transpose of the inverse of the model-view's upper-left 3x3: "
+                 "`gl_NormalMatrix * n`, or `transpose(inverse(mat3(M))) * n`",
+        )

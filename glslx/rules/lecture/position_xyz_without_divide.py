@@ -1,0 +1,60 @@
+"""## What it does
+Flags `p.xyz` (or `vec3(p)`, `p.xy`) of a homogeneous position that came out
+of a 4x4 matrix product, such as `gl_ModelViewMatrix * gl_Vertex` or
+`ftransform()`, when that value is never divided by `p.w`.
+
+## Why is this bad?
+A point in homogeneous form `(x, y, z, w)` stands for `(x/w, y/w, z/w)`.  The
+lecture converts with
+`vec4 myvert4 = gl_ModelViewMatrix * gl_Vertex; vec3 myvert = myvert4.xyz / myvert4.w;`.
+Dropping `w` is only right while every matrix is affine; a projection (or an
+application that sends a model-view with a perspective part) makes `w != 1`
+and the point lands somewhere else.
+
+Only products with a matrix are flagged: `gl_Vertex.xyz` is left alone, since
+vertex positions are normally sent with `w = 1`.  A division anywhere counts,
+also through a local (`vec3 q = p.xyz; q /= p.w;`) or a reciprocal
+(`p.xyz * (1.0 / p.w)`).
+
+## Example
+```glsl
+vec4 p = gl_ModelViewMatrix * gl_Vertex;
+vec3 eye = p.xyz;
+```
+
+## Use instead
+```glsl
+vec4 p = gl_ModelViewMatrix * gl_Vertex;
+vec3 eye = p.xyz / p.w;
+```
+
+## Fix safety
+No fix: a shader may rely on an affine matrix on purpose.
+"""
+
+from __future__ import annotations
+
+from ...ast.nodes import Identifier
+from ..context import RuleContext
+from ..dataflow import PROJECTIVE
+from ._common import once, shader_flow, text_of
+
+CODE = "W002"
+NAME = "position-xyz-without-divide"
+
+
+def check(ctx: RuleContext) -> None:
+    flow = shader_flow(ctx)
+    if flow is None:
+        return
+    for node in once(flow.position_swizzles):
+        if node in flow.divided:
+            continue
+        base = node.base if hasattr(node, "base") else node.arguments[0]
+        w = f"{text_of(ctx, base)}.w" if isinstance(base, Identifier) else f"({text_of(ctx, base)}).w"
+        kind = "a clip-space position" if PROJECTIVE in flow.position_swizzles[node] else "a homogeneous position"
+        ctx.report(
+            node.span,
+            f"`{text_of(ctx, node)}` drops the w of {kind}: divide by `{w}`",
+            help="convert from homogeneous form with `p.xyz / p.w`; w is 1 only while every matrix is affine",
+        )

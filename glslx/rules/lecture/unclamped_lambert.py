@@ -1,0 +1,64 @@
+"""## What it does
+Flags a Lambert cosine -- `dot()` of a normal and a light direction, in
+either order -- whose value is never clamped at zero.
+
+## Why is this bad?
+The lecture: "if the light source is below the horizon, then it should not
+illuminate the surface. In this case, the above dot product will be
+negative. Thus, we do Lambertian illumination by multiplying the surface
+color by the maximum of the Lambert cosine and zero":
+`float lambcos = max(0., dot(lightdir, mynorm));`.  An unclamped cosine
+subtracts light on the far side and darkens what other lights (or the
+ambient term) added.
+
+Accepted as clamping, anywhere the value flows (through locals and user
+functions): `max(x, c)` or `max(c, x)` with a constant `c >= 0`,
+`clamp(x, c, ...)` with a constant `c >= 0`, `abs(x)` (two-sided lighting),
+`smoothstep(..., x)`, and a comparison of the value with a constant
+(`if (d > 0.0)`, `d < 0.0 ? 0.0 : d`), which counts for every `dot()`
+written the same way.  Clamping a variable anywhere counts: facts are per
+variable, not per program point.
+
+## Example
+```glsl
+float lambcos = dot(lightdir, mynorm);
+gl_FrontColor = lambcos * gl_Color;
+```
+
+## Use instead
+```glsl
+float lambcos = max(0., dot(lightdir, mynorm));
+gl_FrontColor = lambcos * gl_Color;
+```
+
+## Fix safety
+No fix: `max(0., ...)` is the usual answer, but where the clamp belongs
+(before or after attenuation, per light or in total) is the author's choice.
+"""
+
+from __future__ import annotations
+
+from ...ast.compare import structurally_equal
+from ..context import RuleContext
+from ._common import once, shader_flow, text_of
+
+CODE = "W005"
+NAME = "unclamped-lambert"
+
+
+def check(ctx: RuleContext) -> None:
+    flow = shader_flow(ctx)
+    if flow is None:
+        return
+    lamberts = once(use.node for use in flow.dots if use.is_lambert)
+    clamped = list(flow.clamped)
+    for node in lamberts:
+        if node in flow.clamped or any(structurally_equal(node, other) for other in clamped):
+            continue
+        text = text_of(ctx, node)
+        ctx.report(
+            node.span,
+            f"Lambert cosine `{text}` is not clamped at zero: use `max(0., {text})`",
+            help="a light below the horizon gives a negative cosine; clamp it with max(0., dot(L, N)) "
+                 "(or guard it with `if (d > 0.0)`)",
+        )

@@ -1,0 +1,97 @@
+"""## What it does
+Flags an operand of `dot()` that is a normal or a light direction but is not
+known to have unit length: it never went through `normalize()` (or a
+division by its `length()`).  In the fragment shader, a normal that arrives
+as a varying is not unit length, even when the vertex shader normalised it.
+
+## Why is this bad?
+The lecture: "If the two vectors have unit length, then the cosine of the
+angle between them is just their dot product. Thus, we generally normalize
+these vectors (i.e., make them have length 1)".  Transforming by the normal
+matrix or subtracting two points changes the length, and interpolation does
+too: for per-fragment (Phong) lighting "we interpolate normals", and the
+blend of two unit vectors is shorter than 1, so the cosine comes out too
+dark in the middle of each triangle unless the fragment shader normalises
+again.
+
+An operand counts as a normal when it derives from `gl_Normal`, from a
+product with `gl_NormalMatrix`, or from an input dotted with a light
+direction; as a light direction when it derives from
+`gl_LightSource[i].position` or from a fixed point minus the surface point
+(`lightpos - vertexpos`).  `dot(v, v)` (a squared length) is never flagged.
+Normalising a variable anywhere in the function counts (facts are per
+variable, not per program point).
+
+## Example
+```glsl
+varying vec3 normal;
+void main() {
+    vec3 lightdir = normalize(gl_LightSource[0].position.xyz);
+    gl_FragColor = max(0., dot(lightdir, normal)) * gl_Color;
+}
+```
+
+## Use instead
+```glsl
+varying vec3 normal;
+void main() {
+    vec3 lightdir = normalize(gl_LightSource[0].position.xyz);
+    gl_FragColor = max(0., dot(lightdir, normalize(normal))) * gl_Color;
+}
+```
+
+## Fix safety
+No fix: wrapping the operand in `normalize()` is usually right, but a
+shader may keep a non-unit vector on purpose (attenuation by length).
+"""
+
+from __future__ import annotations
+
+from ...ast.compare import structurally_equal
+from ..context import RuleContext
+from ..dataflow import INTERPOLATED, LIGHT_DIRECTION, NORMAL, NORMALIZED, is_direction
+from ._common import shader_flow, text_of
+
+CODE = "W004"
+NAME = "unnormalized-dot"
+
+
+def check(ctx: RuleContext) -> None:
+    flow = shader_flow(ctx)
+    if flow is None:
+        return
+    flagged: dict[int, tuple] = {}
+    normalized_somewhere: set[int] = set()
+    for use in flow.dots:
+        left, right = use.node.arguments
+        if structurally_equal(left, right):
+            continue
+        if not (is_direction(use.left) or is_direction(use.right)):
+            continue
+        for operand, facts in ((left, use.left), (right, use.right)):
+            if not is_direction(facts):
+                continue
+            if NORMALIZED in facts:
+                normalized_somewhere.add(id(operand))
+            else:
+                flagged.setdefault(id(operand), (operand, facts))
+    for key, (operand, facts) in sorted(flagged.items(), key=lambda item: item[1][0].span.start):
+        if key in normalized_somewhere:
+            continue
+        ctx.report(operand.span, _message(ctx, operand, facts), help=_help(facts))
+
+
+def _message(ctx: RuleContext, operand, facts) -> str:
+    what = "normal" if NORMAL in facts else "light direction" if LIGHT_DIRECTION in facts else "vector"
+    text = text_of(ctx, operand)
+    if INTERPOLATED in facts:
+        return (f"interpolated {what} `{text}` is not unit length in the fragment shader: "
+                f"use `normalize({text})` in dot()")
+    return f"{what} `{text}` is not normalized before dot(): use `normalize({text})`"
+
+
+def _help(facts) -> str:
+    if INTERPOLATED in facts:
+        return ("interpolating unit vectors shortens them; normalize a varying normal or direction again "
+                "in the fragment shader before taking the Lambert cosine")
+    return "the dot product is the cosine of the angle only for unit vectors; normalize both operands"

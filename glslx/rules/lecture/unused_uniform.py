@@ -1,0 +1,86 @@
+"""## What it does
+Flags a `uniform` that no code reachable from `main` reads: never read at
+all, or read only in functions that `main` never calls.
+
+## Why is this bad?
+Compilers drop uniforms that do not affect the output, and then, as the
+lecture says, "the return value of glGetUniformLocationARB is the location,
+or -1 if there is no uniform variable with that name."  Setting location -1
+is silently ignored (GL 2.0 §2.15.3), so the application's `glUniform*` call
+does nothing and the mistake hides.  A uniform read only by a function that
+is never called is dropped the same way.
+
+Only reads are looked at: a uniform read into a value that is then unused
+may still be dropped by the driver and is not flagged.  Interface-block
+members are not checked.  Each stage is checked on its own.
+
+## Example
+```glsl
+uniform float brightness;
+void main() { gl_FragColor = gl_Color; }
+```
+
+## Use instead
+Use the uniform, or delete it and the application code that sets it:
+```glsl
+uniform float brightness;
+void main() { gl_FragColor = brightness * gl_Color; }
+```
+
+## Fix safety
+No fix: the application may still look the name up, and deleting a
+declaration is a decision for the author.
+"""
+
+from __future__ import annotations
+
+from ...ast.nodes import FunctionDefinition, VariableDeclaration
+from ...ast.visit import walk
+from ..context import RuleContext
+
+CODE = "W006"
+NAME = "unused-uniform"
+
+
+def check(ctx: RuleContext) -> None:
+    analysis = ctx.analysis
+    if analysis is None:
+        return
+    function_of = _enclosing_functions(ctx.unit)
+    main = analysis.main
+    reachable = {"main"} | {f.name for f in analysis.functions_called_from_main()} if main else None
+    for declaration in ctx.unit.declarations:
+        if not isinstance(declaration, VariableDeclaration) or "uniform" not in declaration.type.words:
+            continue
+        for declarator in declaration.declarators:
+            symbol = analysis.symbol_of.get(declarator)
+            if symbol is None:
+                continue
+            readers = [function_of.get(id(use.node)) for use in symbol.uses if use.is_read]
+            if not readers:
+                ctx.report(
+                    declarator.name_span,
+                    f"uniform `{symbol.name}` is never read in this {analysis.stage} shader: "
+                    f"unless another stage reads it, its location will be -1",
+                    help="drivers drop unused uniforms, so glGetUniformLocation returns -1 and glUniform* "
+                         "calls on it are ignored; use it or remove it",
+                )
+            elif reachable is not None and not any(r is None or r in reachable for r in readers):
+                names = ", ".join(f"`{name}`" for name in sorted(set(readers)))
+                ctx.report(
+                    declarator.name_span,
+                    f"uniform `{symbol.name}` is read only in {names}, which `main` never calls: "
+                    f"its location will be -1",
+                    help="code not reachable from main is dropped with the uniforms it reads; "
+                         "call the function from main or remove the uniform",
+                )
+
+
+def _enclosing_functions(unit) -> dict[int, str]:
+    """The name of the function each node is in (by node id)."""
+    owner: dict[int, str] = {}
+    for declaration in unit.declarations:
+        if isinstance(declaration, FunctionDefinition):
+            for node in walk(declaration.body):
+                owner[id(node)] = declaration.prototype.name
+    return owner

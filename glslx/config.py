@@ -22,7 +22,6 @@ these rules raises :class:`ConfigError` (the command line exits 2).
 
 from __future__ import annotations
 
-import difflib
 import os
 from dataclasses import dataclass
 
@@ -112,6 +111,8 @@ def parse(settings: dict, path: str = "<config>") -> Config:
     prefix = f"{path}{' ' + where if where else ''}"
     for key in settings:
         if key not in KEYS:
+            import difflib
+
             close = difflib.get_close_matches(key, KEYS, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else f"; known keys: {', '.join(KEYS)}"
             raise ConfigError(f"{prefix}: unknown key {key!r}{hint}")

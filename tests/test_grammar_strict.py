@@ -14,7 +14,7 @@ import lark
 import pytest
 from lark.lexer import Lexer
 
-from glslx.resources import grammar_path
+from glslx.resources import grammar_bytes
 from glslx.syntax.parser import build_parser
 
 
@@ -30,7 +30,7 @@ class _NoLexer(Lexer):
 
 def test_lalr_table_has_no_conflicts():
     # Needs no optional dependency: strict LALR analysis with a dummy lexer.
-    lark.Lark(grammar_path().read_text(), parser="lalr", lexer=_NoLexer, start="translation_unit", strict=True)
+    lark.Lark(grammar_bytes().decode("utf-8"), parser="lalr", lexer=_NoLexer, start="translation_unit", strict=True)
 
 
 @pytest.mark.skipif(importlib.util.find_spec("interegular") is None, reason="strict terminal checks need interegular")

@@ -19,7 +19,7 @@ import sys
 
 import pytest
 
-from glslx.resources import grammar_path
+from glslx.resources import grammar_bytes
 from glslx.source import SourceFile
 from glslx.syntax import lalr_runtime
 from glslx.syntax.parser import parse, parse_reference
@@ -124,7 +124,7 @@ def test_runtime_matches_lark_on_edge_cases(text):
 def test_generated_tables_match_the_grammar():
     from glslx.syntax import _tables
 
-    assert _tables.GRAMMAR_SHA256 == grammar_digest(grammar_path().read_bytes()), (
+    assert _tables.GRAMMAR_SHA256 == grammar_digest(grammar_bytes()), (
         "glslx/syntax/_tables.py is stale: run python -m glslx.syntax.tables_build"
     )
 

@@ -18,9 +18,7 @@ Each module has ``render(diagnostics, context) -> str``.  Also here:
 from __future__ import annotations
 
 import importlib
-import json as _json
 import os
-import tempfile
 from collections import Counter
 
 from ..diagnostics import Diagnostic
@@ -51,7 +49,9 @@ def statistics(output_format: str, diagnostics: list[Diagnostic], context: Outpu
     rows = sorted(counts.items(), key=lambda item: (-item[1], item[0]))
     if output_format in ("json", "json-lines", "sarif"):
         data = [{"code": code, "name": context.name_of(code), "count": count} for code, count in rows]
-        return _json.dumps(data, indent=2) + "\n"
+        import json
+
+        return json.dumps(data, indent=2) + "\n"
     if not rows:
         return ""
     width = max(len(str(count)) for _, count in rows)
@@ -61,6 +61,8 @@ def statistics(output_format: str, diagnostics: list[Diagnostic], context: Outpu
 def write_atomically(path: str, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file in the same
     directory and a rename, so readers never see half a report."""
+    import tempfile
+
     directory = os.path.dirname(os.path.abspath(path))
     handle = tempfile.NamedTemporaryFile(
         "w", encoding="utf-8", dir=directory, prefix=f".{os.path.basename(path)}.", suffix=".tmp", delete=False

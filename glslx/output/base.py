@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
-from urllib.parse import quote
 
 from ..diagnostics import Diagnostic, Severity
 from ..source import SourceFile, Span
@@ -63,12 +62,12 @@ def relative_uri(path: str, root: str = os.curdir) -> str:
     if not path:
         return ""
     if path.startswith("<") and path.endswith(">"):
-        return quote(path.strip("<>"))
+        return _quote(path.strip("<>"))
     try:
         relative = os.path.relpath(os.path.abspath(path), os.path.abspath(root))
     except ValueError:  # another drive on Windows
         relative = os.path.abspath(path)
-    return quote(relative.replace(os.sep, "/"))
+    return _quote(relative.replace(os.sep, "/"))
 
 
 LEVELS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.NOTE: "note"}
@@ -107,3 +106,11 @@ def record(diagnostic: Diagnostic, context: OutputContext) -> dict:
         "help": diagnostic.help,
         "fix": fix,
     }
+
+
+def _quote(path: str) -> str:
+    """Percent-encode a relative path for a URI (imported on use: urllib is
+    slow to import and only the SARIF and JSON formats need it)."""
+    from urllib.parse import quote
+
+    return quote(path)

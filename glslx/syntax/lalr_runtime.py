@@ -128,13 +128,18 @@ class Tables:
 
 
 def _generated_tables(grammar: bytes) -> dict | None:
-    from hashlib import sha256
+    """The generated tables, if they were built from ``grammar``.
+
+    The start-up check compares a CRC-32 of the grammar (the test suite
+    checks the SHA-256 too); a stale table falls back to building with lark.
+    """
+    from zlib import crc32
 
     try:
         from . import _tables
     except ImportError:
         return None
-    if _tables.GRAMMAR_SHA256 != sha256(grammar).hexdigest():
+    if getattr(_tables, "GRAMMAR_CRC32", None) != crc32(grammar):
         return None
     return {
         "symbols": _tables.SYMBOLS,
@@ -153,9 +158,9 @@ def _generated_tables(grammar: bytes) -> dict | None:
 
 def load_tables() -> Tables:
     """The generated tables when they match the grammar file, else lark's, built now."""
-    from ..resources import grammar_path
+    from ..resources import grammar_bytes
 
-    grammar = grammar_path().read_bytes()
+    grammar = grammar_bytes()
     data = _generated_tables(grammar)
     if data is None:
         from .tables_build import build_tables

@@ -26,14 +26,12 @@ enclosing ``{ ... }`` or the translation unit) and skips tokens up to the next
 
 from __future__ import annotations
 
-import hashlib
 import os
 import threading
 from dataclasses import dataclass, field
-from pathlib import Path
 
 from ..diagnostics import Diagnostic, DiagnosticSink
-from ..resources import grammar_path
+from ..resources import grammar_bytes
 from ..source import SourceFile, Span
 from ..version import Version
 from .keywords import RESERVED, keyword_table
@@ -342,7 +340,11 @@ def _cache_file(grammar_text: str, strict: bool) -> str | bool:
     import lark
 
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    import hashlib
+
     digest = hashlib.sha256(f"{grammar_text}{lark.__version__}{strict}".encode()).hexdigest()[:16]
+    from pathlib import Path
+
     directory = Path(base) / "glslx"
     try:
         directory.mkdir(parents=True, exist_ok=True)
@@ -369,7 +371,7 @@ def build_parser(strict: bool = False) -> _Parser:
     """
     from .tables_build import build_lark, grammar_terminals
 
-    text = grammar_path().read_text(encoding="utf-8")
+    text = grammar_bytes().decode("utf-8")
     postlexer = _PostLexer(grammar_terminals(text))
     builder = AstBuilder()
     cache = False if strict else _cache_file(text, strict)

@@ -31,11 +31,19 @@ INPUT_CODES: dict[str, tuple[str, str]] = {
 
 
 def all_codes() -> dict[str, tuple[str, str]]:
-    """Every registered code with its name and summary."""
+    """Every registered code with its name and summary, from every phase:
+    input, preprocessor, parser, semantic checker, linker, lint rules,
+    and suppressions."""
+    from . import suppress
+    from .link import codes as link_codes
+    from .rules.registry import rule_codes
+    from .semantic import codes as semantic_codes
     from .syntax import parser, preprocess
 
+    parts = [INPUT_CODES, preprocess.CODES, parser.CODES, semantic_codes.CODES, link_codes.CODES,
+             rule_codes(), suppress.CODES]
     table: dict[str, tuple[str, str]] = {}
-    for part in (INPUT_CODES, preprocess.CODES, parser.CODES):
+    for part in parts:
         overlap = table.keys() & part.keys()
         if overlap:
             raise RuntimeError(f"diagnostic codes defined twice: {sorted(overlap)}")

@@ -29,6 +29,6 @@ CODES: dict[str, tuple[str, str]] = {
     "L032": ("unresolved-function", "a function called from `main` is defined in no shader of the stage"),
     # -- stage rules ---------------------------------------------------------
     "L040": ("position-not-written", "the vertex stage never writes gl_Position"),
-    "L041": ("fragment-output-conflict", "the fragment stage writes both gl_FragColor and gl_FragData"),
+    "L041": ("fragment-output-conflict-across-shaders", "the fragment stage writes both gl_FragColor and gl_FragData"),
     "L042": ("version-mismatch", "shaders of one program use incompatible GLSL versions"),
 }

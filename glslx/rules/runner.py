@@ -29,10 +29,8 @@ from .selection import FileSelection, Selection, code_table
 
 
 def full_code_table() -> dict[str, tuple[str, str]]:
-    """:func:`code_table` with the linker's ``L`` codes."""
-    from ..link.codes import CODES as LINK_CODES
-
-    return dict(sorted({**code_table(), **LINK_CODES}.items()))
+    """Every code glslx can report (the linker's included)."""
+    return code_table()
 
 
 def front_end(path: str, data: bytes, stage: str | None):

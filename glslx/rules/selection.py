@@ -37,23 +37,9 @@ class SelectionError(Exception):
 @cache
 def code_table() -> dict[str, tuple[str, str]]:
     """Every code glslx can report: code -> (name, summary)."""
-    from .. import codes
-    from ..suppress import CODES as SUPPRESSION_CODES
-    from .registry import rule_codes
+    from ..codes import all_codes
 
-    table: dict[str, tuple[str, str]] = {}
-    try:
-        table.update(codes.all_codes())
-    except ImportError:  # a phase that is not built yet
-        table.update(codes.INPUT_CODES)
-    try:
-        from ..semantic.codes import CODES as SEMANTIC_CODES
-    except ImportError:
-        SEMANTIC_CODES = {}
-    table.update(SEMANTIC_CODES)
-    table.update(rule_codes())
-    table.update(SUPPRESSION_CODES)
-    return dict(sorted(table.items()))
+    return all_codes()
 
 
 @dataclass(frozen=True)

@@ -45,7 +45,7 @@ MAX_SYNTAX_ERRORS = 50
 
 CODES: dict[str, tuple[str, str]] = {
     "S001": ("syntax-error", "a token that the grammar does not allow here"),
-    "S002": ("invalid-character", "characters that do not form a GLSL token"),
+    "S002": ("invalid-token", "characters that do not form a GLSL token"),
     "S003": ("reserved-word", "a word the language version reserves for future use"),
     "S004": ("literal-suffix-unsupported", "a literal suffix (`u`, `f`, `lf`) the language version lacks"),
     "S005": ("invalid-octal-literal", "an octal integer literal with the digit 8 or 9"),

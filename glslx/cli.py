@@ -85,6 +85,9 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"glslx {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_check_parser(commands)
+    from .shader_test.cli import add_parser as add_shader_test_parser
+
+    add_shader_test_parser(commands)
     rule = commands.add_parser("rule", help="explain a lint rule")
     rule.add_argument("rule", nargs="?", metavar="CODE|NAME", help="a rule code (W007) or name (bool-uniform)")
     rule.add_argument("--all", action="store_true", help="print every rule's page")
@@ -271,6 +274,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
     try:
+        if args.command == "shader-test":
+            return args.run(args)
         if args.command == "check":
             return run_check(args)
         if args.command == "rule":

@@ -1,0 +1,309 @@
+"""Drawing: vertex stage, primitive assembly, clipping, rasterization,
+fragment stage and the framebuffer writes, after OpenGL 2.1 chapters 2-4.
+
+* the vertex stage runs once for all vertices of a draw;
+* §2.6.1 primitive assembly: ``TRIANGLES`` takes vertices 3i..3i+2;
+  ``TRIANGLE_STRIP`` "vertices i, i+1, i+2 (in that order) for even i, i+1,
+  i, i+2 for odd i"; ``TRIANGLE_FAN`` 0, i+1, i+2; ``QUADS`` split in two;
+  §2.14.7 flat shading takes the colour of the provoking (last) vertex;
+* §2.14.1 two-sided colour selection: with ``VERTEX_PROGRAM_TWO_SIDE`` a
+  back-facing polygon gets ``gl_BackColor``, otherwise ``gl_FrontColor``;
+  §2.14.6 "the color components ... are clamped to [0, 1]"
+  (``CLAMP_VERTEX_COLOR`` is ``TRUE`` by default);
+* the fragment stage runs once for every fragment of the draw, in 2x2 quads;
+* §4.1.5 depth test ``LESS`` when enabled ("passes if the incoming z value
+  is less than the stored z value"); §4.1.6 / §4.3 colour writes to an
+  RGBA8 buffer: clamped to [0, 1] and quantised to 8 bits per channel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import values as V
+from .compile import StageProgram
+from .raster import VIEW_VOLUME, Viewport, clip_polygon, rasterize_triangle, signed_area
+from .state import FixedFunctionState
+from ..types import ScalarKind, vector_of
+
+_VEC4 = vector_of(ScalarKind.FLOAT, 4)
+
+#: Built-in vertex outputs that feed built-in fragment inputs.
+_COLOR_OUTPUTS = {"gl_Color": ("gl_FrontColor", "gl_BackColor"),
+                  "gl_SecondaryColor": ("gl_FrontSecondaryColor", "gl_BackSecondaryColor")}
+_DIRECT_BUILTINS = ("gl_TexCoord", "gl_FogFragCoord")
+_ATTRIBUTE_DEFAULTS = {"gl_Color": (1.0, 1.0, 1.0, 1.0), "gl_SecondaryColor": (0.0, 0.0, 0.0, 1.0),
+                       "gl_Normal": (0.0, 0.0, 1.0), "gl_FogCoord": (0.0,)}
+
+
+@dataclass
+class Framebuffer:
+    width: int
+    height: int
+    color: np.ndarray = None
+    depth: np.ndarray = None
+
+    def __post_init__(self):
+        if self.color is None:
+            self.color = np.zeros((self.height, self.width, 4))
+        if self.depth is None:
+            self.depth = np.ones((self.height, self.width))
+
+    def clear(self, rgba, depth=1.0):
+        self.color[:] = quantise(np.asarray(rgba, float))
+        self.depth[:] = depth
+
+
+def quantise(rgba: np.ndarray) -> np.ndarray:
+    """A colour as an RGBA8 buffer stores it (clamped, 8 bits per channel)."""
+    return np.round(np.clip(np.nan_to_num(rgba, nan=0.0), 0, 1) * 255) / 255
+
+
+def _to_dtype(value, dtype):
+    if isinstance(value, dict):
+        return {k: _to_dtype(v, dtype) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_to_dtype(v, dtype) for v in value]
+    value = np.asarray(value)
+    return value.astype(dtype) if value.dtype.kind == "f" else value
+
+
+@dataclass
+class LinkedProgram:
+    """Both stages of a program with its uniform storage (one value per name)."""
+
+    vertex_shaders: list
+    fragment_shaders: list
+    float_dtype: object = np.float32
+    uniforms: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.vertex = StageProgram(self.vertex_shaders, "vertex", self.float_dtype)
+        self.fragment = StageProgram(self.fragment_shaders, "fragment", self.float_dtype)
+        self.uniform_types = {}
+        self.builtin_uniforms = set()
+        self.stage_uniform_names = {"vertex": set(), "fragment": set()}
+        for stage, shaders in (("vertex", self.vertex_shaders), ("fragment", self.fragment_shaders)):
+            for fe in shaders:
+                for sym in fe.analysis.symbols:
+                    if sym.is_global and sym.storage == "uniform":
+                        if sym.kind == "builtin":
+                            self.builtin_uniforms.add(sym.name)
+                        else:
+                            self.uniform_types.setdefault(sym.name, sym.type)
+                            self.stage_uniform_names[stage].add(sym.name)
+        for name, t in self.uniform_types.items():
+            self.uniforms[name] = V.zeros(t, 1, self.float_dtype)
+        self.builtin_uniforms.add("gl_ModelViewProjectionMatrix")
+        self.fragment_reads = set()
+        self.fragment_written = set()
+        for fe in self.fragment_shaders:
+            self.fragment_reads |= {s.name for s in fe.analysis.symbols
+                                    if s.is_global and (s.storage == "varying" or s.kind == "builtin")}
+            self.fragment_written |= fe.analysis.builtins_written
+        self.vertex_attribute_names = set()
+        for fe in self.vertex_shaders:
+            self.vertex_attribute_names |= {s.name for s in fe.analysis.attributes}
+
+    def stage_uniforms(self, state: FixedFunctionState, n: int, stage: str) -> dict:
+        out = {}
+        for name in self.stage_uniform_names[stage]:
+            out[name] = V.broadcast_value(self.uniforms[name], n)
+        for name in self.builtin_uniforms:
+            value = state.uniform(name)
+            if value is not None:
+                out[name] = V.broadcast_value(_to_dtype(value, self.float_dtype), n)
+        return out
+
+
+def assemble(mode: str, count: int) -> list[tuple[tuple[int, int, int], int]]:
+    """(triangle vertex indices, provoking vertex) of a draw of ``count`` vertices."""
+    tris = []
+    if mode == "GL_TRIANGLES":
+        for i in range(0, count - 2, 3):
+            tris.append(((i, i + 1, i + 2), i + 2))
+    elif mode == "GL_TRIANGLE_STRIP":
+        for i in range(count - 2):
+            tri = (i, i + 1, i + 2) if i % 2 == 0 else (i + 1, i, i + 2)
+            tris.append((tri, i + 2))
+    elif mode in ("GL_TRIANGLE_FAN", "GL_POLYGON"):
+        for i in range(1, count - 1):
+            tris.append(((0, i, i + 1), i + 1 if mode == "GL_TRIANGLE_FAN" else 0))
+    elif mode == "GL_QUADS":
+        for i in range(0, count - 3, 4):
+            tris.append(((i, i + 1, i + 2), i + 3))
+            tris.append(((i, i + 2, i + 3), i + 3))
+    else:
+        raise NotImplementedError(f"primitive mode {mode}")
+    return tris
+
+
+def _flat_inputs(program: LinkedProgram, outputs: dict, n: int):
+    """The vertex outputs the fragment stage reads, flattened to (n, k) columns."""
+    layout = []  # (fragment name, vertex names (front, back), shape, is_colour)
+    columns = []
+    for name in sorted(program.fragment_reads):
+        if name in _COLOR_OUTPUTS:
+            front, back = _COLOR_OUTPUTS[name]
+            for source in (front, back):
+                value = outputs.get(source)
+                value = np.zeros((n, 4)) if value is None else np.clip(np.asarray(value, float), 0, 1)
+                columns.append(np.broadcast_to(value, (n, 4)))
+            layout.append((name, (4,), True))
+            continue
+        if name in _DIRECT_BUILTINS or (name in outputs and name in program.vertex.globals_declared
+                                        and program.vertex.globals_declared[name].storage == "varying"):
+            value = outputs.get(name)
+            if value is None or isinstance(value, (dict, list)):
+                continue
+            value = np.broadcast_to(np.asarray(value, float), (n,) + np.shape(value)[1:])
+            layout.append((name, value.shape[1:], False))
+            columns.append(value.reshape(n, -1))
+    data = np.concatenate(columns, axis=1) if columns else np.zeros((n, 0))
+    return layout, data
+
+
+def draw(program: LinkedProgram, fb: Framebuffer, state: FixedFunctionState, attributes: dict,
+         count: int, mode: str = "GL_TRIANGLES", textures: dict | None = None) -> None:
+    """Draw ``count`` vertices of ``attributes`` (name -> (count, k) arrays)."""
+    textures = textures or {}
+    fd = program.float_dtype
+    vglobals = program.stage_uniforms(state, count, "vertex")
+    for name, default in _ATTRIBUTE_DEFAULTS.items():
+        vglobals[name] = np.broadcast_to(np.asarray(default if name != "gl_Color" else state.current_color,
+                                                    fd), (count, len(default)))
+    for name in program.vertex_attribute_names:
+        sym = program.vertex.globals_declared[name]
+        vglobals[name] = V.broadcast_value(V.from_components(
+            sym.type, _default_attribute(sym.type), 1, fd), count)
+    for i in range(8):
+        vglobals[f"gl_MultiTexCoord{i}"] = np.broadcast_to(np.array([0, 0, 0, 1], fd), (count, 4))
+    for name, data in attributes.items():
+        sym = program.vertex.globals_declared.get(name)
+        if sym is None:
+            if name == "gl_Vertex":  # ftransform() reads it without naming it
+                vglobals[name] = _attribute_value(np.asarray(data, float), _VEC4, fd)
+            continue
+        vglobals[name] = _attribute_value(np.asarray(data, float), sym.type, fd)
+    vctx = program.vertex.run(count, vglobals, textures=textures)
+    outputs = vctx.globals
+    position = np.broadcast_to(np.asarray(outputs["gl_Position"], np.float64), (count, 4))
+    layout, flat = _flat_inputs(program, outputs, count)
+    distances = position @ VIEW_VOLUME.T
+    clip_vertex = outputs.get("gl_ClipVertex")
+    enabled = [i for i, on in enumerate(state.clip_enabled) if on]
+    if enabled:
+        eye = np.asarray(clip_vertex if clip_vertex is not None else position, np.float64)
+        planes = np.stack([state.clip_planes[i] for i in enabled])
+        distances = np.concatenate([distances, np.broadcast_to(eye, (count, 4)) @ planes.T], axis=1)
+    vertex_data = np.concatenate([position, flat], axis=1)
+    viewport = Viewport(0, 0, fb.width, fb.height, *state.depth_range)
+    pieces = []
+    for (a, b, c), provoking in assemble(mode, count):
+        tri = [a, b, c]
+        data = vertex_data[tri]
+        if state.flat_shading:
+            data = _flatten_colours(data, vertex_data[provoking], layout)
+        d = distances[tri]
+        polygon = data if np.all(d >= 0) else clip_polygon(data, d)
+        if len(polygon) < 3:
+            continue
+        window = viewport.to_window(polygon[:, :4])
+        front = signed_area(window) > 0
+        for k in range(1, len(polygon) - 1):
+            idx = [0, k, k + 1]
+            frags = rasterize_triangle(window[idx], fb.width, fb.height)
+            if frags is not None:
+                pieces.append((frags, polygon[idx, 4:], front))
+    if not pieces:
+        return
+    _shade_and_write(program, fb, state, pieces, layout, textures)
+
+
+def _default_attribute(t):
+    """GL 2.1 §2.7: the current generic attribute is (0, 0, 0, 1)."""
+    full = [0.0, 0.0, 0.0, 1.0]
+    if t.is_matrix:
+        return np.eye(t.col_count, t.row_count).reshape(-1)
+    return full[:t.components] if t.components < 4 else full
+
+
+def _attribute_value(data: np.ndarray, t, fd):
+    """Vertex data columns (count, k) as an attribute of type ``t``: missing
+    components from (0, 0, 0, 1) (§2.7)."""
+    count = data.shape[0]
+    if data.ndim == 1:
+        data = data[:, None]
+    if t.is_matrix:
+        return data.reshape(count, t.col_count, t.row_count).astype(fd)
+    full = np.tile(np.array([0, 0, 0, 1.0]), (count, 1))
+    full[:, :min(data.shape[1], 4)] = data[:, :4]
+    if t.is_scalar:
+        return full[:, 0].astype(V.numpy_dtype(t.base, fd))
+    return full[:, :t.components].astype(V.numpy_dtype(t.base, fd))
+
+
+def _flatten_colours(data, provoking_row, layout):
+    data = data.copy()
+    offset = 4
+    for name, shape, is_colour in layout:
+        width = int(np.prod(shape)) * (2 if is_colour else 1)
+        if is_colour:
+            data[:, offset:offset + width] = provoking_row[offset:offset + width]
+        offset += width
+    return data
+
+
+def _shade_and_write(program, fb, state, pieces, layout, textures):
+    fd = program.float_dtype
+    counts = [p[0].x.size for p in pieces]
+    n = sum(counts)
+    interpolated = np.concatenate([p[0].weights @ p[1] for p in pieces], axis=0)
+    front = np.concatenate([np.full(c, p[2]) for c, p in zip(counts, pieces)])
+    x = np.concatenate([p[0].x for p in pieces])
+    y = np.concatenate([p[0].y for p in pieces])
+    z = np.concatenate([p[0].z for p in pieces])
+    inv_w = np.concatenate([p[0].inv_w for p in pieces])
+    covered = np.concatenate([p[0].covered for p in pieces])
+    fglobals = program.stage_uniforms(state, n, "fragment")
+    offset = 0
+    for name, shape, is_colour in layout:
+        width = int(np.prod(shape))
+        if is_colour:
+            front_value = interpolated[:, offset:offset + width]
+            back_value = interpolated[:, offset + width:offset + 2 * width]
+            chosen = np.where(front[:, None] | (not state.two_side), front_value, back_value)
+            fglobals[name] = chosen.astype(fd)
+            offset += 2 * width
+        else:
+            fglobals[name] = interpolated[:, offset:offset + width].reshape((n,) + tuple(shape)).astype(fd)
+            offset += width
+    fglobals["gl_FragCoord"] = np.stack([x + 0.5, y + 0.5, z, inv_w], axis=1).astype(fd)
+    fglobals["gl_FrontFacing"] = front
+    fglobals["gl_PointCoord"] = np.zeros((n, 2), fd)
+    fctx = program.fragment.run(n, fglobals, textures=textures, quads=True, is_fragment=True)
+    out = fctx.globals
+    if "gl_FragColor" in program.fragment_written or "gl_FragData" not in out:
+        color = out.get("gl_FragColor")
+    else:
+        color = np.asarray(out["gl_FragData"])[:, 0]
+    color = np.zeros((n, 4)) if color is None else np.broadcast_to(np.asarray(color, float), (n, 4))
+    if "gl_FragDepth" in program.fragment_written:
+        depth = np.clip(np.broadcast_to(np.asarray(out["gl_FragDepth"], float), (n,)), 0, 1)
+    else:
+        depth = z
+    keep = covered & ~fctx.discarded
+    color = quantise(color)
+    start = 0
+    for count in counts:
+        sl = slice(start, start + count)
+        start += count
+        k = keep[sl]
+        px, py, c, d = x[sl][k], y[sl][k], color[sl][k], depth[sl][k]
+        if state.depth_test:
+            passed = d < fb.depth[py, px]
+            px, py, c, d = px[passed], py[passed], c[passed], d[passed]
+            fb.depth[py, px] = d
+        fb.color[py, px] = c

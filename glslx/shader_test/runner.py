@@ -1,0 +1,142 @@
+"""Executing a piglit ``.shader_test`` on the numpy interpreter.
+
+The test's shaders are checked with glslx's own front end and linker (a
+compile or link error is what ``link error`` expects); then the ``[test]``
+commands run in order against a 250x250 RGBA8 window (``SIZE w h`` in
+``[require]`` changes it), like piglit's ``shader_runner -auto -fbo``:
+
+* ``draw rect x y w h`` draws a quad in normalised device coordinates
+  (``ortho``: window pixels; ``tex``: with texture coordinates), as a
+  triangle strip of (x, y, 0, 1) vertices;
+* ``probe ...`` reads pixels with origin at the bottom left and compares
+  each channel "within tolerance" (piglit's ``piglit_tolerance``, 0.01 by
+  default, ``tolerance`` sets it);
+* fixed-function state commands set :class:`~glslx.interp.state.FixedFunctionState`.
+
+A test without a vertex shader gets the fixed-function vertex stage as a
+shader (``ftransform``, colours and texture coordinates passed through); a
+test without a fragment shader the fixed-function colour pass-through.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..frontend import run_front_end
+from ..piglit import ShaderTest, read_shader_test
+from ..source import SourceFile
+from . import commands as C
+
+PASS, FAIL, SKIP = "pass", "fail", "skip"
+
+PASSTHROUGH_VERTEX = "attribute vec4 piglit_vertex;\nvoid main() { gl_Position = piglit_vertex; }\n"
+FIXED_FUNCTION_VERTEX = """
+void main()
+{
+    gl_Position = ftransform();
+    gl_FrontColor = gl_Color;
+    gl_BackColor = gl_Color;
+    gl_FrontSecondaryColor = gl_SecondaryColor;
+    gl_BackSecondaryColor = gl_SecondaryColor;
+    gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0;
+    gl_TexCoord[1] = gl_TextureMatrix[1] * gl_MultiTexCoord1;
+    gl_FogFragCoord = abs((gl_ModelViewMatrix * gl_Vertex).z);
+}
+"""
+FIXED_FUNCTION_FRAGMENT = "void main() { gl_FragColor = gl_Color; }\n"
+
+
+@dataclass
+class Outcome:
+    result: str
+    reason: str = ""
+    seconds: float = 0.0
+
+
+class TestFailure(Exception):
+    """A ``[test]`` command that cannot run (piglit reports these as fail)."""
+
+
+def _with_version(text: str, glsl_version: int) -> str:
+    """piglit adds ``#version`` from the GLSL requirement when the shader has none."""
+    if "#version" in text:
+        return text
+    return f"#version {glsl_version}\n#line 1\n{text}" if glsl_version != 110 else text
+
+
+def compile_program(test: ShaderTest, glsl_version: int):
+    """(vertex FrontEnds, fragment FrontEnds, error message or None)."""
+    from ..link import Program, link
+
+    stages = {"vertex": [], "fragment": []}
+    for number, section in enumerate(test.shaders):
+        if section.stage not in stages:
+            return [], [], f"{section.stage} shaders are not supported"
+        name = f"{test.path.name}:{section.stage}{number}"
+        fe = run_front_end(SourceFile(name, _with_version(section.text, glsl_version)), section.stage)
+        stages[section.stage].append(fe)
+    if test.passthrough_vertex:
+        stages["vertex"].append(run_front_end(SourceFile("passthrough.vert", PASSTHROUGH_VERTEX), "vertex"))
+    if not stages["vertex"]:
+        stages["vertex"].append(run_front_end(SourceFile("fixed-function.vert", FIXED_FUNCTION_VERTEX), "vertex"))
+    if not stages["fragment"]:
+        stages["fragment"].append(run_front_end(SourceFile("fixed-function.frag", FIXED_FUNCTION_FRAGMENT),
+                                                "fragment"))
+    for fe in stages["vertex"] + stages["fragment"]:
+        errors = [d for d in fe.diagnostics if d.is_error]
+        if errors or fe.analysis is None:
+            message = errors[0].message if errors else "no analysis"
+            return stages["vertex"], stages["fragment"], f"compile error in {fe.source.path}: {message}"
+    diagnostics = link(Program(stages["vertex"] + stages["fragment"]))
+    errors = [d for d in diagnostics if d.is_error]
+    if errors:
+        return stages["vertex"], stages["fragment"], f"link error: {errors[0].message}"
+    return stages["vertex"], stages["fragment"], None
+
+
+def run_shader_test(path: Path, float_dtype=np.float32) -> Outcome:
+    """Run one test file; never raises."""
+    start = time.perf_counter()
+    try:
+        outcome = _run(Path(path), float_dtype)
+    except Exception as error:  # an interpreter limitation, reported as a failure
+        outcome = Outcome(FAIL, f"{type(error).__name__}: {error}")
+    outcome.seconds = time.perf_counter() - start
+    return outcome
+
+
+def _test_lines(test: ShaderTest) -> list[str]:
+    return [ln.strip() for ln in test.sections.get("test", [])]
+
+
+def _run(path: Path, float_dtype) -> Outcome:
+    from ..interp.pipeline import Framebuffer, LinkedProgram
+    from .execute import Session
+
+    test = read_shader_test(path)
+    req = C.parse_requirements(test.sections.get("require", []))
+    if req.skip_reason:
+        return Outcome(SKIP, req.skip_reason)
+    lines = [ln for ln in _test_lines(test) if ln and not ln.startswith("#")]
+    link_error_expected = any(ln.startswith("link error") for ln in lines)
+    vertex, fragment, error = compile_program(test, req.glsl_version)
+    if error is not None:
+        if link_error_expected:
+            return Outcome(PASS, "link error as expected")
+        return Outcome(FAIL, error)
+    if link_error_expected:
+        return Outcome(FAIL, "a link error was expected but the program links")
+    program = LinkedProgram(vertex, fragment, float_dtype)
+    session = Session(program, Framebuffer(req.width, req.height), test)
+    ok = True
+    failures = []
+    for line in lines:
+        if not session.execute(line):
+            ok = False
+            if len(failures) < 3:
+                failures.append(session.last_failure)
+    return Outcome(PASS) if ok else Outcome(FAIL, "; ".join(failures))

@@ -8,7 +8,6 @@ the grammar itself (see the header of grammar/glsl.lark).
 
 from __future__ import annotations
 
-import importlib.util
 
 import lark
 import pytest
@@ -33,7 +32,6 @@ def test_lalr_table_has_no_conflicts():
     lark.Lark(grammar_bytes().decode("utf-8"), parser="lalr", lexer=_NoLexer, start="translation_unit", strict=True)
 
 
-@pytest.mark.skipif(importlib.util.find_spec("interegular") is None, reason="strict terminal checks need interegular")
 def test_strict_build_with_terminal_collision_checks():
     parser = build_parser(strict=True)
     assert parser.lark.options.strict

@@ -519,7 +519,7 @@ def _round_trip_failures(tree: str) -> tuple[list[str], int, int, float]:
 @pytest.mark.parametrize("tree", ["glsl-1.10", "glsl-1.20", "glsl-es-1.00"])
 def test_piglit_parses_and_round_trips(tree):
     if not (PIGLIT / "tests" / "spec" / tree).is_dir():
-        pytest.skip("piglit not installed (set GLSLX_PIGLIT)")
+        pytest.fail("piglit is not installed (run scripts/setup, or set GLSLX_PIGLIT)")
     failures, count, lines, elapsed = _round_trip_failures(tree)
     assert count > 0
     print(f"{tree}: {count} shaders, {lines} lines, {lines / max(elapsed, 1e-9):.0f} lines/s")

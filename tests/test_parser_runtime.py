@@ -82,7 +82,7 @@ def _variants(text: str, rng: random.Random):
 @pytest.mark.parametrize("tree", ["glsl-1.10", "glsl-1.20", "glsl-es-1.00"])
 def test_runtime_matches_lark_on_piglit(tree):
     if not (PIGLIT / "tests" / "spec" / tree).is_dir():
-        pytest.skip("piglit not installed (set GLSLX_PIGLIT)")
+        pytest.fail("piglit is not installed (run scripts/setup, or set GLSLX_PIGLIT)")
     rng = random.Random(f"glslx-{tree}")
     count = 0
     for name, text, version in piglit_sources(tree):

@@ -24,10 +24,11 @@ from glslx.version import Version
 PIGLIT = Path(os.environ.get("GLSLX_PIGLIT", "/usr/lib/x86_64-linux-gnu/piglit"))
 SPEC = PIGLIT / "tests" / "spec"
 
-pytestmark = [
-    pytest.mark.piglit,
-    pytest.mark.skipif(not SPEC.is_dir(), reason="piglit not installed (set GLSLX_PIGLIT)"),
-]
+pytestmark = [pytest.mark.piglit]
+
+
+def test_piglit_is_installed():
+    assert SPEC.is_dir(), "piglit is not installed (run scripts/setup, or set GLSLX_PIGLIT)"
 
 #: Files expected to fail because of a preprocessor error.
 PREPROCESSOR_FAILURES = [
@@ -83,7 +84,7 @@ def _compiler_files() -> list[Path]:
             root = SPEC / version / sub
             if root.is_dir():
                 found += sorted(p for p in root.rglob("*") if p.suffix in (".vert", ".frag"))
-    return found
+    return [p for p in found if "expect_result" in p.read_bytes().decode("utf-8", errors="replace")]
 
 
 def _config(text: str) -> tuple[str | None, Version]:
@@ -116,8 +117,7 @@ FILES = _compiler_files()
 def test_piglit_compiler_file(path: Path):
     text = path.read_bytes().decode("utf-8", errors="surrogateescape")
     expect, default = _config(text)
-    if expect is None:
-        pytest.skip("no expect_result")
+    assert expect is not None, "collected files all have an expect_result"
     pp = _preprocess_file(path, default_version=default)
     if expect == "pass":
         assert not _errors(pp)

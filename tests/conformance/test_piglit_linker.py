@@ -118,6 +118,6 @@ def test_piglit_execution_test_links_without_error(test):
     test_id = _id(test)
     program = program_of(test, test_id)
     if any(s.has_errors for s in program.shaders):
-        pytest.skip("a shader does not compile in glslx (see test_piglit_no_false_errors)")
+        pytest.xfail("a shader does not compile in glslx (listed in expected_failures/no_false_errors.txt)")
     errors = [d for d in link(program) if d.is_error]
     judge("link_false_errors", test_id, not errors, f"{test_id}: Mesa links it, glslx reported: {_show(errors)}")

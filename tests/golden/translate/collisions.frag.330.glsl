@@ -1,0 +1,12 @@
+// collisions.frag: a sampler named `texture`.
+#version 330 core
+layout(location = 0) out vec4 glx_FragColor;
+
+uniform sampler2D glx_texture;
+in vec2 glx_smooth;
+
+void main()
+{
+    float glx_flat = 0.5;
+    glx_FragColor = texture(glx_texture, glx_smooth) * glx_flat;
+}

@@ -1,0 +1,18 @@
+#version 300 es
+// collisions.vert: names that are keywords or built-ins in GLSL 3.30.
+
+
+layout(location = 0) in vec4 position;
+layout(location = 1) in vec2 glx_sample;
+out vec2 glx_smooth;
+
+float glx_round(float x)
+{
+    return floor(x + 0.5);
+}
+
+void main()
+{
+    glx_smooth = vec2(glx_round(glx_sample.x), glx_sample.y);
+    gl_Position = position;
+}

@@ -1,0 +1,14 @@
+// macros.frag: a lookup and the output through macros.
+#version 330 core
+layout(location = 0) out vec4 glx_FragColor;
+
+#define SAMPLE(s, c) texture(s, c)
+#define OUTPUT glx_FragColor
+
+uniform sampler2D map;
+in vec4 colour;
+
+void main()
+{
+    OUTPUT = SAMPLE(map, colour.xy) * colour;
+}

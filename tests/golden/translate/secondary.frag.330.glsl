@@ -1,0 +1,10 @@
+// secondary.frag: colour sum as in fixed function.
+#version 330 core
+in vec4 glx_FrontColor;
+in vec4 glx_FrontSecondaryColor;
+layout(location = 0) out vec4 glx_FragColor;
+
+void main()
+{
+    glx_FragColor = vec4(glx_FrontColor.rgb + glx_FrontSecondaryColor.rgb, glx_FrontColor.a);
+}

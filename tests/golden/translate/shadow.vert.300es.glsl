@@ -1,0 +1,13 @@
+#version 300 es
+// shadow.vert: shadow-map coordinates from the texture matrix.
+
+uniform highp mat4 glx_TextureMatrix[2];
+uniform highp mat4 glx_ModelViewProjectionMatrix;
+layout(location = 0) in vec4 glx_Vertex;
+out vec4 glx_TexCoord[2];
+
+void main()
+{
+    glx_TexCoord[1] = glx_TextureMatrix[1] * glx_Vertex;
+    gl_Position = glx_ModelViewProjectionMatrix * glx_Vertex;
+}

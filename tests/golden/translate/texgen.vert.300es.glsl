@@ -1,0 +1,16 @@
+#version 300 es
+// texgen.vert: eye-linear texture generation by hand.
+
+uniform highp mat4 glx_ModelViewMatrix;
+uniform highp vec4 glx_EyePlaneS[1];
+uniform highp vec4 glx_EyePlaneT[1];
+uniform highp mat4 glx_ProjectionMatrix;
+layout(location = 0) in vec4 glx_Vertex;
+out vec4 glx_TexCoord[1];
+
+void main()
+{
+    vec4 eye = glx_ModelViewMatrix * glx_Vertex;
+    glx_TexCoord[0] = vec4(dot(glx_EyePlaneS[0], eye), dot(glx_EyePlaneT[0], eye), 0.0, 1.0);
+    gl_Position = glx_ProjectionMatrix * eye;
+}

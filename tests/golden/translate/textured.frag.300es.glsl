@@ -1,0 +1,16 @@
+#version 300 es
+// textured.frag: modulate the texture by a tint.
+
+precision highp float;
+precision highp int;
+layout(location = 0) out highp vec4 glx_FragColor;
+
+uniform sampler2D diffuseMap;
+uniform vec4 tint;
+in vec2 uv;
+
+void main()
+{
+    /* sample, then tint */
+    glx_FragColor = texture(diffuseMap, uv) * tint;
+}

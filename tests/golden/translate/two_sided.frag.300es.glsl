@@ -1,0 +1,13 @@
+#version 300 es
+// two_sided.frag: gl_Color is the front or the back colour by facing.
+
+precision highp float;
+precision highp int;
+in vec4 glx_FrontColor;
+in vec4 glx_BackColor;
+layout(location = 0) out highp vec4 glx_FragColor;
+
+void main()
+{
+    glx_FragColor = (gl_FrontFacing ? glx_FrontColor : glx_BackColor);
+}

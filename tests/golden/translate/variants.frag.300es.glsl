@@ -1,0 +1,18 @@
+#version 300 es
+// variants.frag: the inactive branch uses a lookup that is respelled too.
+
+precision highp float;
+precision highp int;
+layout(location = 0) out highp vec4 glx_FragColor;
+
+uniform sampler2D map;
+in vec3 n;
+
+void main()
+{
+#ifdef USE_MAP
+    glx_FragColor = texture(map, n.xy);
+#else
+    glx_FragColor = vec4(normalize(n) * 0.5 + 0.5, 1.0);
+#endif
+}

@@ -1,0 +1,9 @@
+// Generated: fixed-function fragment processing (the primary colour).
+#version 330 core
+in vec4 glx_FrontColor;
+layout(location = 0) out vec4 glx_FragColor;
+
+void main()
+{
+    glx_FragColor = glx_FrontColor;
+}

@@ -1,0 +1,78 @@
+"""``glslx translate`` (the subcommand module on its own parser)."""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import os
+
+import pytest
+
+from glslx.translate import cli
+
+FRAG = "// keep me\nvoid main() { gl_FragColor = gl_Color; }\n"
+VERT = "void main() { gl_FrontColor = gl_Color; gl_Position = ftransform(); }\n"
+
+
+def _run(*argv):
+    parser = argparse.ArgumentParser()
+    cli.add_parser(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(["translate", *argv])
+    out, err = io.StringIO(), io.StringIO()
+    return args.run(args, out, err), out.getvalue(), err.getvalue()
+
+
+@pytest.fixture
+def program(tmp_path):
+    (tmp_path / "a.vert").write_text(VERT)
+    (tmp_path / "a.frag").write_text(FRAG)
+    return tmp_path
+
+
+def test_output_dir(program, tmp_path):
+    out_dir = tmp_path / "out"
+    code, _, _ = _run(str(program / "a.vert"), str(program / "a.frag"), "-o", str(out_dir))
+    assert code == 0
+    assert sorted(os.listdir(out_dir)) == ["a.frag", "a.vert", "interface.json"]
+    manifest = json.loads((out_dir / "interface.json").read_text())
+    assert manifest["schema"] == "glslx-interface/1" and manifest["target"] == "330 core"
+
+
+def test_diff(program):
+    code, out, _ = _run(str(program / "a.frag"), str(program / "a.vert"), "--diff")
+    assert code == 0 and "+#version 330 core" in out and "-void main() { gl_FragColor = gl_Color; }" in out
+
+
+def test_in_place(program):
+    code, _, _ = _run(str(program / "a.vert"), str(program / "a.frag"), "--in-place", "--target", "410 core")
+    assert code == 0
+    assert (program / "a.frag").read_text().startswith("// keep me\n#version 410 core\n")
+    assert not [n for n in os.listdir(program) if n.startswith(".glslx-")]
+
+
+def test_in_place_failure_leaves_files_whole(program, monkeypatch):
+    def broken_replace(src, dst):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(cli.os, "replace", broken_replace)
+    code, _, err = _run(str(program / "a.vert"), str(program / "a.frag"), "--in-place")
+    assert code == 2 and "cannot write" in err
+    assert (program / "a.frag").read_text() == FRAG and (program / "a.vert").read_text() == VERT
+    assert not [n for n in os.listdir(program) if n.startswith(".glslx-")]
+
+
+def test_untranslatable_exit_1(tmp_path):
+    (tmp_path / "c.vert").write_text("void main() { gl_ClipVertex = gl_Vertex; gl_Position = gl_Vertex; }\n")
+    code, _, err = _run(str(tmp_path / "c.vert"), "--target", "300 es")
+    assert code == 1 and "M005" in err
+
+
+def test_missing_file_exit_2(tmp_path):
+    code, _, err = _run(str(tmp_path / "nope.frag"))
+    assert code == 2
+
+
+def test_bad_target_is_usage_error(program):
+    with pytest.raises(SystemExit) as exit_:
+        _run(str(program / "a.frag"), "--target", "120")
+    assert exit_.value.code == 2

@@ -88,6 +88,9 @@ def _parser() -> argparse.ArgumentParser:
     from .shader_test.cli import add_parser as add_shader_test_parser
 
     add_shader_test_parser(commands)
+    from .translate.cli import add_parser as add_translate_parser
+
+    add_translate_parser(commands)
     rule = commands.add_parser("rule", help="explain a lint rule")
     rule.add_argument("rule", nargs="?", metavar="CODE|NAME", help="a rule code (W007) or name (bool-uniform)")
     rule.add_argument("--all", action="store_true", help="print every rule's page")
@@ -274,7 +277,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
     try:
-        if args.command == "shader-test":
+        if args.command in ("shader-test", "translate"):
             return args.run(args)
         if args.command == "check":
             return run_check(args)

@@ -33,15 +33,16 @@ INPUT_CODES: dict[str, tuple[str, str]] = {
 def all_codes() -> dict[str, tuple[str, str]]:
     """Every registered code with its name and summary, from every phase:
     input, preprocessor, parser, semantic checker, linker, lint rules,
-    and suppressions."""
+    suppressions and the translator."""
     from . import suppress
     from .link import codes as link_codes
     from .rules.registry import rule_codes
     from .semantic import codes as semantic_codes
     from .syntax import parser, preprocess
+    from .translate import codes as translate_codes
 
     parts = [INPUT_CODES, preprocess.CODES, parser.CODES, semantic_codes.CODES, link_codes.CODES,
-             rule_codes(), suppress.CODES]
+             rule_codes(), suppress.CODES, translate_codes.CODES]
     table: dict[str, tuple[str, str]] = {}
     for part in parts:
         overlap = table.keys() & part.keys()

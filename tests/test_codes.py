@@ -21,4 +21,4 @@ def test_names_are_unique():
 
 def test_every_phase_contributes_codes():
     groups = {code[0] for code in all_codes()}
-    assert set("XPSELW") <= groups
+    assert set("XPSELWM") <= groups

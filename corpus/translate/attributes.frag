@@ -1,0 +1,7 @@
+// attributes.frag
+#version 120
+
+void main()
+{
+    gl_FragColor = gl_Color;
+}

@@ -1,0 +1,8 @@
+// fog.frag: linear fog with the fixed-function fog parameters.
+#version 110
+
+void main()
+{
+    float f = clamp((gl_Fog.end - gl_FogFragCoord) * gl_Fog.scale, 0.0, 1.0);
+    gl_FragColor = mix(gl_Fog.color, gl_Color, f);
+}

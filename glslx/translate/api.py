@@ -1,0 +1,143 @@
+"""Translate legacy GLSL programs (1.10, 1.20, ES 1.00) to modern GLSL.
+
+>>> t = translate({"a.frag": "void main() { gl_FragColor = vec4(1.0); }"}, "330 core")
+>>> print(t.sources["a.frag"])
+#version 330 core
+layout(location = 0) out vec4 glx_FragColor;
+<BLANKLINE>
+void main() { glx_FragColor = vec4(1.0); }
+>>> sorted(t.sources)
+['a.frag', 'a.vert']
+
+The translation of a program is one unit: the stages are translated
+together so their interfaces stay matched, and a missing vertex or fragment
+stage is generated (:mod:`glslx.translate.synthesize`).  Every rewrite is a
+set of text edits on the original source (:mod:`glslx.translate.edits`), so
+comments, layout and preprocessor directives survive.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Mapping, Union
+
+from ..diagnostics import Diagnostic, Severity
+from ..source import SourceFile, Span
+from ..stages import stage_from_filename, stem_of
+from .context import ProgramContext, StageContext
+from .edits import OverlappingEdits
+from .target import TARGET_NAMES, Target
+
+__all__ = ["translate", "Translation", "Target", "TARGET_NAMES"]
+
+SourceList = Union[Mapping[str, str], Iterable[tuple]]
+
+
+@dataclass
+class Translation:
+    sources: dict[str, str]
+    manifest: dict
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    #: names of the stages this translation generated
+    generated: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not any(d.is_error for d in self.diagnostics)
+
+
+def _items(sources: SourceList) -> list[tuple[str, str, str | None]]:
+    items = sources.items() if isinstance(sources, Mapping) else sources
+    out = []
+    for item in items:
+        name, text, *rest = item
+        stage = rest[0] if rest and rest[0] else stage_from_filename(name)
+        out.append((name, text, stage))
+    return out
+
+
+def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, clamp_colors: bool = True,
+              synthesize: bool = True, format: bool = False, pipeline=None) -> Translation:
+    """Translate a program: ``sources`` is a dict name -> text or a list of
+    ``(name, text[, stage])``; the stage comes from the name when not given."""
+    from ..frontend import run_front_end
+    from . import finalise, manifest as manifest_module
+    from .pipeline import PIPELINE
+    from .synthesize import fragment_for, vertex_for
+
+    tgt = Target.named(target) if isinstance(target, str) else target
+    program = ProgramContext(tgt, clamp_colors=clamp_colors)
+    items = _items(sources)
+    for name, text, stage in items:
+        if stage is None:
+            program.diagnostics.append(Diagnostic("M007", Severity.ERROR, f"cannot tell the stage of {name!r}",
+                                                  Span(0, 0), SourceFile(name, text)))
+            continue
+        front = run_front_end(SourceFile(name, text), stage)
+        if front.has_errors or front.analysis is None:
+            program.diagnostics.extend(d for d in front.diagnostics if d.is_error)
+            program.diagnostics.append(Diagnostic("M001", Severity.ERROR, f"{name} does not compile; not translated",
+                                                  Span(0, 0), front.source))
+            continue
+        if stage not in ("vertex", "fragment"):
+            program.diagnostics.append(Diagnostic("M007", Severity.ERROR, f"{stage} shaders are not translated",
+                                                  Span(0, 0), front.source))
+            continue
+        program.stages.append(StageContext(name, stage, text, front, program))
+    if tgt.is_es:
+        for kind in ("vertex", "fragment"):
+            extra = program.of(kind)[1:]
+            for stage in extra:
+                program.diagnostics.append(Diagnostic(
+                    "M011", Severity.ERROR, f"{tgt.name} links one {kind} shader per program; "
+                    f"{stage.name} is a second one", Span(0, 0), stage.source,
+                    help="merge the shaders of this stage into one source"))
+    if any(d.is_error for d in program.diagnostics):
+        return Translation({}, {}, program.diagnostics)
+    generated = []
+    if synthesize and program.stages:
+        kinds = {s.stage for s in program.stages}
+        stem = stem_of(program.stages[0].name)
+        if "vertex" not in kinds:
+            text = vertex_for([s.front for s in program.of("fragment")])
+            generated.append(_add_generated(program, stem + ".vert", text, "vertex", run_front_end))
+        elif "fragment" not in kinds:
+            text = fragment_for([s.front for s in program.of("vertex")])
+            generated.append(_add_generated(program, stem + ".frag", text, "fragment", run_front_end))
+    out: dict[str, str] = {}
+    for stage in program.stages:
+        for rewrite in pipeline if pipeline is not None else PIPELINE:
+            rewrite(stage, program)
+    for stage in program.stages:
+        try:
+            out[stage.name] = finalise.finish(stage)
+        except OverlappingEdits as error:
+            program.diagnostics.append(Diagnostic("M006", Severity.ERROR, f"internal: {error}", error.second.span,
+                                                  stage.source))
+            out[stage.name] = stage.text
+    if format:
+        out = {name: _formatted(name, text, stage.stage)
+               for (name, text), stage in zip(out.items(), program.stages)}
+    return Translation(out, manifest_module.build(program), program.diagnostics, generated)
+
+
+def _add_generated(program: ProgramContext, name: str, text: str, stage: str, run_front_end) -> str:
+    taken = {s.name for s in program.stages}
+    while name in taken:
+        name = "generated-" + name
+    front = run_front_end(SourceFile(name, text), stage)
+    program.stages.append(StageContext(name, stage, text, front, program, generated=True))
+    return name
+
+
+def _formatted(name: str, text: str, stage: str) -> str:
+    """The translation re-parsed and printed by the normalising printer."""
+    from ..ast.printer import print_unit
+    from ..frontend import run_front_end
+
+    front = run_front_end(SourceFile(name, text), stage, semantic=False)
+    if front.unit is None or front.has_errors:
+        return text
+    version = front.preprocessed.version_span
+    head = text[version.start:version.end] + "\n" if version is not None else ""
+    return head + print_unit(front.unit)

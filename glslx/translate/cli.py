@@ -1,0 +1,122 @@
+"""``glslx translate``: legacy shaders -> modern GLSL.
+
+``glslx translate a.vert a.frag --target "330 core" (-o DIR | --in-place | --diff)``
+
+* ``-o DIR`` writes each translated stage under its file name (a generated
+  stage too) and ``interface.json``, the manifest;
+* ``--in-place`` replaces each input file atomically (a temporary file in the
+  same directory, then ``os.replace``), so a failure never leaves a
+  half-written shader;
+* ``--diff`` prints a unified diff (and the generated stages in full);
+* ``--format`` prints the translation through the normalising printer.
+
+Exit status: 0 clean, 1 when some construct could not be translated (each
+is reported; nothing is written), 2 usage or I/O error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import difflib
+import os
+import sys
+import tempfile
+
+from ..diagnostics import render_concise
+from .target import TARGET_NAMES
+
+EXIT_CLEAN, EXIT_UNTRANSLATED, EXIT_USAGE = 0, 1, 2
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    parser = subparsers.add_parser("translate", help="translate legacy shaders to modern GLSL")
+    parser.add_argument("files", nargs="+", metavar="FILE", help="the shaders of one program")
+    parser.add_argument("--target", default="330 core", choices=TARGET_NAMES, help="target language (default: 330 core)")
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("-o", "--output-dir", metavar="DIR", help="write the translation and interface.json to DIR")
+    where.add_argument("--in-place", action="store_true", help="replace the input files (atomically)")
+    where.add_argument("--diff", action="store_true", help="print a unified diff")
+    parser.add_argument("--format", action="store_true", help="normalise the output with the printer")
+    parser.add_argument("--no-clamp-colors", action="store_true",
+                        help="do not clamp vertex colour outputs to [0, 1] (GL_CLAMP_VERTEX_COLOR off)")
+    parser.add_argument("--no-synthesize", action="store_true", help="do not generate a missing vertex/fragment stage")
+    parser.set_defaults(run=run)
+    return parser
+
+
+def _write_atomic(path: str, text: str) -> None:
+    directory = os.path.dirname(os.path.abspath(path))
+    fd, temp = tempfile.mkstemp(prefix=".glslx-", dir=directory)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
+            f.write(text)
+        if os.path.exists(path):
+            os.chmod(temp, os.stat(path).st_mode & 0o777)
+        os.replace(temp, path)
+    except BaseException:
+        if os.path.exists(temp):
+            os.unlink(temp)
+        raise
+
+
+def run(args: argparse.Namespace, out=None, err=None) -> int:
+    from .api import translate
+    from .manifest import dumps
+
+    out = out or sys.stdout
+    err = err or sys.stderr
+    sources = []
+    for path in args.files:
+        try:
+            with open(path, "rb") as f:
+                text = f.read().decode("utf-8", errors="surrogateescape")
+        except OSError as error:
+            print(f"glslx: cannot read {path}: {error.strerror}", file=err)
+            return EXIT_USAGE
+        sources.append((path, text))
+    result = translate(sources, args.target, format=args.format, clamp_colors=not args.no_clamp_colors,
+                       synthesize=not args.no_synthesize)
+    for diagnostic in result.diagnostics:
+        print(render_concise(diagnostic), file=err)
+    if not result.ok:
+        return EXIT_UNTRANSLATED
+    originals = dict(sources)
+    try:
+        if args.output_dir:
+            os.makedirs(args.output_dir, exist_ok=True)
+            for name, text in result.sources.items():
+                _write_atomic(os.path.join(args.output_dir, os.path.basename(name)), text)
+            _write_atomic(os.path.join(args.output_dir, "interface.json"), dumps(result.manifest))
+        elif args.in_place:
+            for name, text in result.sources.items():
+                target_path = name if name in originals else os.path.join(
+                    os.path.dirname(args.files[0]), os.path.basename(name))
+                if originals.get(name) != text:
+                    _write_atomic(target_path, text)
+        elif args.diff:
+            for name, text in result.sources.items():
+                before = originals.get(name, "")
+                out.writelines(difflib.unified_diff(
+                    before.splitlines(keepends=True), text.splitlines(keepends=True),
+                    fromfile=name if name in originals else "/dev/null", tofile=name))
+        else:
+            for name, text in result.sources.items():
+                if len(result.sources) > 1:
+                    out.write(f"// ==== {name}\n")
+                out.write(text)
+    except OSError as error:
+        print(f"glslx: cannot write: {error}", file=err)
+        return EXIT_USAGE
+    return EXIT_CLEAN
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="glslx")
+    commands = parser.add_subparsers(dest="command")
+    add_parser(commands)
+    args = parser.parse_args(["translate", *(argv if argv is not None else sys.argv[1:])])
+    return run(args)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

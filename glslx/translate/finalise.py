@@ -1,0 +1,175 @@
+"""Turn a stage's recorded rewrites into its translated text.
+
+Besides the rewrites' own edits this:
+
+* rewrites macro text token by token with the stage's spellings (GLSL 1.10
+  §3.4: a macro body is a token sequence; the expansion's span points at the
+  ``#define``): every ``#define`` body, and the arguments of each invocation
+  a rewritten name came through;
+* scans the text the preprocessor skipped (inactive ``#if`` branches) for
+  legacy names: those with a spelling are rewritten like macro bodies, any
+  other is reported (M002), never left silently;
+* inserts the header (``#version`` when missing, declarations, helpers) and
+  the epilogue ``main`` that runs statements after the user's ``main``.
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..ast import nodes as ast
+from ..builtins.variables import lookup_variable, variable_rows
+from ..diagnostics import Edit
+from ..source import Span
+from .context import StageContext
+from .edits import apply_edits
+from .rewrite.texture_calls import LEGACY as LEGACY_TEXTURE
+
+_TOKENS = re.compile(r"//[^\n]*|/\*.*?(?:\*/|$)|[A-Za-z_][A-Za-z_0-9]*|\d[\w.]*|\S", re.S)
+_LEGACY_WORDS = {"attribute", "varying", "ftransform"}
+
+
+def _is_legacy(stage: StageContext, word: str) -> bool:
+    if word in _LEGACY_WORDS or LEGACY_TEXTURE.match(word):
+        return True
+    if word.startswith("gl_") and variable_rows(word):
+        return lookup_variable(word, stage.target.version, stage.stage) is None
+    return False
+
+
+def _gaps(stage: StageContext) -> list[tuple[int, int]]:
+    """Original-text ranges no output piece came from: directives, comments,
+    inactive branches."""
+    covered = sorted((p.orig_start, p.orig_end) for p in stage.pp.pieces if p.orig_end > p.orig_start)
+    gaps, position = [], 0
+    for start, end in covered:
+        if start > position:
+            gaps.append((position, start))
+        position = max(position, end)
+    if position < len(stage.text):
+        gaps.append((position, len(stage.text)))
+    return gaps
+
+
+def _line_start(text: str, offset: int) -> int:
+    """Start of the logical line (backslash continuations joined) holding ``offset``."""
+    start = text.rfind("\n", 0, offset) + 1
+    while start > 0:
+        previous = text.rfind("\n", 0, start - 1) + 1
+        if text[previous:start - 1].rstrip("\r").endswith("\\"):
+            start = previous
+        else:
+            break
+    return start
+
+
+_DEFINE = re.compile(r"\s*#\s*define\s+[A-Za-z_][A-Za-z_0-9]*(\([^)]*\))?")
+_DIRECTIVE = re.compile(r"\s*#")
+
+
+def macro_and_inactive_edits(stage: StageContext) -> list[Edit]:
+    """Token edits in ``#define`` bodies, skipped branches and macro
+    invocations; unknown legacy names there are reported."""
+    edits: list[Edit] = []
+    text = stage.text
+    missing: dict[tuple[int, str], set[str]] = {}
+    line_kind: dict[int, tuple[str, int]] = {}
+
+    def kind_of(offset: int) -> tuple[str, int]:
+        start = _line_start(text, offset)
+        if start not in line_kind:
+            m = _DEFINE.match(text, start)
+            if m:
+                line_kind[start] = ("define", m.end())
+            elif _DIRECTIVE.match(text, start):
+                line_kind[start] = ("directive", 0)
+            else:
+                line_kind[start] = ("code", 0)
+        return line_kind[start]
+
+    def respell(start: int, end: int, *, report: bool) -> None:
+        for m in _TOKENS.finditer(text, start, end):
+            word = m.group(0)
+            if not (word[0].isalpha() or word[0] == "_"):
+                continue
+            at = m.start()
+            line = _line_start(text, at)
+            if report:
+                kind, body = kind_of(at)
+                if kind == "directive" or kind == "define" and at < body:
+                    continue
+                code = "M003" if kind == "define" else "M002"
+            else:
+                code = ""
+            new = stage.tokens.get(word)
+            if new is not None and new != word:
+                edits.append(Edit(Span(at, m.end()), new))
+            elif new is None and report and _is_legacy(stage, word):
+                missing.setdefault((line, code), set()).add(word)
+
+    for start, end in _gaps(stage):
+        respell(start, end, report=True)
+    for start, end in sorted(stage.regions):
+        respell(start, end, report=False)
+    for (line, code), words in sorted(missing.items()):
+        end = text.find("\n", line)
+        end = len(text) if end < 0 else end
+        what = ("not translated: inactive #if branch" if code == "M002"
+                else "not translated: legacy name in a macro that is never expanded")
+        stage.error(code, Span(line, end), f"{what}: {', '.join(sorted(words))}",
+                    help="make the branch active and translate again, or translate it by hand")
+    return edits
+
+
+def _merge_regions(regions: set[tuple[int, int]]) -> set[tuple[int, int]]:
+    out: list[list[int]] = []
+    for start, end in sorted(regions):
+        if out and start < out[-1][1]:
+            out[-1][1] = max(out[-1][1], end)
+        else:
+            out.append([start, end])
+    return {(a, b) for a, b in out}
+
+
+def epilogue_edits(stage: StageContext) -> list[Edit]:
+    if not stage.epilogue_lines:
+        return []
+    mains = [d for d in stage.unit.declarations
+             if isinstance(d, (ast.FunctionDefinition, ast.FunctionPrototype))
+             and (d.prototype if isinstance(d, ast.FunctionDefinition) else d).name == "main"]
+    if not mains:
+        return []
+    inner = stage.program.fresh("glx_main")
+    edits = []
+    for d in mains:
+        proto = d.prototype if isinstance(d, ast.FunctionDefinition) else d
+        if proto.name_span.expansion is not None:
+            stage.error("M010", proto.name_span, "`main` comes from a macro; cannot add the epilogue")
+            return []
+        edits.append(Edit(proto.name_span, inner))
+    body = "".join(f"    {line}\n" for line in stage.epilogue_lines)
+    tail = "" if stage.text.endswith("\n") else "\n"
+    edits.append(Edit(Span(len(stage.text), len(stage.text)),
+                      f"{tail}\nvoid main()\n{{\n    {inner}();\n{body}}}\n"))
+    return edits
+
+
+def header_text(stage: StageContext) -> str:
+    lines = [line for _, line in sorted(stage.header, key=lambda e: e[0])]
+    text = "".join(line + "\n" for line in lines)
+    if stage.helpers:
+        text += "".join(stage.helpers)
+    if text and stage.header_at < len(stage.text) and stage.text[stage.header_at] not in "\r\n":
+        text += "\n"
+    return stage.prefix + text
+
+
+def finish(stage: StageContext) -> str:
+    stage.regions = _merge_regions(stage.regions)
+    edits = list(stage.edits)
+    edits += macro_and_inactive_edits(stage)
+    edits += epilogue_edits(stage)
+    header = header_text(stage)
+    if header:
+        edits.insert(0, Edit(Span(stage.header_at, stage.header_at), header))
+    return apply_edits(stage.text, edits)

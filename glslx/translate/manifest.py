@@ -1,0 +1,47 @@
+"""The interface manifest: what the application must now feed.
+
+Schema ``glslx-interface/1``::
+
+    {"schema": "glslx-interface/1", "target": "330 core",
+     "stages": {"vertex": {"file": ..., "generated": false,
+                           "inputs": [...], "outputs": [...], "uniforms": [...]}, ...},
+     "renamed": [{"from": "texture", "to": "glx_texture", "kind": "uniform", "stages": [...]}],
+     "fragment_outputs": [{"name": "glx_FragColor", "location": 0, ...}],
+     "notes": [...]}
+
+Each entry replacing a built-in has ``name``, ``kind`` (input, output or
+uniform), ``type`` (GLSL), ``location`` where explicit, ``builtin`` (the
+legacy name) and ``legacy`` (the GL state it stands for, from the built-in
+tables: "light 0 GL_DIFFUSE").
+"""
+
+from __future__ import annotations
+
+import json
+
+SCHEMA = "glslx-interface/1"
+
+
+def build(program) -> dict:
+    stages: dict[str, dict] = {}
+    for stage in program.stages:
+        entry = stages.setdefault(stage.stage, {"files": [], "generated": False,
+                                                "inputs": [], "outputs": [], "uniforms": []})
+        entry["files"].append(stage.name)
+        entry["generated"] = entry["generated"] or stage.generated
+        for key, items in (("inputs", stage.inputs), ("outputs", stage.outputs), ("uniforms", stage.uniforms)):
+            for item in items:
+                if all(e.get("name") != item.get("name") for e in entry[key]):
+                    entry[key].append({k: v for k, v in item.items() if v is not None})
+    return {
+        "schema": SCHEMA,
+        "target": program.target.name,
+        "stages": stages,
+        "renamed": program.renamed,
+        "fragment_outputs": program.fragment_outputs,
+        "notes": program.notes,
+    }
+
+
+def dumps(manifest: dict) -> str:
+    return json.dumps(manifest, indent=2, sort_keys=False) + "\n"

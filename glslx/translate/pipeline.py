@@ -1,0 +1,37 @@
+"""The rewrites, in the order they run (sqlglot's optimizer RULES)."""
+
+from __future__ import annotations
+
+from .namer import rename_reserved
+from .rewrite.attributes import attribute_to_in, builtin_attributes
+from .rewrite.builtin_uniforms import builtin_uniforms, removed_constants
+from .rewrite.builtin_varyings import builtin_varyings, remove_redeclarations
+from .rewrite.clip_vertex import clip_vertex
+from .rewrite.extensions import drop_core_extensions
+from .rewrite.frag_outputs import frag_outputs
+from .rewrite.ftransform import ftransform
+from .rewrite.precision import precision_defaults
+from .rewrite.varyings import varying_to_in_out
+from .rewrite.texture_calls import register_renames, texture_calls
+from .rewrite.version import set_version
+
+#: Order matters where one rewrite asks for a built-in another declares
+#: (ftransform and clip_vertex before the attribute and uniform rewrites).
+PIPELINE = (
+    set_version,
+    drop_core_extensions,
+    precision_defaults,
+    rename_reserved,
+    ftransform,
+    clip_vertex,
+    register_renames,
+    texture_calls,
+    remove_redeclarations,
+    builtin_attributes,
+    attribute_to_in,
+    varying_to_in_out,
+    builtin_varyings,
+    builtin_uniforms,
+    removed_constants,
+    frag_outputs,
+)

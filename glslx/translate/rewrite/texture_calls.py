@@ -1,0 +1,76 @@
+"""Legacy texture lookups -> the overloaded modern functions.
+
+GLSL 1.30 §8.7: "The texture lookup functions ... texture1D, texture2D ...
+are deprecated" in favour of ``texture textureProj textureLod
+textureProjLod textureGrad textureProjGrad``, which take the same arguments
+in the same order (bias included, GLSL 1.30 §8.7 "[, float bias]").  So
+``texture2DProjLod`` -> ``textureProjLod`` and so on, a rename of the callee.
+
+``shadow1D/2D*`` return ``vec4`` in GLSL 1.10 §8.7, the depth comparison
+result expanded by GL_DEPTH_TEXTURE_MODE, whose default GL_LUMINANCE gives
+(r, r, r, 1) (GL 2.1 §3.8.14, table 3.20); the modern shadow lookups return
+the float r.  The translation calls a helper ``vec4 glx_shadow2D(...)`` that
+returns ``vec4(vec3(r), 1.0)``, the default mode (the manifest says so).
+The ES ``shadow2DEXT`` returns float already and is only renamed.
+"""
+
+from __future__ import annotations
+
+import re
+
+from ...ast import nodes as ast
+from ...builtins.signatures import FunctionSignature
+from ..context import ProgramContext, StageContext
+
+LEGACY = re.compile(r"^(texture|shadow)(1D|2D|3D|Cube|2DRect)(Proj)?(Lod|Grad)?(ARB|EXT)?$")
+
+
+def modern_name(name: str) -> str | None:
+    m = LEGACY.match(name)
+    if m is None:
+        return None
+    return "texture" + (m.group(3) or "") + (m.group(4) or "")
+
+
+def texture_calls(stage: StageContext, program: ProgramContext) -> None:
+    target = program.target
+    for call in stage.nodes(ast.Call):
+        signature = stage.analysis.callee_of.get(call)
+        if not isinstance(signature, FunctionSignature):
+            continue
+        m = LEGACY.match(signature.name)
+        if m is None:
+            continue
+        if m.group(2) == "1D" and not target.HAS_TEXTURE_1D:
+            stage.error("M004", call.callee.span, f"`{signature.name}`: {target.name} has no 1D textures")
+            continue
+        if m.group(2) == "2DRect" and not target.HAS_TEXTURE_RECT:
+            stage.error("M004", call.callee.span, f"`{signature.name}`: {target.name} has no rectangle textures")
+            continue
+        modern = modern_name(signature.name)
+        if m.group(1) == "shadow" and str(signature.return_type) == "vec4":
+            modern = _shadow_helper(stage, program, signature, modern)
+        stage.replace(call.callee.span, modern, token=signature.name)
+        stage.token(signature.name, modern)
+
+
+def _shadow_helper(stage: StageContext, program: ProgramContext, signature: FunctionSignature, modern: str) -> str:
+    name = program.fresh("glx_" + re.sub(r"(ARB|EXT)$", "", signature.name))
+    params = ", ".join(f"{p.type} p{i}" for i, p in enumerate(signature.params))
+    args = ", ".join(f"p{i}" for i in range(len(signature.params)))
+    stage.helper(f"vec4 {name}({params})\n{{\n    return vec4(vec3({modern}({args})), 1.0);\n}}\n")
+    program.note(f"{signature.name} returns vec4(r, r, r, 1): GL_DEPTH_TEXTURE_MODE GL_LUMINANCE (the default)")
+    return name
+
+
+def register_renames(stage: StageContext, program: ProgramContext) -> None:
+    """Legacy lookup names that need no declaration are spelled in the target
+    wherever they appear (macro bodies, inactive branches)."""
+    for kind in ("1D", "2D", "3D", "Cube", "2DRect"):
+        if kind == "1D" and not program.target.HAS_TEXTURE_1D or kind == "2DRect" and not program.target.HAS_TEXTURE_RECT:
+            continue
+        for proj in ("", "Proj"):
+            for lod in ("", "Lod", "Grad"):
+                for ext in ("", "ARB", "EXT"):
+                    legacy = f"texture{kind}{proj}{lod}{ext}"
+                    stage.token(legacy, modern_name(legacy))

@@ -1,0 +1,57 @@
+"""``#version``: set the target's version line.
+
+GLSL 1.10 §3.3: "The #version directive must occur in a shader before
+anything else, except for comments and white space."  A missing directive
+means 1.10, so one is inserted after the leading comments; an existing one
+is replaced in place (a trailing comment on its line stays).  GLSL ES 3.00
+§3.4 allows comments before it too, but ES implementations (WebGL 2,
+glslang) require the very first line, so for ES it goes to offset 0.  The header of
+generated declarations goes on the line after it.
+"""
+
+from __future__ import annotations
+
+from ..context import ProgramContext, StageContext
+from ..edits import insertion
+
+
+def leading_comments_end(text: str) -> int:
+    """Offset just past the comments and white space that open ``text``."""
+    i, n = 0, len(text)
+    while i < n:
+        j = i
+        while j < n and text[j] in " \t\r\n":
+            j += 1
+        if text.startswith("//", j):
+            k = text.find("\n", j)
+            i = n if k < 0 else k + 1
+        elif text.startswith("/*", j):
+            k = text.find("*/", j + 2)
+            i = n if k < 0 else k + 2
+        else:
+            return i
+    return i
+
+
+def set_version(stage: StageContext, program: ProgramContext) -> None:
+    line = program.target.version_line
+    span = stage.pp.version_span
+    text = stage.text
+    if span is not None and program.target.is_es and text[:span.start].strip():
+        # GLSL ES 3.00 implementations (WebGL 2, glslang) want it on the first line
+        stage.replace(span, "")
+        stage.edits.append(insertion(0, line + "\n"))
+        end = text.find("\n", span.end)
+        stage.header_at = len(text) if end < 0 else end + 1
+        return
+    if span is not None:
+        if stage.slice(span).split() != line.split():
+            stage.replace(span, line)
+        end = text.find("\n", span.end)
+        stage.header_at = len(text) if end < 0 else end + 1
+        if end < 0:
+            stage.prefix = "\n"
+        return
+    at = 0 if program.target.is_es else leading_comments_end(text)
+    stage.header_at = at
+    stage.prefix = ("" if at == 0 or text[at - 1] == "\n" else "\n") + line + "\n"

@@ -13,7 +13,6 @@ the other targets.
 from __future__ import annotations
 
 import os
-import shutil
 from concurrent.futures import ProcessPoolExecutor
 from functools import lru_cache
 
@@ -42,7 +41,6 @@ def verdicts() -> list:
         return list(pool.map(_check, range(len(TESTS)), chunksize=16))
 
 
-@pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslangValidator not installed")
 @pytest.mark.parametrize("index", range(len(TESTS)), ids=IDS)
 def test_translates_and_links(index):
     kind, detail = verdicts()[index]

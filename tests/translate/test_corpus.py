@@ -5,7 +5,6 @@ and each rewrite applies alone without overlapping edits."""
 from __future__ import annotations
 
 import re
-import shutil
 
 import pytest
 
@@ -32,7 +31,6 @@ def test_comments_preserved(stem):
             assert comment in result.sources[path.name], f"lost comment {comment!r} of {path.name}"
 
 
-@pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslangValidator not installed")
 @pytest.mark.parametrize("target", TARGETS)
 @pytest.mark.parametrize("stem", sorted(PROGRAMS))
 def test_glslang_accepts(stem, target):

@@ -2,9 +2,10 @@
 
 Runs piglit ``.shader_test`` files and reports each as pass, fail or skip.
 Exit status: one file -> 0 pass, 1 fail, 77 skip (piglit's convention);
-several -> 1 if any failed, else 0.  ``--backend gl`` is not available yet
-(exit 2).  numpy is imported only when a test runs, so the lint path never
-loads it.
+several -> 1 if any failed, else 0.  ``--backend gl`` translates each
+program first (the original never reaches the driver) and renders it with
+moderngl on EGL.  numpy is imported only when a test runs, so the lint path
+never loads it.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("shader-test", help="run piglit .shader_test files")
     parser.add_argument("files", nargs="+", metavar="FILE", help=".shader_test files")
     parser.add_argument("--backend", choices=("interp", "gl"), default="interp",
-                        help="interp: the numpy interpreter (gl: not available yet)")
+                        help="interp: the numpy interpreter; gl: the translation on the GL driver (EGL)")
     parser.add_argument("--json", action="store_true", help="one JSON line per test")
     parser.add_argument("-j", "--jobs", type=int, default=1, help="tests run in parallel")
     parser.add_argument("--float64", action="store_true", help="compute in double precision")
@@ -38,9 +39,10 @@ def _one(job):
 
 def run(args, out=None) -> int:
     out = out or sys.stdout
-    if args.backend != "interp":
-        print("glslx: error: the GL back end is not available yet; use --backend interp", file=sys.stderr)
-        return EXIT_USAGE
+    if args.backend == "gl":
+        from ..gl.shader_test_backend import run_cli
+
+        return run_cli(args, out)
     jobs = [(f, args.float64) for f in args.files]
     if args.jobs > 1 and len(jobs) > 1:
         from multiprocessing import Pool

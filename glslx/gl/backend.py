@@ -1,0 +1,183 @@
+"""The GL back end's program and framebuffer: what the piglit runner and
+``glslx verify`` drive, in the roles the interpreter's
+:class:`~glslx.interp.pipeline.LinkedProgram` and
+:class:`~glslx.interp.pipeline.Framebuffer` play.
+
+:class:`GLProgram` translates a legacy program (:func:`glslx.translate.translate`)
+and links the translation on a real context; it knows, from the interface
+manifest, which new name stands for which legacy built-in (attributes bound
+by legacy name, legacy uniforms fed from a
+:class:`~glslx.interp.state.FixedFunctionState`) and which user identifiers
+were renamed.  A compile or link error of either step raises
+:class:`ProgramError`, as a failed ``glLinkProgram`` would be reported.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..interp.state import FixedFunctionState
+from .legacy_state import apply_legacy_state, write_uniform
+from .render import RenderTarget, draw
+
+#: Linked programs by their translated sources: a context reuses them.
+_PROGRAM_CACHE: dict = {}
+_CACHE_LIMIT = 256
+
+
+class ProgramError(Exception):
+    """The translation or the driver rejected the program."""
+
+
+def _joined(texts: list[str]) -> str:
+    """One source for a stage given as several shaders (moderngl takes one
+    per stage): the first keeps its ``#version``, the others lose theirs."""
+    if len(texts) == 1:
+        return texts[0]
+    out = [texts[0]]
+    for text in texts[1:]:
+        out.append("\n".join("" if ln.strip().startswith("#version") else ln for ln in text.splitlines()))
+    return "\n".join(out)
+
+
+def link_on_context(ctx, vertex_source: str, fragment_source: str):
+    """A moderngl program, reused when the same sources were linked before."""
+    key = (id(ctx), vertex_source, fragment_source)
+    program = _PROGRAM_CACHE.get(key)
+    if program is None:
+        try:
+            program = ctx.program(vertex_shader=vertex_source, fragment_shader=fragment_source)
+        except Exception as error:  # moderngl.Error: the driver's compile or link log
+            raise ProgramError(f"the driver rejected the translation: {str(error).strip()[:400]}") from error
+        if len(_PROGRAM_CACHE) >= _CACHE_LIMIT:
+            _PROGRAM_CACHE.pop(next(iter(_PROGRAM_CACHE))).release()
+        _PROGRAM_CACHE[key] = program
+    return program
+
+
+class GLProgram:
+    """A legacy program, translated for ``target`` and linked on ``ctx``."""
+
+    def __init__(self, ctx, sources, target: str = "330 core", synthesize: bool = True):
+        from ..translate import translate
+
+        self.ctx = ctx
+        self.translation = translate(sources, target, synthesize=synthesize)
+        if not self.translation.ok:
+            errors = [d for d in self.translation.diagnostics if d.is_error]
+            raise ProgramError(f"translation failed: {errors[0].message if errors else 'unknown error'}")
+        self.manifest = self.translation.manifest
+        stages = self.manifest.get("stages", {})
+        texts = {"vertex": [], "fragment": []}
+        for kind in texts:
+            for name in stages.get(kind, {}).get("files", []):
+                texts[kind].append(self.translation.sources[name])
+        if not texts["vertex"] or not texts["fragment"]:
+            raise ProgramError("the translation lacks a vertex or a fragment stage")
+        self.vertex_source = _joined(texts["vertex"])
+        self.fragment_source = _joined(texts["fragment"])
+        self.program = link_on_context(ctx, self.vertex_source, self.fragment_source)
+        self.renamed = {r["from"]: r["to"] for r in self.manifest.get("renamed", [])}
+        self.legacy_names = {}
+        for entry in stages.get("vertex", {}).get("inputs", []):
+            self.legacy_names[entry["name"]] = entry.get("builtin") or entry["name"]
+        for old, new in self.renamed.items():
+            self.legacy_names.setdefault(new, old)
+
+    # -- uniforms -----------------------------------------------------------
+    def gl_name(self, user_name: str) -> str:
+        """The translation's name for a user uniform path (``a[1].b``)."""
+        head, sep, rest = _split_root(user_name)
+        return self.renamed.get(head, head) + sep + rest
+
+    def reset_uniforms(self) -> None:
+        """Zero every user uniform (a freshly linked program's values,
+        OpenGL 3.3 §2.11.4: "all active uniforms are initialized to zero"):
+        a reused program must not keep the last test's values."""
+        import moderngl
+
+        for name in self.program:
+            member = self.program[name]
+            if isinstance(member, moderngl.Uniform):
+                write_uniform(self.program, name, np.zeros(member.dimension * member.array_length))
+
+    def set_uniform(self, user_name: str, values) -> bool:
+        """Set a user uniform by its legacy path; consecutive numbers fill
+        consecutive array elements from the one named.  False when the
+        uniform is not active."""
+        name = self.gl_name(user_name)
+        if name in self.program:
+            return write_uniform(self.program, name, values)
+        base, index = _array_element(name)
+        if base is None:
+            if name + "[0]" in self.program:
+                return write_uniform(self.program, name + "[0]", values)
+            return False
+        if base in self.program:
+            uniform = self.program[base]
+            if index >= uniform.array_length:
+                return False
+            current = np.asarray(_read(uniform), np.float64).reshape(-1)
+            if current.size != uniform.dimension * uniform.array_length:
+                current = np.zeros(uniform.dimension * uniform.array_length)
+            values = np.asarray(values, np.float64).reshape(-1)
+            start = index * uniform.dimension
+            stop = min(start + values.size, current.size)
+            current[start:stop] = values[:stop - start]
+            return write_uniform(self.program, base, current)
+        return False
+
+    def apply_state(self, state: FixedFunctionState) -> None:
+        apply_legacy_state(self.program, self.manifest, state)
+
+    # -- drawing ------------------------------------------------------------
+    def draw(self, target: RenderTarget, state: FixedFunctionState, attributes: dict, count: int,
+             mode: str = "GL_TRIANGLES", textures: dict | None = None) -> None:
+        self.apply_state(state)
+        draw(self.program, target, state, attributes, count, mode, textures, self.legacy_names)
+
+
+def _split_root(name: str):
+    for i, ch in enumerate(name):
+        if ch in ".[":
+            return name[:i], "", name[i:]
+    return name, "", ""
+
+
+def _array_element(name: str):
+    """(``a``, 2) for ``a[2]``; (None, 0) otherwise."""
+    if name.endswith("]") and "[" in name:
+        base, _, index = name[:-1].rpartition("[")
+        if index.isdigit():
+            return base, int(index)
+    return None, 0
+
+
+def _read(uniform):
+    try:
+        value = uniform.value
+    except Exception:
+        return []
+    if isinstance(value, (list, tuple)) and value and isinstance(value[0], (list, tuple)):
+        return [x for v in value for x in v]
+    return value
+
+
+class GLFramebuffer:
+    """The window of a piglit test on the GL back end: ``color`` reads the
+    pixels back (row 0 at the bottom, floats in [0, 1]) like the
+    interpreter's framebuffer array."""
+
+    def __init__(self, ctx, width: int, height: int):
+        self.width, self.height = int(width), int(height)
+        self.target = RenderTarget(ctx, width, height)
+
+    @property
+    def color(self) -> np.ndarray:
+        return self.target.read()
+
+    def clear(self, rgba, depth: float = 1.0):
+        self.target.clear(rgba, depth)
+
+    def release(self):
+        self.target.release()

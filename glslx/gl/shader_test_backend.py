@@ -1,0 +1,163 @@
+"""piglit ``.shader_test`` files on the GL back end.
+
+The test's shaders (with the same fixed-function stand-ins the
+interpreter's runner uses for a missing stage) are translated to GLSL 3.30
+core and linked on the process's one headless context; the ``[test]``
+commands run through the interpreter runner's parsing and command
+execution (:class:`glslx.shader_test.execute.Session`), with drawing,
+clearing, uniforms and probes going to GL instead:
+
+* ``draw rect`` / ``draw arrays`` draw through :class:`~glslx.gl.backend.GLProgram`;
+* ``uniform`` writes the translated program's uniform (renamed where the
+  translation renamed it);
+* ``probe`` reads the framebuffer back (``glReadPixels``) and compares it
+  with piglit's tolerance, as on the interpreter;
+* ``link error`` passes when the translation or the driver rejects the
+  program.
+
+A translation the driver rejects, or a command the GL back end cannot run,
+is a failure with the reason; nothing is retried on the interpreter.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..piglit import read_shader_test
+from ..shader_test import commands as C
+from ..shader_test.execute import Session
+from ..shader_test.runner import (FAIL, FIXED_FUNCTION_FRAGMENT, FIXED_FUNCTION_VERTEX, PASS, PASSTHROUGH_VERTEX,
+                                  SKIP, Outcome, _test_lines, _with_version)
+from .backend import GLFramebuffer, GLProgram, ProgramError
+from .context import shared_context
+
+TARGET = "330 core"
+
+
+def test_sources(test, glsl_version: int) -> list[tuple[str, str, str]]:
+    """(name, text, stage) of the program a test links, the runner's way."""
+    sources = []
+    stages = set()
+    for number, section in enumerate(test.shaders):
+        if section.stage not in ("vertex", "fragment"):
+            raise ProgramError(f"{section.stage} shaders are not supported")
+        ext = "vert" if section.stage == "vertex" else "frag"
+        sources.append((f"{test.path.stem}-{number}.{ext}", _with_version(section.text, glsl_version), section.stage))
+        stages.add(section.stage)
+    if test.passthrough_vertex:
+        sources.append(("passthrough.vert", PASSTHROUGH_VERTEX, "vertex"))
+        stages.add("vertex")
+    if "vertex" not in stages:
+        sources.append(("fixed-function.vert", FIXED_FUNCTION_VERTEX, "vertex"))
+    if "fragment" not in stages:
+        sources.append(("fixed-function.frag", FIXED_FUNCTION_FRAGMENT, "fragment"))
+    return sources
+
+
+class GLSession(Session):
+    """The interpreter runner's command execution, drawing on GL."""
+
+    def execute(self, line: str) -> bool:
+        words = line.split()
+        if words[0] == "clear" and not (len(words) > 1 and words[1] == "color"):
+            self.fb.clear(self.clear_color, 1.0)
+            return True
+        return super().execute(line)
+
+    def _draw(self, words, line) -> bool:
+        if words[1] == "rect":
+            values = C.numbers(line)
+            x, y, w, h = values[:4]
+            if "ortho" in words:
+                x, y = 2 * x / self.fb.width - 1, 2 * y / self.fb.height - 1
+                w, h = 2 * w / self.fb.width, 2 * h / self.fb.height
+            tx, ty, tw, th = (values[4:8] if "tex" in words else (0.0, 0.0, 1.0, 1.0))
+            verts = np.array([[x, y, 0, 1], [x + w, y, 0, 1], [x, y + h, 0, 1], [x + w, y + h, 0, 1]])
+            tex = np.array([[tx, ty, 0, 1], [tx + tw, ty, 0, 1], [tx, ty + th, 0, 1], [tx + tw, ty + th, 0, 1]])
+            attrs = {"piglit_vertex": verts, "gl_Vertex": verts, "piglit_texcoord": tex, "gl_MultiTexCoord0": tex}
+            self.program.draw(self.fb.target, self.state, attrs, 4, "GL_TRIANGLE_STRIP", self.textures)
+            return True
+        if words[1] == "arrays":
+            mode, first, count = words[2], int(words[3]), int(words[4])
+            attrs = {name: data[first:first + count] for name, data in self.vertex_data.columns.items()}
+            self.program.draw(self.fb.target, self.state, attrs, count, mode, self.textures)
+            return True
+        self.last_failure = f"unsupported draw `{line}`"
+        return False
+
+    def _uniform(self, words) -> bool:
+        values = C.parse_uniform_values(words[1], words[3:])
+        self.program.set_uniform(words[2], values)
+        return True  # an inactive uniform: GL ignores location -1
+
+
+def run_shader_test(path, ctx=None) -> Outcome:
+    """Run one test file on GL; never raises."""
+    start = time.perf_counter()
+    try:
+        outcome = _run(Path(path), ctx)
+    except Exception as error:  # a back-end limitation, reported as a failure
+        outcome = Outcome(FAIL, f"{type(error).__name__}: {error}")
+    outcome.seconds = time.perf_counter() - start
+    return outcome
+
+
+def _run(path: Path, ctx) -> Outcome:
+    test = read_shader_test(path)
+    req = C.parse_requirements(test.sections.get("require", []))
+    if req.skip_reason:
+        return Outcome(SKIP, req.skip_reason)
+    lines = [ln for ln in _test_lines(test) if ln and not ln.startswith("#")]
+    link_error_expected = any(ln.startswith("link error") for ln in lines)
+    ctx = ctx or shared_context()
+    try:
+        program = GLProgram(ctx, test_sources(test, req.glsl_version), TARGET, synthesize=False)
+    except ProgramError as error:
+        if link_error_expected:
+            return Outcome(PASS, "link error as expected")
+        return Outcome(FAIL, str(error))
+    if link_error_expected:
+        return Outcome(FAIL, "a link error was expected but the program links")
+    program.reset_uniforms()
+    fb = GLFramebuffer(ctx, req.width, req.height)
+    try:
+        fb.clear((0.0, 0.0, 0.0, 0.0))
+        session = GLSession(program, fb, test)
+        ok, failures = True, []
+        for line in lines:
+            if not session.execute(line):
+                ok = False
+                if len(failures) < 3:
+                    failures.append(session.last_failure)
+    finally:
+        fb.release()
+    return Outcome(PASS) if ok else Outcome(FAIL, "; ".join(failures))
+
+
+def _one(path):
+    outcome = run_shader_test(path)
+    return path, outcome.result, outcome.reason, outcome.seconds
+
+
+def run_cli(args, out=None) -> int:
+    """``glslx shader-test --backend gl``: the interpreter CLI's reporting
+    and exit status, one context per process."""
+    from ..shader_test import cli
+
+    out = out or sys.stdout
+    files = list(args.files)
+    if args.jobs > 1 and len(files) > 1:
+        from multiprocessing import get_context
+
+        with get_context("spawn").Pool(args.jobs) as pool:
+            results = list(cli._report(pool.imap(_one, files), args.json, out))
+    else:
+        results = list(cli._report(map(_one, files), args.json, out))
+    kinds = [r for _, r, _, _ in results]
+    if len(kinds) == 1:
+        return {"pass": cli.EXIT_PASS, "skip": cli.EXIT_SKIP}.get(kinds[0], cli.EXIT_FAIL)
+    return cli.EXIT_FAIL if "fail" in kinds else cli.EXIT_PASS

@@ -1,0 +1,98 @@
+"""``glslx verify a.vert a.frag [--scene FILE] [--out DIR] [--tolerance STEPS[,SHARE]] [--size WxH]``.
+
+Renders the original program on the interpreter and its translation on
+GL over the scene (the lecture's four objects unless ``--scene`` names a
+TOML file), writes ``original.png``, ``translated.png`` and ``diff.png`` into
+``--out`` (default ``verify-out``) and prints the numbers.  The default
+tolerance — 3/255 per channel on all but 0.5 % of the pixels — allows
+the transcendental-precision differences of two float32 implementations (a
+few 1/255 steps) and rasterization differences at silhouette edges (a
+small share of pixels); see :mod:`glslx.verify.compare`.
+
+Exit status: 0 within tolerance, 1 outside it (or a program either back
+end cannot run), 2 usage or I/O error.  Progress goes to stderr, one line
+per object and back end.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+EXIT_PASS, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+
+
+def add_parser(subparsers) -> None:
+    parser = subparsers.add_parser("verify", help="render a program on the interpreter and its translation on GL")
+    parser.add_argument("vertex", metavar="VERT", help="vertex shader of the legacy program")
+    parser.add_argument("fragment", metavar="FRAG", help="fragment shader of the legacy program")
+    parser.add_argument("--scene", metavar="FILE", help="scene TOML (default: the lecture's four objects)")
+    parser.add_argument("--out", metavar="DIR", default="verify-out", help="where the PNGs go (default verify-out)")
+    parser.add_argument("--tolerance", metavar="STEPS[,SHARE]", default=None,
+                        help="per-channel 0..255 steps, and the share of pixels allowed over them (default 3,0.5%%)")
+    parser.add_argument("--size", metavar="WxH", help="image size (overrides the scene's)")
+    parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    parser.add_argument("--quiet", action="store_true", help="no progress lines")
+    parser.set_defaults(run=run)
+
+
+def _size(text: str) -> tuple[int, int]:
+    w, sep, h = text.lower().partition("x")
+    if not sep or not w.isdigit() or not h.isdigit() or not (0 < int(w) <= 8192 and 0 < int(h) <= 8192):
+        raise ValueError(f"--size {text!r}: write WIDTHxHEIGHT in pixels, e.g. 512x512")
+    return int(w), int(h)
+
+
+def run(args, out=None) -> int:
+    out = out or sys.stdout
+    try:
+        texts = [Path(p).read_text() for p in (args.vertex, args.fragment)]
+    except OSError as error:
+        print(f"glslx: error: cannot read {error.filename}: {error.strerror}", file=sys.stderr)
+        return EXIT_USAGE
+    from .compare import Tolerance
+    from .scene import SceneError, default_scene, load_scene
+
+    try:
+        tolerance = Tolerance.parse(args.tolerance) if args.tolerance else Tolerance()
+        size = _size(args.size) if args.size else None
+        scene = load_scene(args.scene) if args.scene else default_scene()
+    except (ValueError, SceneError) as error:
+        print(f"glslx: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    if size:
+        scene.width, scene.height = size
+    from .run import stderr_progress, verify
+
+    names = (Path(args.vertex).name, Path(args.fragment).name)
+    result = verify(texts[0], texts[1], scene, args.out, tolerance,
+                    None if args.quiet else stderr_progress, names=names)
+    if args.json:
+        payload = {"passed": result.passed, "error": result.error, "renderer": result.renderer,
+                   "scene": scene.name, "size": [scene.width, scene.height],
+                   "comparison": result.comparison.as_dict() if result.comparison else None,
+                   "images": {k: str(v) for k, v in result.images.items()},
+                   "seconds": {k: round(v, 3) for k, v in result.seconds.items()}}
+        out.write(json.dumps(payload) + "\n")
+    else:
+        out.write(f"{args.vertex} + {args.fragment} on {scene.name} ({scene.width}x{scene.height}), "
+                  f"GL: {result.renderer or 'n/a'}\n{result.summary()}\n")
+        for kind, path in result.images.items():
+            out.write(f"  {kind}: {path}\n")
+    return EXIT_PASS if result.passed else EXIT_FAIL
+
+
+def main(argv=None) -> int:
+    """Run as ``python -m glslx.verify.cli`` (the same arguments)."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="glslx")
+    add_parser(parser.add_subparsers(dest="command", required=True))
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args(["verify"] + argv if argv[:1] != ["verify"] else argv)
+    return args.run(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -45,7 +45,7 @@ def _frames(render, count: int) -> list[float]:
 def measure(interp_frames: int, gl_frames: int, size: int) -> dict:
     from glslx.gl.context import describe, renderer, shared_context
     from glslx.verify.compare import compare
-    from glslx.verify.run import render_gl, render_interpreter
+    from glslx.verify.run import prepare_gl, prepare_interpreter
     from glslx.verify.scene import sphere_scene
 
     ctx = shared_context()
@@ -54,10 +54,16 @@ def measure(interp_frames: int, gl_frames: int, size: int) -> dict:
     for label, stem in PROGRAMS.items():
         vs = (ROOT / "corpus/lambert" / f"{stem}.vert").read_text()
         fs = (ROOT / "corpus/lambert" / f"{stem}.frag").read_text()
-        original = render_interpreter(vs, fs, scene)  # warm: compile once
-        translated = render_gl(vs, fs, scene, ctx)
-        interp = _frames(lambda: render_interpreter(vs, fs, scene), interp_frames)
-        gl = _frames(lambda: render_gl(vs, fs, scene, ctx), gl_frames)
+        # Compile once per back end; a frame is clear + draw + read back only.
+        interp_program = prepare_interpreter(vs, fs)
+        gl_program = prepare_gl(vs, fs, ctx)
+        try:
+            original = interp_program.render(scene)  # warm-up frames
+            translated = gl_program.render(scene)
+            interp = _frames(lambda: interp_program.render(scene), interp_frames)
+            gl = _frames(lambda: gl_program.render(scene), gl_frames)
+        finally:
+            gl_program.release()
         m_interp, m_gl = statistics.median(interp), statistics.median(gl)
         diff = compare(original, translated)
         rows.append({"shading": label, "program": f"corpus/lambert/{stem}.vert+frag",

@@ -10,7 +10,9 @@ fragment stage and the framebuffer writes, after OpenGL 2.1 chapters 2-4.
   back-facing polygon gets ``gl_BackColor``, otherwise ``gl_FrontColor``;
   §2.14.6 "the color components ... are clamped to [0, 1]"
   (``CLAMP_VERTEX_COLOR`` is ``TRUE`` by default);
-* the fragment stage runs once for every fragment of the draw, in 2x2 quads;
+* the fragment stage runs once per draw for all its fragments, in 2x2 quads when it
+  takes derivatives; with the depth test and no discard or gl_FragDepth only the
+  fragments the depth test keeps are shaded (shading has no other effect);
 * §4.1.5 depth test ``LESS`` when enabled ("passes if the incoming z value
   is less than the stored z value"); §4.1.6 / §4.3 colour writes to an
   RGBA8 buffer: clamped to [0, 1] and quantised to 8 bits per channel.
@@ -24,7 +26,7 @@ import numpy as np
 
 from . import values as V
 from .compile import StageProgram
-from .raster import VIEW_VOLUME, Viewport, clip_polygon, rasterize_triangle, signed_area
+from .raster import VIEW_VOLUME, Triangles, Viewport, clip_polygon, rasterize_many, signed_area, signed_areas, spreader
 from .state import FixedFunctionState
 from ..types import ScalarKind, vector_of
 
@@ -200,26 +202,51 @@ def draw(program: LinkedProgram, fb: Framebuffer, state: FixedFunctionState, att
         distances = np.concatenate([distances, np.broadcast_to(eye, (count, 4)) @ planes.T], axis=1)
     vertex_data = np.concatenate([position, flat], axis=1)
     viewport = Viewport(0, 0, fb.width, fb.height, *state.depth_range)
-    pieces = []
-    for (a, b, c), provoking in assemble(mode, count):
-        tri = [a, b, c]
-        data = vertex_data[tri]
-        if state.flat_shading:
-            data = _flatten_colours(data, vertex_data[provoking], layout)
-        d = distances[tri]
-        polygon = data if np.all(d >= 0) else clip_polygon(data, d)
-        if len(polygon) < 3:
-            continue
-        window = viewport.to_window(polygon[:, :4])
-        front = signed_area(window) > 0
-        for k in range(1, len(polygon) - 1):
-            idx = [0, k, k + 1]
-            frags = rasterize_triangle(window[idx], fb.width, fb.height)
-            if frags is not None:
-                pieces.append((frags, polygon[idx, 4:], front))
-    if not pieces:
+    corners, provoking = assemble_arrays(mode, count)
+    if corners.shape[0] == 0:
         return
-    _shade_and_write(program, fb, state, pieces, layout, textures)
+    data = vertex_data[corners]  # (T, 3, 4 + K)
+    if state.flat_shading:
+        data = _flatten_colours_many(data, vertex_data[provoking], layout)
+    d = distances[corners]
+    unclipped = np.all(d >= 0, axis=(1, 2))
+    if np.all(unclipped):
+        window = viewport.to_window(data[:, :, :4].reshape(-1, 4)).reshape(-1, 3, 4)
+        with np.errstate(all="ignore"):
+            front = signed_areas(window) > 0
+        attrs = data[:, :, 4:]
+    else:
+        windows, attr_list, fronts = [], [], []
+        for t in range(corners.shape[0]):
+            if unclipped[t]:
+                polygon = data[t]
+            else:
+                polygon = clip_polygon(data[t], d[t])
+                if len(polygon) < 3:
+                    continue
+            win = viewport.to_window(polygon[:, :4])
+            is_front = signed_area(win) > 0
+            for k in range(1, len(polygon) - 1):
+                idx = [0, k, k + 1]
+                windows.append(win[idx])
+                attr_list.append(polygon[idx, 4:])
+                fronts.append(is_front)
+        if not windows:
+            return
+        window, attrs, front = np.stack(windows), np.stack(attr_list), np.array(fronts, bool)
+    _rasterize_shade_write(program, fb, state, Triangles.setup(window), attrs, front, layout, textures)
+
+
+def assemble_arrays(mode: str, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`assemble` as arrays: (T, 3) corner indices and (T,) provoking vertices."""
+    if mode == "GL_TRIANGLES":
+        t = max((count - 2 + 2) // 3, 0) if count >= 3 else 0
+        base = np.arange(t) * 3
+        return base[:, None] + np.arange(3)[None, :], base + 2
+    tris = assemble(mode, count)
+    if not tris:
+        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+    return np.array([c for c, _ in tris], np.int64), np.array([v for _, v in tris], np.int64)
 
 
 def _default_attribute(t):
@@ -245,65 +272,225 @@ def _attribute_value(data: np.ndarray, t, fd):
     return full[:, :t.components].astype(V.numpy_dtype(t.base, fd))
 
 
-def _flatten_colours(data, provoking_row, layout):
+def _flatten_colours_many(data, provoking_rows, layout):
+    """Flat shading (§2.14.7) of (T, 3, C) triangles: every corner takes the colours of
+    its triangle's (T, C) provoking row."""
     data = data.copy()
     offset = 4
     for name, shape, is_colour in layout:
         width = int(np.prod(shape)) * (2 if is_colour else 1)
         if is_colour:
-            data[:, offset:offset + width] = provoking_row[offset:offset + width]
+            data[:, :, offset:offset + width] = provoking_rows[:, None, offset:offset + width]
         offset += width
     return data
 
 
-def _shade_and_write(program, fb, state, pieces, layout, textures):
-    fd = program.float_dtype
-    counts = [p[0].x.size for p in pieces]
-    n = sum(counts)
-    interpolated = np.concatenate([p[0].weights @ p[1] for p in pieces], axis=0)
-    front = np.concatenate([np.full(c, p[2]) for c, p in zip(counts, pieces)])
-    x = np.concatenate([p[0].x for p in pieces])
-    y = np.concatenate([p[0].y for p in pieces])
-    z = np.concatenate([p[0].z for p in pieces])
-    inv_w = np.concatenate([p[0].inv_w for p in pieces])
-    covered = np.concatenate([p[0].covered for p in pieces])
-    fglobals = program.stage_uniforms(state, n, "fragment")
-    offset = 0
+_DERIVATIVE_FUNCTIONS = ("dFdx", "dFdy", "fwidth")
+
+
+def fragment_traits(program: LinkedProgram) -> tuple[bool, bool]:
+    """(may discard, may need derivatives) of the fragment stage: a
+    ``discard`` anywhere, and a call of a derivative or texture function
+    (implicit LOD comes from derivatives) anywhere in its shaders."""
+    traits = getattr(program, "_fragment_traits", None)
+    if traits is None:
+        from ..ast import nodes as ast
+        from ..ast.visit import walk
+
+        discard = derivatives = False
+        for fe in program.fragment_shaders:
+            discard = discard or any(isinstance(node, ast.DiscardStatement) for node in walk(fe.unit))
+            for callee in fe.analysis.callee_of.values():
+                name = getattr(callee, "name", "") or ""
+                if name in _DERIVATIVE_FUNCTIONS or name.startswith(("texture", "shadow")):
+                    derivatives = True
+        traits = (discard, derivatives)
+        program._fragment_traits = traits
+    return traits
+
+
+def _depth_winners(pid: np.ndarray, depth: np.ndarray, stored: np.ndarray) -> np.ndarray:
+    """Which of the fragments (in draw order; at most one per pixel per
+    triangle) are left in the framebuffer by the sequential ``LESS`` depth
+    test: per pixel the first fragment of least depth, if that is less than
+    the stored depth.  ``stored`` is the flat depth buffer."""
+    best = stored.copy()
+    np.fmin.at(best, pid, depth)
+    won = depth == best[pid]
+    won &= depth < stored[pid]
+    picked = pid[won]
+    if picked.size and np.bincount(picked, minlength=stored.size).max() > 1:  # equal depths: the first
+        seq = np.nonzero(won)[0]
+        first = np.full(stored.size, depth.size, np.int64)
+        np.minimum.at(first, picked, seq)
+        won[seq[first[picked] != seq]] = False
+    return won
+
+
+def _last_writers(pid: np.ndarray, size: int) -> np.ndarray:
+    """Without the depth test: per pixel the last fragment in draw order."""
+    last = np.full(size, -1, np.int64)
+    seq = np.arange(pid.size)
+    np.maximum.at(last, pid, seq)
+    return last[pid] == seq
+
+
+def _quads(tris, tri, x, y, width, height, owner=None):
+    """Every 2x2 quad (of its triangle) holding one of the fragments given,
+    whole, in quad order (x, y), (x+1, y), (x, y+1), (x+1, y+1), triangle
+    by triangle: (tri, x, y, covered, edges).  ``covered``: inside the
+    triangle and the window, or, with ``owner`` (flat pixel -> triangle),
+    the pixels whose owner is the quad's triangle."""
+    qw, qh = (width + 2) // 2, (height + 2) // 2
+    keys = np.unique((tri * qh + (y >> 1)) * qw + (x >> 1))
+    qtri, rest = np.divmod(keys, qw * qh)
+    qy, qx = np.divmod(rest, qw)
+    tri4 = np.repeat(qtri, 4)
+    x4 = (qx[:, None] * 2 + np.array([0, 1, 0, 1])).reshape(-1)
+    y4 = (qy[:, None] * 2 + np.array([0, 0, 1, 1])).reshape(-1)
+    edges = tris.edges(tri4, x4 + 0.5, y4 + 0.5)
+    on_screen = (x4 < width) & (y4 < height)
+    if owner is None:
+        covered = tris.inside(tri4, edges) & on_screen
+    else:
+        pid = np.where(on_screen, y4 * width + x4, 0)
+        covered = on_screen & (owner[pid] == tri4)
+    return tri4, x4, y4, covered, edges
+
+
+def _needed_columns(layout, two_side: bool, total: int) -> np.ndarray:
+    """The interpolated columns the fragment stage gets (back colours only with two-sided colour)."""
+    columns, offset = [], 0
     for name, shape, is_colour in layout:
         width = int(np.prod(shape))
+        columns.extend(range(offset, offset + width))
+        offset += width
         if is_colour:
-            front_value = interpolated[:, offset:offset + width]
-            back_value = interpolated[:, offset + width:offset + 2 * width]
-            chosen = np.where(front[:, None] | (not state.two_side), front_value, back_value)
-            fglobals[name] = chosen.astype(fd)
-            offset += 2 * width
-        else:
-            fglobals[name] = interpolated[:, offset:offset + width].reshape((n,) + tuple(shape)).astype(fd)
+            if two_side:
+                columns.extend(range(offset, offset + width))
             offset += width
+    return np.array(columns, np.int64)
+
+
+def _rasterize_shade_write(program, fb, state, tris, attrs, front_of, layout, textures):
+    """Rasterize all triangles of a draw, run the fragment stage once for
+    the fragments that matter and write the framebuffer.
+
+    With the depth test on and a fragment stage that neither discards nor
+    writes gl_FragDepth, the fragments left by the depth test are known
+    before shading (shading has no other effect), so only those are shaded
+    (with their quads' helper pixels when the stage takes derivatives).
+    Otherwise every fragment is shaded and the test runs after."""
+    width, height = fb.width, fb.height
+    size = width * height
+    fd = program.float_dtype
+    tri, x, y, edges = rasterize_many(tris, width, height)
+    if tri.size == 0:
+        return
+    discard, derivatives = fragment_traits(program)
+    writes_depth = "gl_FragDepth" in program.fragment_written
+    count = tris.p.shape[0]
+    pz = np.ascontiguousarray(tris.p[:, :, 2])
+    stored = fb.depth.reshape(-1)  # read only (a copy where the buffer is not contiguous)
+    early = state.depth_test and not discard and not writes_depth
+    covered = lam = None
+    if early:
+        spread = spreader(tri, count)
+        lam = tris.lambdas(tri, edges, spread)
+        corner_z = spread(pz)
+        z = lam[0] * corner_z[:, 0] + lam[1] * corner_z[:, 1] + lam[2] * corner_z[:, 2]
+        won = _depth_winners(y * width + x, z, stored)
+        tri, x, y = tri[won], x[won], y[won]
+        if tri.size == 0:
+            return
+        if derivatives:
+            owner = np.full(size, -1, np.int64)
+            owner[y * width + x] = tri
+            tri, x, y, covered, edges = _quads(tris, tri, x, y, width, height, owner)
+            lam = None
+        else:
+            lam, z = [v[won] for v in lam], z[won]
+    elif derivatives:
+        tri, x, y, covered, edges = _quads(tris, tri, x, y, width, height)
+    spread = spreader(tri, count)
+    if lam is None or not early:
+        lam = tris.lambdas(tri, edges, spread)
+        corner_z = spread(pz)
+        z = lam[0] * corner_z[:, 0] + lam[1] * corner_z[:, 1] + lam[2] * corner_z[:, 2]
+    n = tri.size
+    # Perspective-correct weights: f_i (1/w_i) / sum_j f_j (1/w_j), in corner order p.
+    corner_w = spread(np.ascontiguousarray(tris.p[:, :, 3]))
+    weights = [lam[k] * corner_w[:, k] for k in range(3)]
+    inv_w = weights[0] + weights[1] + weights[2]
+    safe = np.where(inv_w == 0, 1, inv_w)
+    front = np.take(front_of, tri)
+    fglobals = program.stage_uniforms(state, n, "fragment")
+    needed = _needed_columns(layout, state.two_side, attrs.shape[2])
+    interpolated = None
+    if needed.size:
+        # The attributes in corner order p, only the columns the fragment stage reads.
+        per_tri = attrs[:, :, needed]
+        # (float64, so that an attribute equal at the corners stays exact in float32)
+        per_tri = np.where(tris.swapped[:, None, None], per_tri[:, [0, 2, 1]], per_tri)
+        w = np.stack(weights, axis=1)
+        w /= safe[:, None]
+        packed = np.einsum("ni,nik->nk", w, spread(per_tri))
+        if needed.size == attrs.shape[2]:
+            interpolated = packed.astype(fd)
+        else:
+            interpolated = np.zeros((n, attrs.shape[2]), fd)
+            interpolated[:, needed] = packed
+    offset = 0
+    for name, shape, is_colour in layout:
+        width_k = int(np.prod(shape))
+        if is_colour:
+            front_value = interpolated[:, offset:offset + width_k]
+            if state.two_side:
+                back_value = interpolated[:, offset + width_k:offset + 2 * width_k]
+                chosen = np.where(front[:, None], front_value, back_value)
+            else:
+                chosen = front_value
+            fglobals[name] = chosen
+            offset += 2 * width_k
+        else:
+            fglobals[name] = interpolated[:, offset:offset + width_k].reshape((n,) + tuple(shape))
+            offset += width_k
     fglobals["gl_FragCoord"] = np.stack([x + 0.5, y + 0.5, z, inv_w], axis=1).astype(fd)
     fglobals["gl_FrontFacing"] = front
     fglobals["gl_PointCoord"] = np.zeros((n, 2), fd)
-    fctx = program.fragment.run(n, fglobals, textures=textures, quads=True, is_fragment=True)
+    fctx = program.fragment.run(n, fglobals, textures=textures, quads=derivatives, is_fragment=True)
     out = fctx.globals
     if "gl_FragColor" in program.fragment_written or "gl_FragData" not in out:
         color = out.get("gl_FragColor")
     else:
         color = np.asarray(out["gl_FragData"])[:, 0]
-    color = np.zeros((n, 4)) if color is None else np.broadcast_to(np.asarray(color, float), (n, 4))
-    if "gl_FragDepth" in program.fragment_written:
+    if color is None:
+        color = np.zeros((n, 4))
+    if writes_depth:
         depth = np.clip(np.broadcast_to(np.asarray(out["gl_FragDepth"], float), (n,)), 0, 1)
     else:
         depth = z
-    keep = covered & ~fctx.discarded
-    color = quantise(color)
-    start = 0
-    for count in counts:
-        sl = slice(start, start + count)
-        start += count
-        k = keep[sl]
-        px, py, c, d = x[sl][k], y[sl][k], color[sl][k], depth[sl][k]
-        if state.depth_test:
-            passed = d < fb.depth[py, px]
-            px, py, c, d = px[passed], py[passed], c[passed], d[passed]
-            fb.depth[py, px] = d
-        fb.color[py, px] = c
+    keep = ~fctx.discarded
+    if covered is not None:
+        keep &= covered
+    if not early:
+        idx = np.nonzero(keep)[0]
+        pid = y[idx] * width + x[idx]
+        won = _depth_winners(pid, depth[idx], stored) if state.depth_test else _last_writers(pid, size)
+        keep = idx[won]
+    elif not keep.all():
+        keep = np.nonzero(keep)[0]
+    else:
+        keep = slice(None)
+    px, py = x[keep], y[keep]
+    color = quantise(np.asarray(np.broadcast_to(np.asarray(color), (n, 4))[keep], float))
+    pid = py * width + px
+    if fb.color.flags.c_contiguous:
+        fb.color.reshape(-1, 4)[pid] = color
+    else:
+        fb.color[py, px] = color
+    if state.depth_test:
+        if fb.depth.flags.c_contiguous:
+            fb.depth.reshape(-1)[pid] = depth[keep]
+        else:
+            fb.depth[py, px] = depth[keep]

@@ -80,51 +80,112 @@ def _set_interp_uniforms(program, uniforms: dict) -> None:
             program.uniforms[path[0]] = _set_path(program.uniforms[path[0]], t, path[1:], list(values))
 
 
+class InterpreterRenderer:
+    """A program compiled once for the interpreter; :meth:`render` draws a
+    scene with it (clear + draw + read back) as many times as wanted."""
+
+    def __init__(self, vertex_text: str, fragment_text: str, names=("program.vert", "program.frag")):
+        self.program = _interp_program(vertex_text, fragment_text, names)
+
+    def render(self, scene: Scene, progress=None) -> np.ndarray:
+        """(h, w, 4) uint8, row 0 at the bottom."""
+        from ..interp.pipeline import Framebuffer, draw
+
+        program = self.program
+        _set_interp_uniforms(program, scene.uniforms)
+        textures = _interp_textures(scene)
+        fb = Framebuffer(scene.width, scene.height)
+        fb.clear(scene.background)
+        for i, obj in enumerate(scene.objects):
+            _progress(progress, f"interpreter: {obj.mesh.name} ({i + 1}/{len(scene.objects)}, "
+                                f"{obj.mesh.triangle_count} triangles)")
+            attrs = obj.mesh.unindexed()
+            draw(program, fb, scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES",
+                 textures)
+        # Every stored colour is quantised (k / 255, clamped), so this is round(clip(c) * 255).
+        scaled = np.multiply(fb.color, 255.0)
+        scaled += 0.5
+        return scaled.astype(np.uint8)
+
+
+def prepare_interpreter(vertex_text: str, fragment_text: str,
+                        names=("program.vert", "program.frag")) -> InterpreterRenderer:
+    """The original program compiled once for the interpreter (front end,
+    analysis, closures); ``.render(scene)`` draws a frame."""
+    return InterpreterRenderer(vertex_text, fragment_text, names)
+
+
 def render_interpreter(vertex_text: str, fragment_text: str, scene: Scene, progress=None,
                        names=("program.vert", "program.frag")) -> np.ndarray:
     """The original program on the interpreter: (h, w, 4) uint8, row 0 at the bottom."""
-    from ..interp.pipeline import Framebuffer, draw
-
-    program = _interp_program(vertex_text, fragment_text, names)
-    _set_interp_uniforms(program, scene.uniforms)
-    textures = _interp_textures(scene)
-    fb = Framebuffer(scene.width, scene.height)
-    fb.clear(scene.background)
-    for i, obj in enumerate(scene.objects):
-        _progress(progress, f"interpreter: {obj.mesh.name} ({i + 1}/{len(scene.objects)}, "
-                            f"{obj.mesh.triangle_count} triangles)")
-        attrs = obj.mesh.unindexed()
-        draw(program, fb, scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES", textures)
-    return np.round(np.clip(fb.color, 0, 1) * 255).astype(np.uint8)
+    return prepare_interpreter(vertex_text, fragment_text, names).render(scene, progress)
 
 
-def render_gl(vertex_text: str, fragment_text: str, scene: Scene, ctx=None, progress=None,
-              names=("program.vert", "program.frag")) -> np.ndarray:
-    """The translation on GL: (h, w, 4) uint8, row 0 at the bottom."""
-    from ..gl.backend import GLProgram
-    from ..gl.context import shared_context
-    from ..gl.render import RenderTarget
-    from ..interp.texture import Texture
+class GLRenderer:
+    """A program translated and linked once on ``ctx``; :meth:`render`
+    draws a scene with it (clear + draw + read back) as many times as
+    wanted.  The render target is kept between frames of the same size;
+    :meth:`release` frees it."""
 
-    ctx = ctx or shared_context()
-    program = GLProgram(ctx, [(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")])
-    program.reset_uniforms()
-    for name, values in scene.uniforms.items():
-        program.set_uniform(name, values)
-    textures = {t.unit: Texture("2D", [np.asarray(t.image, float)[None]], min_filter=t.filter,
-                                mag_filter=t.filter, wrap=["repeat"] * 3) for t in scene.textures}
-    target = RenderTarget(ctx, scene.width, scene.height)
-    try:
+    def __init__(self, vertex_text: str, fragment_text: str, ctx=None, names=("program.vert", "program.frag")):
+        from ..gl.backend import GLProgram
+        from ..gl.context import shared_context
+
+        self.ctx = ctx or shared_context()
+        self.program = GLProgram(self.ctx, [(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")])
+        self._target = None
+        self._target_size = None
+
+    def _target_for(self, width: int, height: int):
+        from ..gl.render import RenderTarget
+
+        if self._target is not None and self._target_size != (width, height):
+            self.release()
+        if self._target is None:
+            self._target = RenderTarget(self.ctx, width, height)
+            self._target_size = (width, height)
+        return self._target
+
+    def render(self, scene: Scene, progress=None) -> np.ndarray:
+        """(h, w, 4) uint8, row 0 at the bottom."""
+        from ..interp.texture import Texture
+
+        program = self.program
+        program.reset_uniforms()
+        for name, values in scene.uniforms.items():
+            program.set_uniform(name, values)
+        textures = {t.unit: Texture("2D", [np.asarray(t.image, float)[None]], min_filter=t.filter,
+                                    mag_filter=t.filter, wrap=["repeat"] * 3) for t in scene.textures}
+        target = self._target_for(scene.width, scene.height)
         target.clear(scene.background, 1.0)
         for i, obj in enumerate(scene.objects):
             _progress(progress, f"GL: {obj.mesh.name} ({i + 1}/{len(scene.objects)})")
             attrs = obj.mesh.unindexed()
             program.draw(target, scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]),
                          "GL_TRIANGLES", textures)
-        ctx.finish()
+        self.ctx.finish()
         return target.read_bytes().copy()
+
+    def release(self) -> None:
+        if self._target is not None:
+            self._target.release()
+            self._target = None
+
+
+def prepare_gl(vertex_text: str, fragment_text: str, ctx=None,
+               names=("program.vert", "program.frag")) -> GLRenderer:
+    """The translation linked once on ``ctx``; ``.render(scene)`` draws a frame."""
+    return GLRenderer(vertex_text, fragment_text, ctx, names)
+
+
+def render_gl(vertex_text: str, fragment_text: str, scene: Scene, ctx=None, progress=None,
+              names=("program.vert", "program.frag")) -> np.ndarray:
+    """The translation on GL: (h, w, 4) uint8, row 0 at the bottom."""
+    renderer = prepare_gl(vertex_text, fragment_text, ctx, names)
+    try:
+        return renderer.render(scene, progress)
     finally:
-        target.release()
+        renderer.release()
 
 
 def write_png(path: Path, image: np.ndarray) -> None:

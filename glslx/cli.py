@@ -94,6 +94,9 @@ def _parser() -> argparse.ArgumentParser:
     from .verify.cli import add_parser as add_verify_parser
 
     add_verify_parser(commands)
+    from .bench.cli import add_parser as add_bench_parser
+
+    add_bench_parser(commands)
     rule = commands.add_parser("rule", help="explain a lint rule")
     rule.add_argument("rule", nargs="?", metavar="CODE|NAME", help="a rule code (W007) or name (bool-uniform)")
     rule.add_argument("--all", action="store_true", help="print every rule's page")
@@ -280,7 +283,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
     try:
-        if args.command in ("shader-test", "translate", "verify"):
+        if args.command in ("shader-test", "translate", "verify", "bench"):
             return args.run(args)
         if args.command == "check":
             return run_check(args)

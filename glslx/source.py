@@ -40,21 +40,28 @@ class Expansion:
         return out
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, init=False)
 class Span:
     """Half-open range ``[start, end)`` of offsets into a :class:`SourceFile`.
 
     Text produced by a macro expansion maps to the span of the outermost
     invocation; ``expansion`` then records which macro produced it.
+    A span whose end is before its start is rejected (``ValueError``).
     """
 
     start: int
     end: int
     expansion: Expansion | None = None
 
-    def __post_init__(self) -> None:
-        if self.end < self.start:
-            raise ValueError(f"span end {self.end} before start {self.start}")
+    def __init__(self, start: int, end: int, expansion: Expansion | None = None) -> None:
+        # Hand-written (the fields are set through their slot descriptors):
+        # spans are made for every token and node, and the generated frozen
+        # ``__init__`` costs about twice as much.
+        if end < start:
+            raise ValueError(f"span end {end} before start {start}")
+        _set_start(self, start)
+        _set_end(self, end)
+        _set_expansion(self, expansion)
 
     def join(self, other: "Span") -> "Span":
         """The smallest span covering both (keeps this span's expansion)."""
@@ -62,6 +69,11 @@ class Span:
 
     def __len__(self) -> int:
         return self.end - self.start
+
+
+_set_start = Span.start.__set__
+_set_end = Span.end.__set__
+_set_expansion = Span.expansion.__set__
 
 
 @dataclass(frozen=True, slots=True)

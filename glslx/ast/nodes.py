@@ -117,7 +117,10 @@ class FullySpecifiedType(Node):
     @property
     def words(self) -> tuple[str, ...]:
         """The keyword qualifiers, in order (layouts left out)."""
-        return tuple(q.word for q in self.qualifiers if isinstance(q, Qualifier))
+        qualifiers = self.qualifiers
+        if not qualifiers:
+            return ()
+        return tuple([q.word for q in qualifiers if isinstance(q, Qualifier)])
 
     @property
     def layout_items(self) -> list[LayoutItem]:

@@ -109,11 +109,12 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks):
         function hiding in GLSL 1.20+ (returns ``None`` when a function
         name hides it or it is undeclared)."""
         scope: Optional[Scope] = self.scope
-        separate = self.separate_function_namespace
+        separate = not self.es and self.number < 120  # separate_function_namespace
         while scope is not None:
-            if isinstance(scope, BuiltinScope):
-                scope.fill(name)
             symbol = scope.names.get(name)
+            if symbol is None and scope.parent is None and isinstance(scope, BuiltinScope):
+                scope.fill(name)
+                symbol = scope.names.get(name)
             if symbol is not None:
                 return symbol
             if not separate and name in scope.functions:

@@ -206,7 +206,14 @@ def from_literal(value: "bool | int | float", type: Type) -> ConstValue:
     float32."""
     if not type.is_scalar:
         raise ConstantError(f"a literal has a scalar type, not {type}")
-    return ConstValue(type, (convert(value, type.base),))
+    kind = type.base
+    cls = value.__class__
+    # Fast paths: what ``convert`` does for a literal of its own kind.
+    if kind is _FLOAT and cls is float:
+        return ConstValue(type, (round_float32(value),))
+    if kind is _INT and cls is int:
+        return ConstValue(type, (wrap_int(value),))
+    return ConstValue(type, (convert(value, kind),))
 
 
 def _guarded(fold: Callable) -> Callable:

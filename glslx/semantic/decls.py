@@ -222,6 +222,8 @@ class DeclarationChecks:
     # Qualifiers
 
     def has_precision(self, full: ast.FullySpecifiedType) -> bool:
+        if not full.qualifiers:
+            return False
         return any(w in PRECISION_WORDS for w in full.words)
 
     def check_precision_target(self, full: ast.FullySpecifiedType, t: Type) -> None:
@@ -250,6 +252,8 @@ class DeclarationChecks:
     def check_qualifier_words(self, full: ast.FullySpecifiedType, *, where: str) -> tuple[str, ...]:
         """Check the qualifier keywords of a declaration (``where`` is
         ``global``, ``local``, ``parameter`` or ``return``) and return them."""
+        if not full.qualifiers:
+            return ()
         words = full.words
         for q in full.qualifiers:
             if isinstance(q, ast.LayoutQualifier) and not self.at_least(140, 300):
@@ -283,7 +287,7 @@ class DeclarationChecks:
         words = self.check_qualifier_words(full, where="global" if is_global else "local")
         base = self.resolve_type(full.specifier)
         self.check_precision_target(full, base)
-        storage = next((w for w in words if w in STORAGE_WORDS), None)
+        storage = next((w for w in words if w in STORAGE_WORDS), None) if words else None
         if not decl.declarators:
             if storage is not None and full.specifier.struct is None:
                 self.warning("E020", full.span, "this declaration declares nothing",
@@ -377,7 +381,7 @@ class DeclarationChecks:
                        help="give it a value: `const float x = 1.0;`")
         if self.redeclare_unsized_array(declarator, vtype):
             return
-        qualifiers = tuple(w for w in words)
+        qualifiers = tuple(words)
         symbol = Symbol(name, VARIABLE, vtype, qualifiers, declarator, declarator.name_span,
                         is_global=is_global)
         self.declare(symbol, declarator.name_span, declarator)

@@ -30,6 +30,10 @@ _RESERVED_BEFORE_130 = ("%", "<<", ">>", "&", "|", "^")
 _ARITHMETIC = ("+", "-", "*", "/")
 
 
+#: ``expr`` dispatch: (checker class, node class) -> the unbound ``expr_*`` method or None.
+_DISPATCH: dict[tuple[type, type], object] = {}
+
+
 def _describe(t: Type) -> str:
     return "void" if t.is_void else f"`{t}`"
 
@@ -41,12 +45,19 @@ class ExpressionChecks:
     # Dispatch and constants
 
     def expr(self, node: ast.Expr) -> Type:
-        method = getattr(self, "expr_" + type(node).__name__, None)
+        # The ``expr_<class name>`` method, looked up once per (checker class, node class).
+        key = (self.__class__, node.__class__)
+        try:
+            method = _DISPATCH[key]
+        except KeyError:
+            method = _DISPATCH[key] = getattr(self.__class__, "expr_" + node.__class__.__name__, None)
         if method is None:
             self.error("E101", node.span, f"`{type(node).__name__}` expressions are not supported here",
                        help="rewrite the expression with GLSL 1.x operators")
             return self.set_type(node, ERROR_TYPE)
-        return self.set_type(node, method(node))
+        type_ = method(self, node)
+        self.analysis.types[node] = type_
+        return type_
 
     def fold(self, node: ast.Node, function: str, *args) -> None:
         """Mark ``node`` constant and try to evaluate it with the folder."""

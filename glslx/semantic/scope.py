@@ -106,6 +106,10 @@ class Scope:
         return None
 
 
+#: (version, stage, extensions) -> the names that are no built-in there.
+_MISSING: dict[tuple, set[str]] = {}
+
+
 class BuiltinScope(Scope):
     """The outermost scope, filled from the built-in tables on first use of
     each name."""
@@ -117,7 +121,15 @@ class BuiltinScope(Scope):
         self.version = version
         self.stage = stage
         self.extensions = extensions
-        self._missing: set[str] = set()
+        # Names found not to be built-ins depend only on (version, stage,
+        # extensions): the set is shared by every analysis with that key.
+        key = (version, stage, extensions)
+        missing = _MISSING.get(key)
+        if missing is None:
+            missing = set()
+            if len(_MISSING) < 1024:
+                _MISSING[key] = missing
+        self._missing: set[str] = missing
         # ES 1.00 §4.5.3: "The vertex language has the following predeclared
         # globally scoped default precision statements: precision highp
         # float; precision highp int; precision lowp sampler2D; precision
@@ -151,7 +163,7 @@ class BuiltinScope(Scope):
         if sigs:
             self.functions[name] = FunctionGroup(name, [], list(sigs))
             made = True
-        if not made:
+        if not made and len(self._missing) < 100_000:  # bounded: user names of every shader end up here
             self._missing.add(name)
 
 

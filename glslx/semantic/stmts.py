@@ -14,6 +14,9 @@ from ..types import BOOL, Type
 from .analysis import FunctionInfo
 
 
+#: ``statement`` dispatch: (checker class, node class) -> the unbound ``stmt_*`` method or None.
+_DISPATCH: dict[tuple[type, type], object] = {}
+
 class StatementChecks:
     """Mixin of :class:`~glslx.semantic.checker.Checker`."""
 
@@ -67,9 +70,14 @@ class StatementChecks:
             self.statement(statement)
 
     def statement(self, node: ast.Stmt) -> None:
-        method = getattr(self, "stmt_" + type(node).__name__, None)
+        # The ``stmt_<class name>`` method, looked up once per (checker class, node class).
+        key = (self.__class__, node.__class__)
+        try:
+            method = _DISPATCH[key]
+        except KeyError:
+            method = _DISPATCH[key] = getattr(self.__class__, "stmt_" + node.__class__.__name__, None)
         if method is not None:
-            method(node)
+            method(self, node)
 
     def sub_statement(self, node: ast.Stmt) -> None:
         """The body of if/for/while/do: a scope of its own even without

@@ -55,14 +55,27 @@ class GiveUp(Exception):
         self.kind = kind
 
 
-class Lexer:
-    """One compiled alternation of terminals, first alternative wins (as lark's scanner)."""
+#: The group of :attr:`Lexer.scan`'s catch-all alternative (terminal names are upper case).
+BAD_CHARACTER = "bad_character"
 
-    __slots__ = ("match", "allowed", "unless")
+
+class Lexer:
+    """One compiled alternation of terminals, first alternative wins (as lark's scanner).
+
+    ``scan`` iterates over the matches of the same alternation plus a last,
+    catch-all alternative (group :data:`BAD_CHARACTER`, one character): the
+    matches then tile the text, each where the previous one ended, exactly as
+    repeated ``match`` calls would find them (no terminal matches the empty
+    string).
+    """
+
+    __slots__ = ("match", "scan", "allowed", "unless")
 
     def __init__(self, names: tuple[str, ...], patterns: dict[str, str], flags: int, ignore: frozenset[str],
                  unless: dict[str, dict[str, str]]):
-        self.match = re.compile("|".join(f"(?P<{name}>{patterns[name]})" for name in names), flags).match
+        alternation = "|".join(f"(?P<{name}>{patterns[name]})" for name in names)
+        self.match = re.compile(alternation, flags).match
+        self.scan = re.compile(f"{alternation}|(?P<{BAD_CHARACTER}>(?s:.))", flags).finditer
         self.allowed = frozenset(names) - ignore
         self.unless = unless
 
@@ -92,6 +105,18 @@ class Tables:
         self._compiled: dict[tuple, Lexer] = {}  # by terminal set (and "unless" map)
         self._lexers: list[Lexer | None] = [None] * len(self._lexer_specs)
         self.single_lexer = len(set(self.state_lexers)) == 1
+        self._chains: tuple = (None, {})
+
+    def chains(self, callbacks) -> dict:
+        """Memo of pass-through chains for ``callbacks``: (state below, state,
+        token type) -> the state after every pass-through reduction the token
+        causes there (they replace the top state and leave the rest alone, so
+        the result depends on these three only)."""
+        owner, memo = self._chains
+        if owner is not callbacks:
+            memo = {}
+            self._chains = (callbacks, memo)
+        return memo
 
     def lexer(self, index: int) -> Lexer:
         lexer = self._lexers[index]
@@ -243,6 +268,9 @@ def run(tables: Tables, callbacks, text: str, session):
     ``skipping``/``skip_ends_before`` while it skips tokens.
     Raises :class:`GiveUp` where lark's recovery would have given up.
     """
+    start_lexer = tables.lexer(tables.state_lexers[tables.start_state])
+    if tables.single_lexer and start_lexer is tables.lexer(tables.root_lexer):
+        return _run_one_lexer(tables, callbacks, text, session, start_lexer)
     actions = tables.actions
     origins = tables.origins
     sizes = tables.sizes
@@ -369,6 +397,139 @@ def run(tables: Tables, callbacks, text: str, session):
             values.append(callback(children))
             state = actions[stack[-1]][origins[rule]]
             stack.append(state)
+
+    # -- the end of input
+    while True:
+        accepted, unit = _feed_end(tables, callbacks, stack, values)
+        if accepted:
+            return unit
+        if end_errors:
+            raise GiveUp("UnexpectedToken")  # lark stops at a second error at the end
+        end_errors += 1
+        if last is not None:
+            end_token = Token(END, "", last.start_pos, last.end_pos)
+        else:
+            end_token = Token(END, "", 0, 0)
+        session.unexpected(end_token, END, _expected(actions[stack[-1]]), actions, stack, values)
+        last = last_lexed
+
+
+def _run_one_lexer(tables: Tables, callbacks, text: str, session, lexer: Lexer):
+    """:func:`run` for tables whose every state has the root lexer: the tokens
+    do not depend on the parser state, so the text is scanned with one
+    ``finditer``.  Step for step what :func:`run`'s general loop does (a
+    character no terminal matches is a bad character: the root lexer, tried
+    next there, is this lexer)."""
+    actions = tables.actions
+    origins = tables.origins
+    sizes = tables.sizes
+    ignore = tables.ignore
+    words = session.table
+    max_nesting = session.max_nesting
+    max_tokens = session.max_tokens
+    unless = lexer.unless
+    opens = ("LPAREN", "LSQB", "LBRACE")
+    closes = ("RPAREN", "RSQB", "RBRACE")
+    bad = BAD_CHARACTER
+    identifier = "IDENTIFIER"
+    chains = tables.chains(callbacks)
+
+    stack = [tables.start_state]
+    values: list = []
+    append_value = values.append
+    append_state = stack.append
+    depth = 0
+    count = 0
+    skipping = False
+    last = None  # the token $END takes its position from (lark's rule)
+    last_lexed = None
+    end_errors = 0
+
+    for m in lexer.scan(text):
+        kind = m.lastgroup
+        if kind in ignore:
+            continue
+        if kind == bad:
+            start = m.start()
+            session.bad_character(start, text[start])
+            last = last_lexed
+            continue
+        value = m.group()
+        start, pos = m.span()
+        if unless and kind in unless:
+            kind = unless[kind].get(value, kind)
+        if kind == identifier:
+            word = words.get(value)
+            if word is not None:
+                if word is RESERVED:
+                    session.reserved_word(value, start, pos)
+                else:
+                    kind = word
+        elif kind in opens:
+            depth += 1
+            if depth > max_nesting:
+                session.too_deep(start, pos)
+        elif kind in closes:
+            if depth:
+                depth -= 1
+        count += 1
+        if count > max_tokens:
+            session.too_many_tokens(start, pos)
+        token = Token(kind, value, start, pos)
+        last_lexed = token
+        if skipping:
+            if not session.skip_ends_before(kind, actions[stack[-1]]):
+                skipping = session.skipping
+                continue
+            skipping = session.skipping
+        last = token
+
+        # -- feed the token: reduce as the table says, then shift
+        state = stack[-1]
+        while True:
+            act = actions[state].get(kind)
+            if act is None:
+                if session.unexpected(token, kind, _expected(actions[state]), actions, stack, values):
+                    if not _feed_one(tables, callbacks, stack, values, token, kind):
+                        raise GiveUp("UnexpectedToken")
+                skipping = session.skipping
+                last = last_lexed
+                break
+            if act >= 0:
+                append_state(act)
+                append_value(token)
+                break
+            rule = ~act
+            callback = callbacks[rule]
+            if callback is None:  # pass-through ?rules: the value stays, the top state changes
+                below = stack[-2]
+                key = (below, state, kind)
+                target = chains.get(key)
+                if target is None:
+                    below_actions = actions[below]
+                    target = below_actions[origins[rule]]
+                    while True:
+                        follow = actions[target].get(kind)
+                        if follow is None or follow >= 0 or callbacks[~follow] is not None:
+                            break
+                        target = below_actions[origins[~follow]]
+                    chains[key] = target
+                state = stack[-1] = target
+                continue
+            size = sizes[rule]
+            if size == 1:  # the value and the top state are replaced in place
+                values[-1] = callback([values[-1]])
+                state = stack[-1] = actions[stack[-2]][origins[rule]]
+                continue
+            if size:
+                children = values[-size:]
+                del values[-size:]
+                del stack[-size:]
+            else:
+                children = []
+            append_value(callback(children))
+            state = actions[stack[-1]][origins[rule]]
+            append_state(state)
 
     # -- the end of input
     while True:

@@ -114,9 +114,45 @@ _ACTIVE = re.compile(
     r"|(?P<hash>\#\#?)"
     r"|(?P<bad>[^A-Za-z0-9_.+\-*%<>\[\](){}^|&~=!:;,? \t\v\f\r/#\n]+)"
 )
+# Lines of ordinary text (the characters of ``plain``, ``nl`` and ``ws``):
+# what ``scan`` steps through match by match, taken at once when no macro is
+# named there.
+_PLAIN_LINES = re.compile(r"(?:[A-Za-z0-9_.+\-*%<>\[\](){}^|&~=!:;,? \t\v\f\r\n]|/(?![/*]))+")
 _SKIPPED = re.compile(r"^[ \t\v\f\r]*#|/\*|//", re.M)
 _CONDITIONALS = frozenset(("if", "ifdef", "ifndef", "elif", "else", "endif"))
 _FRAGMENT_SUFFIXES = (".frag", ".fs", ".fsh", ".fragment")
+
+
+_PREDEFINED: dict[tuple[Version, bool], dict[str, Macro]] = {}
+
+
+def _predefined_macros(version: Version, fragment: bool) -> dict[str, Macro]:
+    """The predefined macros of ``version`` (and stage), in definition order.
+
+    Built once per (version, stage) and shared: a :class:`Macro` is never
+    changed once made (``#undef`` and ``#define`` replace dictionary entries).
+    """
+    key = (version, fragment)
+    prepared = _PREDEFINED.get(key)
+    if prepared is None:
+        prepared = {}
+
+        def define(name: str, value: str | None, dynamic: str | None = None) -> None:
+            body = [] if value is None else [Tok("num", value, 0, 0)]
+            prepared[name] = Macro(name, None, body, None, predefined=True, dynamic=dynamic)
+
+        define("__LINE__", None, "line")
+        define("__FILE__", None, "file")
+        define("__VERSION__", str(version.number))
+        if version.is_es:
+            define("GL_ES", "1")
+            if fragment:
+                define("GL_FRAGMENT_PRECISION_HIGH", "1")
+        for name in supported_extensions(version):
+            define(name, "1")
+        if len(_PREDEFINED) < 256:  # #version numbers are bounded, but stay small anyway
+            _PREDEFINED[key] = prepared
+    return prepared
 
 
 def preprocess(
@@ -325,22 +361,10 @@ class _Preprocessor:
         reflecting the version number of the OpenGL shading language."
         GLSL ES 1.00 adds ``GL_ES`` (1) and, in fragment shaders with high
         precision, ``GL_FRAGMENT_PRECISION_HIGH`` (1)."""
-        for name in [n for n, m in self.macros.items() if m.predefined]:
-            del self.macros[name]
-
-        def define(name: str, value: str | None, dynamic: str | None = None) -> None:
-            body = [] if value is None else [Tok("num", value, 0, 0)]
-            self.macros[name] = Macro(name, None, body, None, predefined=True, dynamic=dynamic)
-
-        define("__LINE__", None, "line")
-        define("__FILE__", None, "file")
-        define("__VERSION__", str(self.version.number))
-        if self.version.is_es:
-            define("GL_ES", "1")
-            if self.stage == "fragment":
-                define("GL_FRAGMENT_PRECISION_HIGH", "1")
-        for name in supported_extensions(self.version):
-            define(name, "1")
+        macros = self.macros
+        for name in [n for n, m in macros.items() if m.predefined]:
+            del macros[name]
+        macros.update(_predefined_macros(self.version, self.stage == "fragment"))
 
     def scan(self) -> None:
         text = self.text
@@ -348,6 +372,7 @@ class _Preprocessor:
         pos = 0
         at_line_start = True
         match = _ACTIVE.match
+        plain_lines = _PLAIN_LINES.match
         macros = self.macros.keys()
         cuts = self.splicer.cuts
         conditionals = self.conditionals
@@ -360,6 +385,18 @@ class _Preprocessor:
             kind = m.lastgroup
             end = m.end()
             if kind == "nl":
+                if not cuts:
+                    # The following lines of ordinary text at once, when they
+                    # use no macro: what the plain/nl/ws steps would do to
+                    # ``pos``, ``at_line_start`` and the seen flags.
+                    block_end = plain_lines(text, pos).end()
+                    if block_end > end and macros.isdisjoint(find_identifiers(text, pos, block_end)):
+                        block = text[pos:block_end]
+                        if block.strip():
+                            self.seen_content = self.seen_code = True
+                        at_line_start = block.rstrip(" \t\v\f\r")[-1] == "\n"
+                        pos = block_end
+                        continue
                 at_line_start = True
                 if cuts and self.cut_index < len(cuts) and cuts[self.cut_index] <= pos:
                     extra = 0

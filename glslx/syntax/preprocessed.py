@@ -11,6 +11,7 @@ onto the span of the outermost invocation and remembers the
 from __future__ import annotations
 
 import bisect
+from bisect import bisect_right
 from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic
@@ -57,6 +58,8 @@ class Preprocessed:
     pragmas: list[Pragma] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
     _starts: list[int] | None = field(default=None, repr=False)
+    #: (out_start, out_end, orig_start - out_start) of the verbatim piece ``span`` last used
+    _verbatim: tuple[int, int, int] = field(default=(0, 0, 0), repr=False)
 
     def _piece_at(self, out_offset: int) -> Piece | None:
         if self._starts is None:
@@ -79,10 +82,43 @@ class Preprocessed:
         return self._map(out_offset, end=False)[0]
 
     def span(self, out_start: int, out_end: int) -> Span:
-        """Map an output range onto a :class:`Span` of the original file."""
-        start, expansion = self._map(out_start, end=False)
+        """Map an output range onto a :class:`Span` of the original file.
+
+        (What ``_map`` gives for both ends, with one piece lookup when the
+        range lies inside one piece, as almost every token's does, and none
+        when that is the verbatim piece of the previous call.)
+        """
+        low, high, delta = self._verbatim
+        if low <= out_start < out_end <= high:
+            return Span(out_start + delta, out_end + delta)
+        starts = self._starts
+        if starts is None:
+            starts = self._starts = [p.out_start for p in self.pieces]
+        index = bisect_right(starts, out_start) - 1
+        if index < 0:
+            start, expansion = 0, None
+        else:
+            piece = self.pieces[index]
+            expansion = piece.expansion
+            if expansion is not None:
+                start = piece.orig_start
+            else:
+                start = piece.orig_start + min(out_start - piece.out_start, piece.orig_end - piece.orig_start)
         if out_end <= out_start:
             return Span(start, start, expansion)
-        last, last_expansion = self._map(out_end - 1, end=True)
-        end = last if last_expansion is not None else last + 1
+        last_offset = out_end - 1
+        if index < 0 or (index + 1 < len(starts) and starts[index + 1] <= last_offset):
+            index = bisect_right(starts, last_offset) - 1
+            if index < 0:
+                return Span(start, max(start, 1), expansion)
+            piece = self.pieces[index]
+        last_expansion = piece.expansion
+        if last_expansion is not None:
+            end = piece.orig_end
+        else:
+            end = piece.orig_start + min(last_offset - piece.out_start, piece.orig_end - piece.orig_start) + 1
+            if (expansion is None and piece.out_start <= out_start
+                    and piece.out_end - piece.out_start == piece.orig_end - piece.orig_start):
+                high = piece.out_end if index + 1 == len(starts) else min(piece.out_end, starts[index + 1])
+                self._verbatim = (piece.out_start, high, piece.orig_start - piece.out_start)
         return Span(start, max(start, end), expansion or last_expansion)

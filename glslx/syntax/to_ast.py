@@ -47,6 +47,30 @@ def _join(first: Span, last: Span) -> Span:
     return Span(first.start, end, first.expansion or last.expansion)
 
 
+def _identity_tok(token) -> Span:
+    """The span of a token when output offsets are original offsets."""
+    return Span(token.start_pos, token.end_pos)
+
+
+def _identity_from(first, last) -> Span:
+    """``_join`` of the spans of the first and the last child (tokens or
+    nodes) when output offsets are original offsets."""
+    if isinstance(first, Node):
+        span = first.span
+        start = span.start
+        expansion = span.expansion
+    else:
+        start = first.start_pos
+        expansion = None
+    if isinstance(last, Node):
+        span = last.span
+        end = span.end
+        expansion = expansion or span.expansion
+    else:
+        end = last.end_pos
+    return Span(start, end if end >= start else start, expansion)
+
+
 class AstBuilder:
     """LALR callbacks: one method per grammar rule or alias, children in, node out."""
 
@@ -56,6 +80,8 @@ class AstBuilder:
         self.version = Version(110)
         self._paren_sequences: set[int] = set()
         self._span = self._identity_span
+        self._tok = _identity_tok
+        self._from = _identity_from
 
     def begin(self, pp: Preprocessed, sink: DiagnosticSink) -> None:
         if not _BINARY_PRECEDENCE:
@@ -68,7 +94,17 @@ class AstBuilder:
         self._paren_sequences = set()
         pieces = pp.pieces
         identity = len(pieces) == 1 and pieces[0].expansion is None and pieces[0].out_start == pieces[0].orig_start == 0
-        self._span = self._identity_span if identity else pp.span
+        # The span helpers are chosen once per parse (instance attributes
+        # shadowing the general methods): a file whose output is its text
+        # unchanged needs no offset mapping.
+        if identity:
+            self._span = self._identity_span
+            self._tok = _identity_tok
+            self._from = _identity_from
+        else:
+            self._span = pp.span
+            self._tok = self._mapped_tok
+            self._from = self._mapped_from
 
     def end(self) -> None:
         self.pp = None
@@ -79,13 +115,14 @@ class AstBuilder:
     def _identity_span(start: int, end: int) -> Span:
         return Span(start, end)
 
-    def _tok(self, token) -> Span:
+    def _mapped_tok(self, token) -> Span:
+        """The span of a token (set as ``_tok`` for each parse)."""
         return self._span(token.start_pos, token.end_pos)
 
-    def _from(self, first, last) -> Span:
-        """Span from the first to the last child (tokens or nodes)."""
-        a = first.span if isinstance(first, Node) else self._tok(first)
-        b = last.span if isinstance(last, Node) else self._tok(last)
+    def _mapped_from(self, first, last) -> Span:
+        """Span from the first to the last child (tokens or nodes); set as ``_from``."""
+        a = first.span if isinstance(first, Node) else self._span(first.start_pos, first.end_pos)
+        b = last.span if isinstance(last, Node) else self._span(last.start_pos, last.end_pos)
         return _join(a, b)
 
     # -- lists
@@ -111,12 +148,12 @@ class AstBuilder:
 
     def function_declaration(self, c):
         prototype = c[0]
-        prototype.span = _join(prototype.span, self._tok(c[1]))
+        prototype.span = self._from(prototype, c[1])
         return prototype
 
     def variable_declaration(self, c):
         declaration = c[0]
-        declaration.span = _join(declaration.span, self._tok(c[1]))
+        declaration.span = self._from(declaration, c[1])
         return declaration
 
     def declaration_with_declarator(self, c):
@@ -195,8 +232,9 @@ class AstBuilder:
         return LayoutItem(c[0].value, value, self._from(c[0], c[-1]))
 
     def keyword_type(self, c):
-        array = c[1] if len(c) == 2 else None
-        return TypeSpecifier(c[0].value, None, array, self._from(c[0], c[-1]))
+        if len(c) == 1:  # the span of one token joined with itself is that token's span
+            return TypeSpecifier(c[0].value, None, None, self._tok(c[0]))
+        return TypeSpecifier(c[0].value, None, c[1], self._from(c[0], c[1]))
 
     def struct_type(self, c):
         array = c[1] if len(c) == 2 else None
@@ -246,7 +284,7 @@ class AstBuilder:
     def array_append(self, c):
         array = c[0]
         array.sizes.append(c[2] if len(c) == 4 else None)
-        array.span = _join(array.span, self._tok(c[-1]))
+        array.span = self._from(array, c[-1])
         return array
 
     def struct_specifier(self, c):
@@ -358,32 +396,32 @@ class AstBuilder:
         return operands[0]
 
     def unary_op(self, c):
-        return UnaryOp(c[0].value, c[1], _join(self._tok(c[0]), c[1].span))
+        return UnaryOp(c[0].value, c[1], self._from(c[0], c[1]))
 
     def postfix_op(self, c):
-        return PostfixOp(c[1].value, c[0], _join(c[0].span, self._tok(c[1])))
+        return PostfixOp(c[1].value, c[0], self._from(c[0], c[1]))
 
     def identifier(self, c):
         return Identifier(c[0].value, self._tok(c[0]))
 
     def index(self, c):
-        return Index(c[0], c[2], _join(c[0].span, self._tok(c[3])))
+        return Index(c[0], c[2], self._from(c[0], c[3]))
 
     def field_access(self, c):
-        return FieldAccess(c[0], c[2].value, _join(c[0].span, self._tok(c[2])))
+        return FieldAccess(c[0], c[2].value, self._from(c[0], c[2]))
 
     def method_call(self, c):
         arguments = c[4] if len(c) == 6 else []
-        return MethodCall(c[0], c[2].value, arguments, _join(c[0].span, self._tok(c[-1])))
+        return MethodCall(c[0], c[2].value, arguments, self._from(c[0], c[-1]))
 
     def call(self, c):
         callee = Identifier(c[0].value, self._tok(c[0]))
         arguments = c[2] if len(c) == 4 else []
-        return Call(callee, arguments, _join(callee.span, self._tok(c[-1])))
+        return Call(callee, arguments, self._from(callee, c[-1]))
 
     def constructor(self, c):
         arguments = c[2] if len(c) == 4 else []
-        return Constructor(c[0], arguments, _join(c[0].span, self._tok(c[-1])))
+        return Constructor(c[0], arguments, self._from(c[0], c[-1]))
 
     def parenthesized(self, c):
         inner = c[1]

@@ -9,7 +9,7 @@ files/s of each and their ratio (glslx's front end alone, and the full check
 with semantic analysis), and the cold start of ``glslx check`` on
 one small file (a new process each time, the grammar cache warm).
 
-    python benchmarks/parse.py            # writes benchmarks/results/parse.json
+    .venv/bin/python benchmarks/parse.py  # writes benchmarks/results/parse.json
                                           # and the parse section of RESULTS.md
 """
 
@@ -94,7 +94,11 @@ def time_glslx(files: list[Path], semantic: bool) -> tuple[float, int]:
 def cold_start(sample: Path) -> dict[str, float]:
     """Median wall time of ``glslx check`` in a new process, with byte code
     compiled as an installed package has it (pip compiles on install)."""
-    command = [sys.executable, "-m", "glslx", "check", "--no-summary", str(sample)]
+    script = Path(sys.executable).with_name("glslx")
+    if script.exists():  # an environment with glslx installed: what a user or the hook runs
+        command = [str(script), "check", "--no-summary", str(sample)]
+    else:
+        command = [sys.executable, "-m", "glslx", "check", "--no-summary", str(sample)]
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     env.pop("PYTHONDONTWRITEBYTECODE", None)
     subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "glslx")], env=env, capture_output=True, check=False)
@@ -109,7 +113,8 @@ def cold_start(sample: Path) -> dict[str, float]:
         start = time.perf_counter()
         subprocess.run([sys.executable, "-c", "pass"], capture_output=True, check=False)
         python_only.append(time.perf_counter() - start)
-    return {"glslx_check_ms": 1000 * statistics.median(times), "python_startup_ms": 1000 * statistics.median(python_only)}
+    return {"glslx_check_ms": 1000 * statistics.median(times), "python_startup_ms": 1000 * statistics.median(python_only),
+            "command": " ".join(Path(c).name if i == 0 else c for i, c in enumerate(command[:3]))}
 
 
 def main() -> None:
@@ -139,6 +144,7 @@ def main() -> None:
         "check_files_with_errors": check_errors,
         "cold_check_ms": round(cold["glslx_check_ms"], 1),
         "python_startup_ms": round(cold["python_startup_ms"], 1),
+        "cold_command": cold["command"],
         "python": platform.python_version(),
         "cpus": os.cpu_count(),
     }
@@ -162,7 +168,8 @@ def render_markdown(r: dict) -> str:
         f"**Ratio glslx / glslangValidator (lines/s): preprocess + parse {r['ratio_glslx_to_glslang']}, "
         f"full check {r['ratio_check_to_glslang']}** (goal >= 0.5 for each). glslangValidator does the full compile "
         "(preprocess, parse, semantic checks, intermediate tree) in both comparisons.\n\n"
-        f"Cold `glslx check lambert.frag` (new process, grammar cache warm, median of 7): "
+        f"Cold `glslx check lambert.frag` (new process running `{r['cold_command']}`, byte code compiled, "
+        "the partner `lambert.vert` found on disk and linked, median of 7): "
         f"**{r['cold_check_ms']} ms**, of which Python's own start-up is {r['python_startup_ms']} ms (goal < 100 ms).\n"
     )
 

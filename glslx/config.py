@@ -25,11 +25,6 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
-try:
-    import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib
-
 OUTPUT_FORMATS = ("full", "concise", "json", "json-lines", "sarif", "github")
 FAIL_ON = ("error", "warning", "note")
 FILE_NAMES = ("glslx.toml", "pyproject.toml")
@@ -74,7 +69,17 @@ class Config:
 DEFAULT = Config()
 
 
+def _toml():
+    """The TOML reader, imported when a configuration file is found."""
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    return tomllib
+
+
 def _read_toml(path: str) -> dict:
+    tomllib = _toml()
     try:
         with open(path, "rb") as handle:
             return tomllib.load(handle)

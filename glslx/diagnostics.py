@@ -42,6 +42,8 @@ class Edit:
 
 @dataclass(frozen=True, slots=True)
 class Fix:
+    """Edits that resolve a diagnostic, with how safe they are to apply."""
+
     edits: tuple[Edit, ...]
     applicability: Applicability = Applicability.UNSAFE
     message: str = ""
@@ -59,6 +61,8 @@ class Label:
 
 @dataclass(slots=True)
 class Diagnostic:
+    """One finding: code, severity, message, primary span, labels, help and an optional fix."""
+
     code: str
     severity: Severity
     message: str

@@ -182,6 +182,8 @@ class Type:
 
 @dataclass(frozen=True, slots=True)
 class VoidType(Type):
+    """``void``: the type of a function that returns nothing."""
+
     @property
     def is_void(self) -> bool:
         return True
@@ -204,6 +206,8 @@ class ErrorType(Type):
 
 @dataclass(frozen=True, slots=True)
 class ScalarType(Type):
+    """``bool``, ``int``, ``uint``, ``float`` or ``double``."""
+
     kind: ScalarKind
 
     @property
@@ -232,6 +236,8 @@ class ScalarType(Type):
 
 @dataclass(frozen=True, slots=True)
 class VectorType(Type):
+    """A vector of 2-4 components of one scalar kind: ``vec3``, ``ivec2``, ``bvec4``."""
+
     kind: ScalarKind
     size: int
 
@@ -356,6 +362,8 @@ class SamplerType(Type):
 
 @dataclass(frozen=True, slots=True)
 class StructField:
+    """One member of a struct type."""
+
     name: str
     type: Type
 
@@ -501,6 +509,8 @@ _F, _I, _U, _B, _D = (ScalarKind.FLOAT, ScalarKind.INT, ScalarKind.UINT, ScalarK
 
 @dataclass(frozen=True, slots=True)
 class TypeRow:
+    """A type keyword with the versions and extensions that provide it."""
+
     name: str
     type: Type
     since: Optional[int]

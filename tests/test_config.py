@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 import sys
 
 import pytest
@@ -102,12 +101,7 @@ def test_invalid_toml_names_the_file(tmp_path):
 def test_tomli_is_the_fallback_without_tomllib(monkeypatch):
     monkeypatch.setitem(sys.modules, "tomllib", None)
     monkeypatch.setitem(sys.modules, "tomli", tomllib)
-    try:
-        reloaded = importlib.reload(config_module)
-        assert reloaded.tomllib is tomllib
-    finally:
-        monkeypatch.undo()
-        importlib.reload(config_module)
+    assert config_module._toml() is tomllib
 
 
 # -- through the command line ------------------------------------------------

@@ -229,6 +229,8 @@ class FunctionPrototype(Declaration):
 
 @dataclass(eq=False, slots=True)
 class FunctionDefinition(Declaration):
+    """A prototype with a body: ``vec4 f(vec3 n) { ... }``."""
+
     prototype: FunctionPrototype
     body: CompoundStatement
     span: Span
@@ -247,18 +249,24 @@ class TranslationUnit(Node):
 
 @dataclass(eq=False, slots=True)
 class CompoundStatement(Stmt):
+    """``{ statements }``; opens a scope."""
+
     statements: list[Stmt]
     span: Span
 
 
 @dataclass(eq=False, slots=True)
 class DeclarationStatement(Stmt):
+    """A declaration used as a statement: ``float x = 1.0;`` in a body."""
+
     declaration: Declaration
     span: Span
 
 
 @dataclass(eq=False, slots=True)
 class ExpressionStatement(Stmt):
+    """An expression followed by ``;``."""
+
     expression: Expr
     span: Span
 
@@ -284,6 +292,8 @@ class ConditionDeclaration(Node):
 
 @dataclass(eq=False, slots=True)
 class IfStatement(Stmt):
+    """``if (condition) then_statement [else else_statement]``."""
+
     condition: Expr
     then_statement: Stmt
     else_statement: Stmt | None
@@ -304,6 +314,8 @@ class ForStatement(Stmt):
 
 @dataclass(eq=False, slots=True)
 class WhileStatement(Stmt):
+    """``while (condition) body``."""
+
     condition: Expr | ConditionDeclaration
     body: Stmt
     span: Span
@@ -311,6 +323,8 @@ class WhileStatement(Stmt):
 
 @dataclass(eq=False, slots=True)
 class DoWhileStatement(Stmt):
+    """``do body while (condition);``."""
+
     body: Stmt
     condition: Expr
     span: Span
@@ -336,21 +350,29 @@ class CaseLabel(Stmt):
 
 @dataclass(eq=False, slots=True)
 class BreakStatement(Stmt):
+    """``break;``."""
+
     span: Span
 
 
 @dataclass(eq=False, slots=True)
 class ContinueStatement(Stmt):
+    """``continue;``."""
+
     span: Span
 
 
 @dataclass(eq=False, slots=True)
 class DiscardStatement(Stmt):
+    """``discard;`` (fragment shaders only)."""
+
     span: Span
 
 
 @dataclass(eq=False, slots=True)
 class ReturnStatement(Stmt):
+    """``return;`` or ``return value;``."""
+
     value: Expr | None
     span: Span
 
@@ -360,6 +382,8 @@ class ReturnStatement(Stmt):
 
 @dataclass(eq=False, slots=True)
 class Identifier(Expr):
+    """A name used in an expression: a variable, a function or a struct."""
+
     name: str
     span: Span
 
@@ -385,6 +409,8 @@ class FloatLiteral(Expr):
 
 @dataclass(eq=False, slots=True)
 class BoolLiteral(Expr):
+    """``true`` or ``false``."""
+
     value: bool
     span: Span
 

@@ -124,6 +124,8 @@ _QUALIFIERS = ("in", "out", "inout")
 
 @dataclass(frozen=True, slots=True)
 class Param:
+    """A parameter of a built-in function: its type and ``in``/``out``/``inout``."""
+
     type: Type
     qualifier: str = "in"  # "in", "out" or "inout"
 
@@ -152,6 +154,8 @@ class FunctionSignature:
 
 @dataclass(frozen=True, slots=True)
 class ParsedSignature:
+    """A table row's signature string split into return type, name and parameters."""
+
     return_type: str
     name: str
     params: tuple[tuple[str, str], ...]  # (qualifier, type word)

@@ -79,6 +79,8 @@ class Symbol:
 
 @dataclass(eq=False, slots=True)
 class ParameterInfo:
+    """A parameter of a user function as the checker resolved it."""
+
     name: Optional[str]
     type: Type
     qualifier: str  # "in", "out" or "inout"
@@ -113,6 +115,8 @@ class FunctionInfo:
 
 @dataclass(eq=False)
 class Analysis:
+    """The checker's result for one shader (see the module docstring)."""
+
     stage: str
     version: Version
     types: dict[ast.Node, Type] = field(default_factory=dict)

@@ -36,6 +36,8 @@ class Piece:
 
 @dataclass(frozen=True, slots=True)
 class ExtensionDirective:
+    """``#extension name : behavior``."""
+
     name: str
     behavior: str
     span: Span
@@ -43,12 +45,16 @@ class ExtensionDirective:
 
 @dataclass(frozen=True, slots=True)
 class Pragma:
+    """``#pragma ...``, recorded as written."""
+
     text: str
     span: Span
 
 
 @dataclass(eq=False)
 class Preprocessed:
+    """The preprocessor's output text, its map back to the source, and what the directives said."""
+
     source: SourceFile
     text: str
     pieces: list[Piece]

@@ -80,23 +80,36 @@ def _add_check_parser(commands) -> None:
     check.add_argument("--no-summary", action="store_true", help="do not print the summary line")
 
 
-def _parser() -> argparse.ArgumentParser:
+#: Commands whose parser lives with their implementation: (name, module, help).
+#: Only the command being run imports its module, so ``glslx check`` (the
+#: pre-commit hook) does not pay for the translator, the renderers or numpy.
+_COMMAND_MODULES = (
+    ("shader-test", "glslx.shader_test.cli", "run piglit .shader_test files"),
+    ("translate", "glslx.translate.cli", "translate legacy shaders to modern GLSL"),
+    ("verify", "glslx.verify.cli", "render a program on the interpreter and its translation on GL"),
+    ("bench", "glslx.bench.cli", "speed against accuracy of flat, Gouraud, Phong and Blinn-Phong shading"),
+)
+
+
+def _command_word(argv: Sequence[str] | None) -> str | None:
+    words = list(sys.argv[1:] if argv is None else argv)
+    return next((w for w in words if not w.startswith("-")), None)
+
+
+def _parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The argument parser; the full parser of ``command`` (None: every
+    command's), and a one-line entry for the others so ``--help`` lists them."""
+    import importlib
+
     parser = argparse.ArgumentParser(prog="glslx", description="Check, link and translate legacy GLSL.")
     parser.add_argument("--version", action="version", version=f"glslx {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_check_parser(commands)
-    from .shader_test.cli import add_parser as add_shader_test_parser
-
-    add_shader_test_parser(commands)
-    from .translate.cli import add_parser as add_translate_parser
-
-    add_translate_parser(commands)
-    from .verify.cli import add_parser as add_verify_parser
-
-    add_verify_parser(commands)
-    from .bench.cli import add_parser as add_bench_parser
-
-    add_bench_parser(commands)
+    for name, module, help_text in _COMMAND_MODULES:
+        if command is None or command == name:
+            importlib.import_module(module).add_parser(commands)
+        else:
+            commands.add_parser(name, help=help_text)
     rule = commands.add_parser("rule", help="explain a lint rule")
     rule.add_argument("rule", nargs="?", metavar="CODE|NAME", help="a rule code (W007) or name (bool-uniform)")
     rule.add_argument("--all", action="store_true", help="print every rule's page")
@@ -274,7 +287,7 @@ def run_rule(args: argparse.Namespace, out=None) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = _parser()
+    parser = _parser(_command_word(argv))
     try:
         args = parser.parse_args(argv)
     except SystemExit as exit_:

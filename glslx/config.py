@@ -89,8 +89,20 @@ def _read_toml(path: str) -> dict:
         raise ConfigError(f"{path} is not valid TOML: {error}") from None
 
 
+def _mentions_glslx(path: str) -> bool:
+    """Whether the file's text contains ``glslx`` at all: a ``[tool.glslx]``
+    table, dotted ``tool.glslx`` keys or a ``glslx = {...}`` inline table."""
+    try:
+        with open(path, "rb") as handle:
+            return b"glslx" in handle.read()
+    except OSError:
+        return True  # let the reader report it
+
+
 def settings_in(path: str) -> dict | None:
     """The glslx table of a configuration file; None for a ``pyproject.toml`` without one."""
+    if os.path.basename(path) == "pyproject.toml" and not _mentions_glslx(path):
+        return None  # not ours: no need to parse (or to import the TOML reader)
     data = _read_toml(path)
     if os.path.basename(path) == "pyproject.toml":
         tool = data.get("tool", {})

@@ -12,7 +12,7 @@ grammar.
 
 from __future__ import annotations
 
-import dataclasses
+from glslx.ast.nodes import Node
 import random
 import re
 import sys
@@ -37,10 +37,10 @@ def _same_tree(a, b) -> bool:
     stack = [(a, b)]
     while stack:
         x, y = stack.pop()
-        if dataclasses.is_dataclass(x) and not isinstance(x, type):
+        if isinstance(x, Node):
             if type(x) is not type(y):
                 return False
-            stack.extend((getattr(x, f.name), getattr(y, f.name)) for f in dataclasses.fields(x))
+            stack.extend((getattr(x, name), getattr(y, name)) for name in type(x)._fields)
         elif isinstance(x, (list, tuple)):
             if type(x) is not type(y) or len(x) != len(y):
                 return False

@@ -18,10 +18,53 @@ be arbitrarily deep, so walks should be iterative
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Union
 
 from ..source import Span
+
+
+def node(cls):
+    """Make ``cls`` a slotted AST node whose ``__init__`` takes its annotated
+    fields in order, like ``@dataclass(eq=False, slots=True)``.
+
+    Equality stays identity (nodes are dictionary keys of the analysis) and
+    :func:`glslx.ast.compare.structurally_equal` compares structure.  The
+    constructors are generated in one batch by :func:`_build_constructors`
+    at the end of the module: dataclasses cost the lint path's start-up
+    several milliseconds for these fifty classes.
+    """
+    names = tuple(cls.__dict__.get("__annotations__", {}))
+    namespace = {k: v for k, v in cls.__dict__.items() if k not in ("__dict__", "__weakref__")}
+    namespace["__slots__"] = names
+    namespace["_fields"] = names
+    new = type(cls)(cls.__name__, cls.__bases__, namespace)
+    new.__qualname__ = cls.__qualname__
+    _PENDING.append(new)
+    return new
+
+
+_PENDING: list[type] = []
+
+
+def _node_repr(self) -> str:
+    fields = ", ".join(f"{name}={getattr(self, name)!r}" for name in self._fields)
+    return f"{type(self).__name__}({fields})"
+
+
+def _build_constructors() -> None:
+    source = []
+    for index, cls in enumerate(_PENDING):
+        params = "".join(f", {name}" for name in cls._fields)
+        body = "".join(f"\n    self.{name} = {name}" for name in cls._fields) or "\n    pass"
+        source.append(f"def init_{index}(self{params}):{body}\n")
+    namespace: dict = {}
+    exec("".join(source), {}, namespace)  # one compile for every constructor
+    for index, cls in enumerate(_PENDING):
+        init = namespace[f"init_{index}"]
+        init.__qualname__ = f"{cls.__qualname__}.__init__"
+        cls.__init__ = init
+        cls.__repr__ = _node_repr
+    _PENDING.clear()
 
 
 class Node:
@@ -53,7 +96,7 @@ class Declaration(Node):
 # -- qualifiers and types -------------------------------------------------
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Qualifier(Node):
     """One keyword qualifier: storage (``const attribute varying uniform in
     out inout buffer shared``), ``centroid``, ``sample``, ``patch``,
@@ -65,7 +108,7 @@ class Qualifier(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class LayoutItem(Node):
     """``location = 0`` or ``std140`` inside ``layout(...)``."""
 
@@ -74,7 +117,7 @@ class LayoutItem(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class LayoutQualifier(Node):
     """``layout(location = 0, std140)``."""
 
@@ -85,7 +128,7 @@ class LayoutQualifier(Node):
 AnyQualifier = Union[Qualifier, LayoutQualifier]
 
 
-@dataclass(eq=False, slots=True)
+@node
 class ArraySpecifier(Node):
     """``[3]``, ``[]`` or ``[2][3]``; an unsized dimension is ``None``."""
 
@@ -93,7 +136,7 @@ class ArraySpecifier(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class TypeSpecifier(Node):
     """A type: a built-in type keyword (``vec4``), a struct name (``S``) or a
     struct definition (``struct S { ... }``, then ``name`` is the struct's
@@ -106,7 +149,7 @@ class TypeSpecifier(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class FullySpecifiedType(Node):
     """Qualifiers in source order, then the type: ``centroid varying highp vec4``."""
 
@@ -128,7 +171,7 @@ class FullySpecifiedType(Node):
         return [item for q in self.qualifiers if isinstance(q, LayoutQualifier) for item in q.items]
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Declarator(Node):
     """``name``, ``name[3]`` or ``name = initializer`` in a declaration or
     struct member list (members never have an initializer)."""
@@ -140,7 +183,7 @@ class Declarator(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class StructMember(Node):
     """``vec3 a, b[2];`` inside a struct or interface block."""
 
@@ -149,7 +192,7 @@ class StructMember(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class StructSpecifier(Node):
     """``struct S { ... }``; ``name`` is ``None`` for an anonymous struct."""
 
@@ -161,7 +204,7 @@ class StructSpecifier(Node):
 # -- declarations ---------------------------------------------------------
 
 
-@dataclass(eq=False, slots=True)
+@node
 class VariableDeclaration(Declaration):
     """``uniform float a = 1.0, b[3], c;`` and ``struct S { ... };`` (no
     declarators)."""
@@ -171,7 +214,7 @@ class VariableDeclaration(Declaration):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class QualifierDeclaration(Declaration):
     """Qualifiers applied to names declared elsewhere, or to a whole stage:
     ``invariant gl_Position;``, ``precise x, y;``, ``layout(std140) uniform;``,
@@ -182,7 +225,7 @@ class QualifierDeclaration(Declaration):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class PrecisionDeclaration(Declaration):
     """``precision highp float;``."""
 
@@ -191,7 +234,7 @@ class PrecisionDeclaration(Declaration):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class InterfaceBlock(Declaration):
     """``uniform Block { vec4 a; } inst[2];``; ``instance`` is ``None``
     without an instance name."""
@@ -204,7 +247,7 @@ class InterfaceBlock(Declaration):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Parameter(Node):
     """``const in vec3 n``, ``out float v[2]`` or unnamed ``float``."""
 
@@ -214,7 +257,7 @@ class Parameter(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class FunctionPrototype(Declaration):
     """``vec4 f(in vec3 a, float);``; ``void_parameters`` records
     ``f(void)``, whose ``parameters`` is empty."""
@@ -227,7 +270,7 @@ class FunctionPrototype(Declaration):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class FunctionDefinition(Declaration):
     """A prototype with a body: ``vec4 f(vec3 n) { ... }``."""
 
@@ -236,7 +279,7 @@ class FunctionDefinition(Declaration):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class TranslationUnit(Node):
     """A whole shader: external declarations in order."""
 
@@ -247,7 +290,7 @@ class TranslationUnit(Node):
 # -- statements -----------------------------------------------------------
 
 
-@dataclass(eq=False, slots=True)
+@node
 class CompoundStatement(Stmt):
     """``{ statements }``; opens a scope."""
 
@@ -255,7 +298,7 @@ class CompoundStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class DeclarationStatement(Stmt):
     """A declaration used as a statement: ``float x = 1.0;`` in a body."""
 
@@ -263,7 +306,7 @@ class DeclarationStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class ExpressionStatement(Stmt):
     """An expression followed by ``;``."""
 
@@ -271,14 +314,14 @@ class ExpressionStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class EmptyStatement(Stmt):
     """A lone ``;``."""
 
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class ConditionDeclaration(Node):
     """``bool b = x`` as the condition of ``while`` or ``for`` (GLSL 1.10
     grammar ``condition``)."""
@@ -290,7 +333,7 @@ class ConditionDeclaration(Node):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class IfStatement(Stmt):
     """``if (condition) then_statement [else else_statement]``."""
 
@@ -300,7 +343,7 @@ class IfStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class ForStatement(Stmt):
     """``init`` is an :class:`ExpressionStatement`,
     :class:`DeclarationStatement` or :class:`EmptyStatement`."""
@@ -312,7 +355,7 @@ class ForStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class WhileStatement(Stmt):
     """``while (condition) body``."""
 
@@ -321,7 +364,7 @@ class WhileStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class DoWhileStatement(Stmt):
     """``do body while (condition);``."""
 
@@ -330,7 +373,7 @@ class DoWhileStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class SwitchStatement(Stmt):
     """``switch (selector) { statements }``; labels are :class:`CaseLabel`
     statements in ``statements``."""
@@ -340,7 +383,7 @@ class SwitchStatement(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class CaseLabel(Stmt):
     """``case value:``, or ``default:`` when ``value`` is ``None``."""
 
@@ -348,28 +391,28 @@ class CaseLabel(Stmt):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class BreakStatement(Stmt):
     """``break;``."""
 
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class ContinueStatement(Stmt):
     """``continue;``."""
 
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class DiscardStatement(Stmt):
     """``discard;`` (fragment shaders only)."""
 
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class ReturnStatement(Stmt):
     """``return;`` or ``return value;``."""
 
@@ -380,7 +423,7 @@ class ReturnStatement(Stmt):
 # -- expressions ----------------------------------------------------------
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Identifier(Expr):
     """A name used in an expression: a variable, a function or a struct."""
 
@@ -388,7 +431,7 @@ class Identifier(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class IntLiteral(Expr):
     """``42``, ``052``, ``0x2A``, ``42u``; ``text`` is the spelling."""
 
@@ -398,7 +441,7 @@ class IntLiteral(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class FloatLiteral(Expr):
     """``1.0``, ``.5e3``, ``2.0f``, ``1.0lf``; ``text`` is the spelling."""
 
@@ -407,7 +450,7 @@ class FloatLiteral(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class BoolLiteral(Expr):
     """``true`` or ``false``."""
 
@@ -415,7 +458,7 @@ class BoolLiteral(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class UnaryOp(Expr):
     """Prefix ``+ - ! ~ ++ --``."""
 
@@ -424,7 +467,7 @@ class UnaryOp(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class PostfixOp(Expr):
     """Postfix ``++ --``."""
 
@@ -433,7 +476,7 @@ class PostfixOp(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class BinaryOp(Expr):
     """``* / % + - << >> < > <= >= == != & ^ | && ^^ ||``."""
 
@@ -443,7 +486,7 @@ class BinaryOp(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Assignment(Expr):
     """``= += -= *= /= %= <<= >>= &= ^= |=``."""
 
@@ -453,7 +496,7 @@ class Assignment(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Conditional(Expr):
     """``condition ? if_true : if_false``."""
 
@@ -463,7 +506,7 @@ class Conditional(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Sequence(Expr):
     """The comma operator: ``a, b, c`` (two or more expressions)."""
 
@@ -471,7 +514,7 @@ class Sequence(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class FieldAccess(Expr):
     """``base.field``: a struct member or a swizzle (``v.xyz``)."""
 
@@ -480,7 +523,7 @@ class FieldAccess(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Index(Expr):
     """``base[index]``."""
 
@@ -489,7 +532,7 @@ class Index(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Call(Expr):
     """``f(a, b)``: a function call, or a struct constructor ``S(a, b)``."""
 
@@ -498,7 +541,7 @@ class Call(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class Constructor(Expr):
     """``vec4(...)``, ``mat2x3(...)``, ``float[3](...)``, ``float[](...)``,
     ``S[2](...)``: a constructor named by a type keyword or an array type."""
@@ -508,7 +551,7 @@ class Constructor(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class MethodCall(Expr):
     """``base.method(arguments)``: ``a.length()``."""
 
@@ -518,7 +561,7 @@ class MethodCall(Expr):
     span: Span
 
 
-@dataclass(eq=False, slots=True)
+@node
 class InitializerList(Expr):
     """``{a, b, c}`` (GLSL 4.20 initializer lists)."""
 
@@ -529,3 +572,6 @@ class InitializerList(Expr):
 ExternalDeclaration = Union[
     VariableDeclaration, QualifierDeclaration, PrecisionDeclaration, InterfaceBlock, FunctionPrototype, FunctionDefinition
 ]
+
+
+_build_constructors()

@@ -10,7 +10,6 @@ so prefer :func:`walk` for whole-tree scans of untrusted input.
 
 from __future__ import annotations
 
-from dataclasses import fields
 from typing import Callable, Iterator
 
 from .nodes import Node
@@ -22,7 +21,7 @@ def child_fields(cls: type) -> tuple[str, ...]:
     """Names of the fields of ``cls`` that may hold nodes (all but spans)."""
     names = _CHILD_FIELDS.get(cls)
     if names is None:
-        names = tuple(f.name for f in fields(cls) if not f.name.endswith("span"))
+        names = tuple(name for name in cls._fields if not name.endswith("span"))
         _CHILD_FIELDS[cls] = names
     return names
 

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from ..ast.visit import walk
 from ..diagnostics import Diagnostic, Fix, Label, Severity
 from ..source import SourceFile, Span
 
@@ -58,19 +58,3 @@ class RuleContext:
     def walk(self) -> Iterator[object]:
         """Every AST node of the unit, parents before children, in source order."""
         return walk(self.unit)
-
-
-def walk(root: object) -> Iterator[object]:
-    """Iterate over ``root`` and every node below it (iteratively: trees can be deep)."""
-    stack = [root]
-    while stack:
-        node = stack.pop()
-        yield node
-        children = []
-        for item in dataclasses.fields(node):
-            value = getattr(node, item.name)
-            if isinstance(value, list):
-                children.extend(child for child in value if dataclasses.is_dataclass(child))
-            elif dataclasses.is_dataclass(value) and not isinstance(value, Span):
-                children.append(value)
-        stack.extend(reversed(children))

@@ -163,7 +163,7 @@ def render_markdown(r: dict) -> str:
         "glslx in one process (parser built once).\n\n"
         "| tool | seconds | lines/s | files/s |\n|---|---:|---:|---:|\n"
         f"| glslangValidator (compile) | {r['glslang_seconds']} | {r['glslang_lines_per_s']:,} | {r['glslang_files_per_s']:,} |\n"
-        f"| glslx (preprocess + parse) | {r['glslx_seconds']} | {r['glslx_lines_per_s']:,} | {r['glslx_files_per_s']:,} |\n\n"
+        f"| glslx (preprocess + parse) | {r['glslx_seconds']} | {r['glslx_lines_per_s']:,} | {r['glslx_files_per_s']:,} |\n"
         f"| glslx check (preprocess + parse + semantic analysis) | {r['check_seconds']} | {r['check_lines_per_s']:,} | |\n\n"
         f"**Ratio glslx / glslangValidator (lines/s): preprocess + parse {r['ratio_glslx_to_glslang']}, "
         f"full check {r['ratio_check_to_glslang']}** (goal >= 0.5 for each). glslangValidator does the full compile "

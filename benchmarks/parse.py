@@ -91,18 +91,34 @@ def time_glslx(files: list[Path], semantic: bool) -> tuple[float, int]:
     return best, errors
 
 
+def installed_glslx(workdir: Path) -> tuple[Path, Path]:
+    """A fresh virtual environment with glslx installed from a wheel of this
+    checkout, as ``pip install glslx`` leaves it (byte code compiled on
+    install): its ``python`` and its ``glslx`` script."""
+    venv = workdir / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(workdir / "wheel"), str(ROOT)],
+                   check=True, capture_output=True)
+    (wheel,) = (workdir / "wheel").glob("glslx-*.whl")
+    python = venv / "bin" / "python"
+    # The check path never imports lark (the parser runs on generated tables), so no dependencies are needed.
+    subprocess.run([str(python), "-m", "pip", "install", "-q", "--no-deps", str(wheel)], check=True, capture_output=True)
+    return python, venv / "bin" / "glslx"
+
+
 def cold_start(sample: Path) -> dict[str, float]:
-    """Median wall time of ``glslx check`` in a new process, with byte code
-    compiled as an installed package has it (pip compiles on install)."""
-    script = Path(sys.executable).with_name("glslx")
-    if script.exists():  # an environment with glslx installed: what a user or the hook runs
-        command = [str(script), "check", "--no-summary", str(sample)]
-    else:
-        command = [sys.executable, "-m", "glslx", "check", "--no-summary", str(sample)]
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    """Median wall time of ``glslx check`` in a new process, run by the
+    console script of a wheel install (see :func:`installed_glslx`)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        python, script = installed_glslx(Path(tmp))
+        return _time_cold(python, [str(script), "check", "--no-summary", str(sample)])
+
+
+def _time_cold(python: Path, command: list[str]) -> dict[str, float]:
+    env = dict(os.environ)
     env.pop("PYTHONDONTWRITEBYTECODE", None)
-    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "glslx")], env=env, capture_output=True, check=False)
-    subprocess.run(command, env=env, capture_output=True, check=False)  # warms the grammar cache
+    env.pop("PYTHONPATH", None)
+    subprocess.run(command, env=env, capture_output=True, check=False)  # warms the file cache
     times = []
     for _ in range(7):
         start = time.perf_counter()
@@ -111,10 +127,10 @@ def cold_start(sample: Path) -> dict[str, float]:
     python_only = []
     for _ in range(7):
         start = time.perf_counter()
-        subprocess.run([sys.executable, "-c", "pass"], capture_output=True, check=False)
+        subprocess.run([str(python), "-c", "pass"], env=env, capture_output=True, check=False)
         python_only.append(time.perf_counter() - start)
     return {"glslx_check_ms": 1000 * statistics.median(times), "python_startup_ms": 1000 * statistics.median(python_only),
-            "command": " ".join(Path(c).name if i == 0 else c for i, c in enumerate(command[:3]))}
+            "command": "glslx check (wheel install in a new virtual environment)"}
 
 
 def main() -> None:
@@ -168,8 +184,8 @@ def render_markdown(r: dict) -> str:
         f"**Ratio glslx / glslangValidator (lines/s): preprocess + parse {r['ratio_glslx_to_glslang']}, "
         f"full check {r['ratio_check_to_glslang']}** (goal >= 0.5 for each). glslangValidator does the full compile "
         "(preprocess, parse, semantic checks, intermediate tree) in both comparisons.\n\n"
-        f"Cold `glslx check lambert.frag` (new process running `{r['cold_command']}`, byte code compiled, "
-        "the partner `lambert.vert` found on disk and linked, median of 7): "
+        f"Cold `glslx check lambert.frag` ({r['cold_command']}; new process, the partner `lambert.vert` "
+        "found on disk and linked, median of 7): "
         f"**{r['cold_check_ms']} ms**, of which Python's own start-up is {r['python_startup_ms']} ms (goal < 100 ms).\n"
     )
 

@@ -25,7 +25,6 @@ are reported with the codes in :data:`CODES`.
 
 from __future__ import annotations
 
-import difflib
 import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
@@ -253,6 +252,8 @@ def _close(region: Suppression, code: str, line: int, items: list[Suppression]) 
 
 def _unknown(name: str, table: dict[str, tuple[str, str]]) -> str:
     words = list(table) + [n for n, _ in table.values()]
+    import difflib  # only for a suggestion on an unknown code
+
     close = difflib.get_close_matches(name, words, n=2, cutoff=0.6)
     hint = f"; did you mean {' or '.join(close)}?" if close else ""
     return f"the suppression names an unknown code `{name}`{hint}"

@@ -226,7 +226,12 @@ def expand_signature(text: str, row: object = None) -> list[FunctionSignature]:
 
 
 def signature_name(text: str) -> str:
-    return parse_signature(text).name
+    """The function name of a signature string: the word before ``(``
+    (cheap: the rows are indexed by name before any is parsed)."""
+    head = text.split("(", 1)[0].split()
+    if len(head) != 2:
+        return parse_signature(text).name  # malformed: let the parser say so
+    return head[1]
 
 
 def dedupe(signatures: Iterable[FunctionSignature]) -> list[FunctionSignature]:

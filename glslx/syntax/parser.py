@@ -27,7 +27,7 @@ enclosing ``{ ... }`` or the translation unit) and skips tokens up to the next
 from __future__ import annotations
 
 import os
-import threading
+import _thread  # the lock alone; `threading` costs the hook start-up time
 from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic, DiagnosticSink
@@ -264,7 +264,7 @@ class _Runtime:
 
 
 _RUNTIME: _Runtime | None = None
-_LOCK = threading.Lock()
+_LOCK = _thread.allocate_lock()  # the builder is shared: one parse at a time
 
 
 def _shared_runtime() -> _Runtime:

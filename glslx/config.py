@@ -23,7 +23,7 @@ these rules raises :class:`ConfigError` (the command line exits 2).
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from .records import record
 
 OUTPUT_FORMATS = ("full", "concise", "json", "json-lines", "sarif", "github")
 FAIL_ON = ("error", "warning", "note")
@@ -35,7 +35,7 @@ class ConfigError(Exception):
     """A configuration file that cannot be used (exit 2)."""
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Program:
     """A program: shader files linked together (paths relative to the configuration)."""
 
@@ -43,7 +43,7 @@ class Program:
     files: tuple[str, ...]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Config:
     """One configuration file's settings; ``path`` None is the built-in default."""
 

@@ -12,7 +12,7 @@ Two renderings: :func:`render_full` (source snippet with carets) and
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from .records import field, record
 
 from .source import SourceFile, Span
 
@@ -32,7 +32,7 @@ class Applicability(enum.Enum):
     DISPLAY_ONLY = "display-only"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Edit:
     """Replace ``span`` of the original text with ``replacement``."""
 
@@ -40,7 +40,7 @@ class Edit:
     replacement: str
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Fix:
     """Edits that resolve a diagnostic, with how safe they are to apply."""
 
@@ -49,7 +49,7 @@ class Fix:
     message: str = ""
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Label:
     """A related span with a short explanation; ``source`` is set when the
     span lies in another file (e.g. the other stage of a program)."""
@@ -59,7 +59,7 @@ class Label:
     source: SourceFile | None = None
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class Diagnostic:
     """One finding: code, severity, message, primary span, labels, help and an optional fix."""
 

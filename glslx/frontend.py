@@ -12,7 +12,7 @@ Input bounds (hostile input gets a diagnostic, not a traceback):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from .records import field, record
 
 from .diagnostics import Diagnostic, DiagnosticSink
 from .source import SourceFile, Span
@@ -22,7 +22,7 @@ from .syntax.preprocessed import Preprocessed
 MAX_SOURCE_BYTES = 4 * 1024 * 1024
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class FrontEnd:
     """What the front end made of one shader."""
 

@@ -13,10 +13,10 @@ formats that want bytes.
 from __future__ import annotations
 
 import bisect
-from dataclasses import dataclass, field
+from .records import field, record
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Expansion:
     """Where a macro expansion came from.
 
@@ -40,7 +40,7 @@ class Expansion:
         return out
 
 
-@dataclass(frozen=True, slots=True, init=False)
+@record(frozen=True, slots=True, init=False)
 class Span:
     """Half-open range ``[start, end)`` of offsets into a :class:`SourceFile`.
 
@@ -76,7 +76,7 @@ _set_end = Span.end.__set__
 _set_expansion = Span.expansion.__set__
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class LineDirective:
     """A ``#line`` directive: the line starting at ``offset`` is numbered
     ``line`` and belongs to source string ``source`` (None: unchanged)."""
@@ -86,7 +86,7 @@ class LineDirective:
     source: int | None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Location:
     """A rendered position: 1-based line and column.
 
@@ -101,7 +101,7 @@ class Location:
     source: int = 0
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class SourceFile:
     """The text of one shader and how to turn offsets into locations."""
 

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from .records import field, record
 
 from .diagnostics import Diagnostic, Severity
 from .source import SourceFile, Span
@@ -47,7 +47,7 @@ _NOQA = re.compile(r"noqa\b(?P<colon>\s*:\s*(?P<codes>[A-Za-z0-9_,\s-]*))?", re.
 _CODE_LIST_ITEM = re.compile(r"[A-Za-z][A-Za-z0-9-]*")
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Comment:
     """A comment's body (without ``//``, ``/*``, ``*/``) and where it starts."""
 
@@ -94,7 +94,7 @@ def comments(text: str) -> list[Comment]:
     return found
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Suppression:
     """One parsed directive.  ``codes`` are resolved codes; an empty tuple
     with kind ``ignore`` is a blanket ``// noqa``.  ``lines`` is the range
@@ -115,7 +115,7 @@ class Suppression:
         return self.lines is None or self.lines[0] <= line <= self.lines[1]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class _Directive:
     kind: str
     names: tuple[tuple[str, Span], ...]
@@ -171,7 +171,7 @@ def _names(text: str, start: int) -> tuple[tuple[str, Span], ...]:
     )
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Suppressions:
     """The suppressions of one file, and the problems found in them."""
 

@@ -32,7 +32,7 @@ against everything, so one error does not cascade.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from .records import field, record
 from enum import Enum
 from functools import lru_cache
 from typing import TYPE_CHECKING, Optional
@@ -180,7 +180,7 @@ class Type:
 # Concrete types
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class VoidType(Type):
     """``void``: the type of a function that returns nothing."""
 
@@ -192,7 +192,7 @@ class VoidType(Type):
         return "void"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ErrorType(Type):
     """The type of an expression that already produced a diagnostic."""
 
@@ -204,7 +204,7 @@ class ErrorType(Type):
         return "<error>"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ScalarType(Type):
     """``bool``, ``int``, ``uint``, ``float`` or ``double``."""
 
@@ -234,7 +234,7 @@ class ScalarType(Type):
         return self.kind.value
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class VectorType(Type):
     """A vector of 2-4 components of one scalar kind: ``vec3``, ``ivec2``, ``bvec4``."""
 
@@ -269,7 +269,7 @@ class VectorType(Type):
         return f"{self.kind.vector_prefix}vec{self.size}"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class MatrixType(Type):
     """``cols`` columns of ``rows``-component vectors (GLSL ``matCxR``)."""
 
@@ -328,7 +328,7 @@ class MatrixType(Type):
         return f"{prefix}mat{self.cols}x{self.rows}"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class SamplerType(Type):
     """A sampler: ``dim`` is one of 1D 2D 3D Cube 2DRect Buffer 2DMS
     External; ``kind`` the result scalar (FLOAT for ``sampler*``, INT for
@@ -360,7 +360,7 @@ class SamplerType(Type):
         return self.name
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StructField:
     """One member of a struct type."""
 
@@ -371,7 +371,7 @@ class StructField:
         return declarator(self.type, self.name)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class StructType(Type):
     """A struct; two declarations with the same name and fields are still
     different types, so identity is ``(name, id)`` and ``fields`` take no
@@ -408,7 +408,7 @@ class StructType(Type):
         return f"struct {self.name}"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ArrayType(Type):
     """``element[size]``; ``size`` is ``None`` for an unsized array."""
 
@@ -507,7 +507,7 @@ _F, _I, _U, _B, _D = (ScalarKind.FLOAT, ScalarKind.INT, ScalarKind.UINT, ScalarK
                       ScalarKind.DOUBLE)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class TypeRow:
     """A type keyword with the versions and extensions that provide it."""
 

@@ -6,13 +6,13 @@ treated as targeting version 1.10."  ES versions carry the profile ``es``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from .records import record
 
 DESKTOP_VERSIONS = (110, 120, 130, 140, 150, 330, 400, 410, 420, 430, 440, 450, 460)
 ES_VERSIONS = (100, 300, 310, 320)
 
 
-@dataclass(frozen=True, slots=True, order=True)
+@record(frozen=True, slots=True, order=True)
 class Version:
     """A GLSL version: ``Version(110)``, ``Version(330, "core")``, ``Version(100, "es")``."""
 

@@ -16,7 +16,7 @@ specs require; an implementation may report larger ones.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ..records import record
 from typing import Optional
 
 from ..types import INT, Type
@@ -24,7 +24,7 @@ from ..version import Version
 from .signatures import Availability
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class BuiltinConstant(Availability):
     name: str
     value: int

@@ -13,7 +13,7 @@ by name, so a lookup is a dict hit plus a filter on the row's columns.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ..records import record
 from functools import lru_cache
 from typing import Iterable, Optional
 
@@ -25,7 +25,7 @@ from .signatures import Availability, Builtin, FunctionSignature, Stage, as_stag
 FUNCTION_ROWS: tuple[Builtin, ...] = functions_common.ROWS + functions_texture.ROWS
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ReservedFunctionName(Availability):
     """A built-in function of a newer language that the tables list by name
     only (image and atomic-counter functions, subgroup-free 4.60 votes).  A

@@ -24,7 +24,7 @@ placeholder    expands to (all placeholders of a row share one index)
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from ..records import field, record
 from enum import Enum
 from typing import Iterable, Optional
 
@@ -58,7 +58,7 @@ def as_stage(stage: "Stage | str") -> Stage:
     return stage if isinstance(stage, Stage) else Stage(str(stage))
 
 
-@dataclass(frozen=True, slots=True, kw_only=True)
+@record(frozen=True, slots=True, kw_only=True)
 class Availability:
     """Version columns shared by every built-in row.
 
@@ -122,7 +122,7 @@ _SIG = re.compile(r"^\s*(\w+)\s+(\w+)\s*\((.*)\)\s*$")
 _QUALIFIERS = ("in", "out", "inout")
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Param:
     """A parameter of a built-in function: its type and ``in``/``out``/``inout``."""
 
@@ -133,7 +133,7 @@ class Param:
         return f"{self.qualifier} {self.type}" if self.qualifier != "in" else str(self.type)
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class FunctionSignature:
     """One concrete overload.  ``row`` is the table row it came from (its
     stages, version columns and ``constant`` flag); it takes no part in
@@ -152,7 +152,7 @@ class FunctionSignature:
         return f"{self.return_type} {self.name}({', '.join(map(str, self.params))})"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ParsedSignature:
     """A table row's signature string split into return type, name and parameters."""
 
@@ -247,7 +247,7 @@ def dedupe(signatures: Iterable[FunctionSignature]) -> list[FunctionSignature]:
     return out
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Builtin(Availability):
     """One row of a function table: a signature string (possibly generic),
     the stages it exists in, its version columns, and whether a call with

@@ -26,7 +26,7 @@ the translator uses it to name the uniform or input that replaces it.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from ..records import record
 from enum import Enum
 from typing import Optional
 
@@ -117,7 +117,7 @@ class Access(Enum):
     READ_WRITE = "read-write"
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Redeclare:
     """A permitted redeclaration: ``what`` is ``size`` (an unsized array
     given a size), ``invariant``, ``interpolation`` (flat/smooth/...) or
@@ -140,7 +140,7 @@ LAYOUT = Redeclare("layout", 420)
 _DECL = re.compile(r"^(\w+)\s+(\w+)\s*(?:\[(\w*)\])?$")
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class BuiltinVariable(Availability):
     """``decl`` is ``TYPE NAME`` or ``TYPE NAME[SIZE]`` where SIZE is a
     number, a built-in constant name, or empty (unsized); ``storage`` is the

@@ -25,13 +25,13 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from ..records import field, record
 from typing import Optional
 
 from ..stages import stage_from_filename, stem_of
 
 
-@dataclass
+@record
 class ProgramFiles:
     """A program's files: those given (with their stages) and partners found on disk."""
 

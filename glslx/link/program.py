@@ -9,7 +9,7 @@ together"), so a :class:`Program` holds any number of shaders per stage.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import field, record
 from typing import Iterator, Optional
 
 from ..frontend import FrontEnd
@@ -19,7 +19,7 @@ from ..version import Version
 STAGE_ORDER = ("vertex", "geometry", "fragment")
 
 
-@dataclass(eq=False, slots=True)
+@record(eq=False, slots=True)
 class Declared:
     """One shader's declaration of a global name: the shader and its symbol."""
 
@@ -51,7 +51,7 @@ class Declared:
         return self.symbol.declaration
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Program:
     """The shaders of one program (front-end results), in the order given."""
 

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from ..records import field, record
 
 from ..diagnostics import Diagnostic, Severity
 from ..source import SourceFile, Span
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class OutputContext:
     """What a format may need besides the diagnostics.
 
@@ -27,7 +27,7 @@ class OutputContext:
         return entry[0] if entry else None
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Position:
     """A 1-based physical line and column, and the offset (in characters)."""
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from ..records import field, record
 from typing import TYPE_CHECKING
 
 from ..ast.visit import walk
@@ -15,7 +15,7 @@ if TYPE_CHECKING:
     from .registry import Rule
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class RuleContext:
     """One shader as the rules see it.
 

@@ -49,7 +49,7 @@ post-order), so deep operator chains do not recurse.
 from __future__ import annotations
 
 import weakref
-from dataclasses import dataclass, field
+from ..records import field, record
 from typing import Optional
 
 from ..ast import nodes as ast
@@ -170,7 +170,7 @@ def is_direction(facts: Facts) -> bool:
 # -- events the rules judge ---------------------------------------------------
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class DotUse:
     """One evaluation of ``dot(left, right)`` with the operands' facts."""
 
@@ -185,7 +185,7 @@ class DotUse:
                 or (LIGHT_DIRECTION in self.left and NORMAL in self.right))
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class MatrixProduct:
     """``M * v`` (``vector_first`` for ``v * M``, which multiplies by the transpose)."""
 
@@ -201,7 +201,7 @@ class MatrixProduct:
         return {(inv, not tr) for inv, tr in states} if self.vector_first else states
 
 
-@dataclass
+@record
 class Flow:
     """The data flow of one shader (see the module docstring)."""
 

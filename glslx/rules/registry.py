@@ -28,10 +28,10 @@ suppressions (:mod:`glslx.suppress`).
 from __future__ import annotations
 
 import importlib
-import pkgutil
+import os
 import re
 from collections.abc import Callable
-from dataclasses import dataclass
+from ..records import record
 from functools import cache
 from types import ModuleType
 
@@ -62,7 +62,7 @@ class RegistryError(Exception):
     """A rule module breaks the rule-module contract."""
 
 
-@dataclass(frozen=True, eq=False)
+@record(frozen=True, eq=False)
 class Rule:
     """One lint rule, as discovered from its module."""
 
@@ -139,17 +139,27 @@ def discover(package: str = __package__) -> tuple[Rule, ...]:
     """Import every ``<package>.<category>.<name>`` module and return its rules, by code."""
     root = importlib.import_module(package)
     rules: list[Rule] = []
-    for category in sorted(pkgutil.iter_modules(root.__path__), key=lambda m: m.name):
-        if not category.ispkg:
-            continue
-        category_package = importlib.import_module(f"{package}.{category.name}")
-        for info in sorted(pkgutil.iter_modules(category_package.__path__), key=lambda m: m.name):
-            if info.ispkg or info.name.startswith("_"):
-                continue
-            module = importlib.import_module(f"{package}.{category.name}.{info.name}")
-            rules.append(rule_from_module(module, category.name))
+    for category in _subpackages(root.__path__):
+        category_package = importlib.import_module(f"{package}.{category}")
+        for name in _modules(category_package.__path__):
+            module = importlib.import_module(f"{package}.{category}.{name}")
+            rules.append(rule_from_module(module, category))
     _check_unique(rules)
     return tuple(sorted(rules, key=lambda rule: rule.code))
+
+
+def _subpackages(paths) -> list[str]:
+    """Names of the packages in ``paths``, sorted.  (A directory scan rather
+    than :func:`pkgutil.iter_modules`, which imports :mod:`inspect` and costs
+    the hook's start-up.)"""
+    return sorted({entry.name for path in paths for entry in os.scandir(path)
+                   if entry.is_dir() and os.path.exists(os.path.join(entry.path, "__init__.py"))})
+
+
+def _modules(paths) -> list[str]:
+    """Names of the public (not ``_``-prefixed) modules in ``paths``, sorted."""
+    return sorted({entry.name[:-3] for path in paths for entry in os.scandir(path)
+                   if entry.is_file() and entry.name.endswith(".py") and not entry.name.startswith("_")})
 
 
 def _check_unique(rules: list[Rule]) -> None:

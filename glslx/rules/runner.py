@@ -19,7 +19,7 @@ from disk (then only link diagnostics are taken from it).
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass, field
+from ..records import field, record
 
 from ..diagnostics import Diagnostic, sort_key
 from ..suppress import apply_suppressions
@@ -58,7 +58,7 @@ def run_rules(rules: Iterable[Rule], front) -> list[Diagnostic]:
     return context.diagnostics
 
 
-@dataclass
+@record
 class FileReport:
     """What was reported for one file, and how many findings were suppressed."""
 

@@ -24,7 +24,7 @@ import fnmatch
 import os
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from ..records import field, record
 from functools import cache
 
 _CODE_PREFIX = re.compile(r"[A-Za-z][0-9]{0,3}")
@@ -42,7 +42,7 @@ def code_table() -> dict[str, tuple[str, str]]:
     return all_codes()
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Selector:
     """One resolved selector: its text, how specific it is, the codes it matches."""
 
@@ -80,7 +80,7 @@ def unknown_message(what: str, text: str, table: dict[str, tuple[str, str]]) -> 
     return f"unknown {what} {text!r}{hint}"
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class PerFileIgnore:
     """Codes ignored in the files whose path matches ``pattern``.
 
@@ -131,7 +131,7 @@ def per_file_ignore(pattern: str, selectors: Iterable[str], table: dict | None =
     return PerFileIgnore(pattern, tuple(resolve(s, table) for s in selectors), base)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Selection:
     """The enabled codes, and the per-file exceptions."""
 
@@ -179,7 +179,7 @@ class Selection:
         return FileSelection(self, matching)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class FileSelection:
     """A :class:`Selection` narrowed to one file."""
 

@@ -10,7 +10,7 @@ dataclasses hash by ``id``).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import field, record
 from typing import Optional
 
 from ..ast import nodes as ast
@@ -23,7 +23,7 @@ from ..version import Version
 VARIABLE, FUNCTION, STRUCT, PARAMETER, BUILTIN = "variable", "function", "struct", "parameter", "builtin"
 
 
-@dataclass(eq=False, slots=True)
+@record(eq=False, slots=True)
 class Use:
     """One occurrence of a symbol's name: ``is_write`` when it is (part of)
     an assignment target, a ``++``/``--`` operand or an ``out``/``inout``
@@ -35,7 +35,7 @@ class Use:
     is_read: bool = True
 
 
-@dataclass(eq=False, slots=True)
+@record(eq=False, slots=True)
 class Symbol:
     """A declared name: a variable, parameter, struct, user function
     overload or built-in variable/constant.
@@ -77,7 +77,7 @@ class Symbol:
         return any(u.is_read for u in self.uses)
 
 
-@dataclass(eq=False, slots=True)
+@record(eq=False, slots=True)
 class ParameterInfo:
     """A parameter of a user function as the checker resolved it."""
 
@@ -87,7 +87,7 @@ class ParameterInfo:
     is_const: bool = False
 
 
-@dataclass(eq=False, slots=True)
+@record(eq=False, slots=True)
 class FunctionInfo:
     """One user function signature with its prototypes and definition."""
 
@@ -113,7 +113,7 @@ class FunctionInfo:
         return f"{self.return_type} {self.name}({params})"
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Analysis:
     """The checker's result for one shader (see the module docstring)."""
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 import struct
-from dataclasses import dataclass
+from ..records import record
 from typing import Callable, Iterable, Optional, Sequence
 
 from ..types import (
@@ -53,7 +53,7 @@ class ConstantError(Exception):
     out of range, a shift count out of range); the message says what to do."""
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ConstValue:
     """The value of a constant expression of GLSL type ``type``.
 

@@ -19,7 +19,7 @@ are per shader), made only for the names a shader mentions.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import field, record
 from functools import lru_cache
 from typing import Optional, Union
 
@@ -60,7 +60,7 @@ def constant_limit(name: str, version: Version) -> Optional[int]:
     return row.value
 
 
-@dataclass(eq=False, slots=True)
+@record(eq=False, slots=True)
 class FunctionGroup:
     """The overloads of one function name visible from a scope: user
     signatures (declared at global scope) and built-in signatures."""

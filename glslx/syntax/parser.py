@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import os
 import _thread  # the lock alone; `threading` costs the hook start-up time
-from dataclasses import dataclass, field
+from ..records import field, record
 
 from ..diagnostics import Diagnostic, DiagnosticSink
 from ..resources import grammar_bytes
@@ -93,7 +93,7 @@ _EXPRESSION_STARTS = frozenset(("IDENTIFIER", "INTCONSTANT", "FLOATCONSTANT", "L
 _MAX_EXPECTED_SHOWN = 6
 
 
-@dataclass
+@record
 class ParseResult:
     """The unit (None when parsing stopped at a limit) and the parser's diagnostics."""
 
@@ -356,7 +356,7 @@ def _cache_file(grammar_text: str, strict: bool) -> str | bool:
     return str(directory / f"grammar-{digest}.lark-cache")
 
 
-@dataclass
+@record
 class _Parser:
     lark: object
     postlexer: _PostLexer

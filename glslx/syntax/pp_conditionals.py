@@ -9,14 +9,14 @@ conditionals is tracked.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ..records import record
 
 from ..source import Span
 from .pp_lexer import Tok
 from .pp_macros import LimitExceeded
 
 
-@dataclass
+@record
 class _Group:
     span: Span  # the opening directive
     parent_active: bool

@@ -14,7 +14,7 @@ macro is defined); ``##`` token pasting is supported as in C.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from ..records import field, record
 from ..source import Expansion, Span
 from .pp_lexer import SINGLE_TOKEN, TOKEN, Tok
 
@@ -29,7 +29,7 @@ class LimitExceeded(Exception):
         self.span = span
 
 
-@dataclass
+@record
 class Macro:
     """A macro: ``params`` is None for object-like macros.
 

@@ -18,7 +18,7 @@ tokenized.  Errors are collected as diagnostics; nothing raises.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from ..records import record
 
 from ..diagnostics import DiagnosticSink
 from ..source import Expansion, SourceFile, Span
@@ -74,7 +74,7 @@ CODES: dict[str, tuple[str, str]] = {
 }
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Limits:
     """Bounds that keep hostile input fast; exceeding one is a diagnostic.
 

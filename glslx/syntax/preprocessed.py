@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import bisect
 from bisect import bisect_right
-from dataclasses import dataclass, field
+from ..records import field, record
 
 from ..diagnostics import Diagnostic
 from ..source import Expansion, SourceFile, Span
 from ..version import Version
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Piece:
     """Output ``[out_start, out_end)`` came from original ``[orig_start, orig_end)``.
 
@@ -34,7 +34,7 @@ class Piece:
     expansion: Expansion | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class ExtensionDirective:
     """``#extension name : behavior``."""
 
@@ -43,7 +43,7 @@ class ExtensionDirective:
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@record(frozen=True, slots=True)
 class Pragma:
     """``#pragma ...``, recorded as written."""
 
@@ -51,7 +51,7 @@ class Pragma:
     span: Span
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Preprocessed:
     """The preprocessor's output text, its map back to the source, and what the directives said."""
 

@@ -1,0 +1,85 @@
+"""The light record classes behave as the dataclasses they replace."""
+
+import pytest
+
+from glslx.records import FrozenInstanceError, field, fields, record
+
+
+@record(frozen=True, slots=True, order=True)
+class Version:
+    number: int
+    profile: str = ""
+
+
+@record(eq=False)
+class Symbol:
+    name: str
+    uses: list = field(default_factory=list)
+    hidden: int = field(default=0, repr=False)
+
+
+@record(frozen=True, slots=True, kw_only=True)
+class Row:
+    signature: str
+    since: int = 110
+
+
+@record
+class Base:
+    x: int
+
+
+@record
+class Derived(Base):
+    y: int = 2
+
+    def __post_init__(self):
+        self.total = self.x + self.y
+
+
+def test_frozen_records_compare_hash_and_order_by_fields():
+    assert Version(110) == Version(110, "")
+    assert hash(Version(100, "es")) == hash(Version(100, "es"))
+    assert sorted([Version(330, "core"), Version(110)]) == [Version(110), Version(330, "core")]
+    assert Version(110) != Version(110, "es")
+
+
+def test_frozen_records_refuse_assignment():
+    with pytest.raises(FrozenInstanceError):
+        Version(110).number = 120
+
+
+def test_defaults_and_factories_are_fresh_per_instance():
+    a, b = Symbol("a"), Symbol("b")
+    a.uses.append(1)
+    assert b.uses == [] and a.hidden == 0
+
+
+def test_eq_false_keeps_identity_semantics():
+    a, b = Symbol("x"), Symbol("x")
+    assert a != b and len({a, b}) == 2
+
+
+def test_repr_leaves_out_repr_false_fields():
+    assert repr(Symbol("x")) == "Symbol(name='x', uses=[])"
+
+
+def test_keyword_only_fields_must_be_named():
+    assert Row(signature="vec4 f()").since == 110
+    with pytest.raises(TypeError):
+        Row("vec4 f()")
+
+
+def test_inherited_fields_come_first_and_post_init_runs():
+    value = Derived(1)
+    assert (value.x, value.y, value.total) == (1, 2, 3)
+    assert [f.name for f in fields(Derived)] == ["x", "y"]
+
+
+def test_mutable_records_with_eq_are_unhashable_like_dataclasses():
+    with pytest.raises(TypeError):
+        hash(Base(1))
+
+
+def test_slotted_records_have_no_instance_dict():
+    assert not hasattr(Version(110), "__dict__")

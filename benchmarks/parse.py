@@ -111,7 +111,16 @@ def cold_start(sample: Path) -> dict[str, float]:
     console script of a wheel install (see :func:`installed_glslx`)."""
     with tempfile.TemporaryDirectory() as tmp:
         python, script = installed_glslx(Path(tmp))
-        return _time_cold(python, [str(script), "check", "--no-summary", str(sample)])
+        # The program alone in a directory (no configuration file above it) ...
+        alone = Path(tmp) / "program"
+        alone.mkdir()
+        for partner in sample.parent.glob(sample.stem + ".*"):
+            shutil.copy(partner, alone / partner.name)
+        result = _time_cold(python, [str(script), "check", "--no-summary", str(alone / sample.name)])
+        # ... and where it is, in this checkout, whose pyproject.toml is read for [tool.glslx].
+        in_repo = _time_cold(python, [str(script), "check", "--no-summary", str(sample)])
+        result["glslx_check_in_repo_ms"] = in_repo["glslx_check_ms"]
+        return result
 
 
 def _time_cold(python: Path, command: list[str]) -> dict[str, float]:
@@ -159,6 +168,7 @@ def main() -> None:
         "ratio_check_to_glslang": round(glslang_s / check_s, 3),
         "check_files_with_errors": check_errors,
         "cold_check_ms": round(cold["glslx_check_ms"], 1),
+        "cold_check_with_config_ms": round(cold["glslx_check_in_repo_ms"], 1),
         "python_startup_ms": round(cold["python_startup_ms"], 1),
         "cold_command": cold["command"],
         "python": platform.python_version(),
@@ -186,7 +196,9 @@ def render_markdown(r: dict) -> str:
         "(preprocess, parse, semantic checks, intermediate tree) in both comparisons.\n\n"
         f"Cold `glslx check lambert.frag` ({r['cold_command']}; new process, the partner `lambert.vert` "
         "found on disk and linked, median of 7): "
-        f"**{r['cold_check_ms']} ms**, of which Python's own start-up is {r['python_startup_ms']} ms (goal < 100 ms).\n"
+        f"**{r['cold_check_ms']} ms** for the program alone in a directory, {r['cold_check_with_config_ms']} ms in this "
+        f"checkout (its `pyproject.toml` is read for `[tool.glslx]`); Python's own start-up is "
+        f"{r['python_startup_ms']} ms (goal < 100 ms).\n"
     )
 
 

@@ -7,7 +7,6 @@ those tests skip when it is absent.
 
 from __future__ import annotations
 
-import os
 import random
 import re
 import time
@@ -24,8 +23,9 @@ from glslx.syntax import parser as parser_module
 from glslx.syntax.parser import CODES, MAX_NESTING, parse, parse_text
 from glslx.syntax.preprocess import preprocess
 from glslx.version import Version
+from glslx.piglit import piglit_root
 
-PIGLIT = Path(os.environ.get("GLSLX_PIGLIT", "/usr/lib/x86_64-linux-gnu/piglit"))
+PIGLIT = piglit_root() or Path("piglit-not-installed")
 
 
 def _parse(text: str):

@@ -11,7 +11,6 @@ the rest fail for type or grammar reasons).
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
@@ -20,8 +19,9 @@ import pytest
 from glslx.source import SourceFile
 from glslx.syntax.preprocess import preprocess
 from glslx.version import Version
+from glslx.piglit import piglit_root
 
-PIGLIT = Path(os.environ.get("GLSLX_PIGLIT", "/usr/lib/x86_64-linux-gnu/piglit"))
+PIGLIT = piglit_root() or Path("piglit-not-installed")
 SPEC = PIGLIT / "tests" / "spec"
 
 pytestmark = [pytest.mark.piglit]

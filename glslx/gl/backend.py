@@ -55,10 +55,51 @@ def link_on_context(ctx, vertex_source: str, fragment_source: str):
     return program
 
 
+_COLOR_VARYINGS = ("gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor")
+
+
+def _qualify_flat(text: str, names, storage: str) -> str:
+    """Add ``flat`` to the ``in``/``out`` declarations of ``names`` in ``text``."""
+    import re
+
+    for name in names:
+        pattern = re.compile(rf"^(\s*)(?:smooth\s+)?((?:centroid\s+)?{storage}\s+\w+\s+{re.escape(name)}\s*;)", re.M)
+        text = pattern.sub(r"\1flat \2", text)
+    return text
+
+
+_DEPTH_MODES = {
+    "intensity": "vec4({0})",
+    "alpha": "vec4(0.0, 0.0, 0.0, {0})",
+    "red": "vec4({0}, 0.0, 0.0, 1.0)",
+    "luminance": "vec4(vec3({0}), 1.0)",
+}
+
+
+def _depth_mode(text: str, mode: str) -> str:
+    """Rewrite the ``return vec4(vec3(r), 1.0);`` of the shadow helpers for ``mode``."""
+    import re
+
+    template = _DEPTH_MODES.get(mode.lower())
+    if template is None:
+        return text
+    pattern = re.compile(r"return vec4\(vec3\((texture\w*\([^;]*\))\), 1\.0\);")
+    return pattern.sub(lambda m: "return " + template.format(m.group(1)) + ";", text)
+
+
 class GLProgram:
     """A legacy program, translated for ``target`` and linked on ``ctx``."""
 
-    def __init__(self, ctx, sources, target: str = "330 core", synthesize: bool = True):
+    def __init__(self, ctx, sources, target: str = "330 core", synthesize: bool = True, flat_colors: bool = False,
+                 depth_mode: str = "luminance"):
+        """``flat_colors``: qualify the colour varyings ``flat``, which is how
+        core GL expresses ``glShadeModel(GL_FLAT)`` (GL 2.1 §2.14.7: with flat
+        shading the colour of the provoking vertex is used for the whole
+        primitive).  ``depth_mode``: the legacy ``GL_DEPTH_TEXTURE_MODE`` the
+        application sets, which core GL no longer has; the translation's
+        ``shadow*`` helpers expand the comparison result as it did (GL 2.1
+        §3.8.14: luminance (r, r, r, 1), intensity (r, r, r, r), alpha
+        (0, 0, 0, r), red (r, 0, 0, 1))."""
         from ..translate import translate
 
         self.ctx = ctx
@@ -76,6 +117,14 @@ class GLProgram:
             raise ProgramError("the translation lacks a vertex or a fragment stage")
         self.vertex_source = _joined(texts["vertex"])
         self.fragment_source = _joined(texts["fragment"])
+        if flat_colors:
+            names = [entry["name"] for entry in stages.get("vertex", {}).get("outputs", [])
+                     if entry.get("builtin") in _COLOR_VARYINGS]
+            self.vertex_source = _qualify_flat(self.vertex_source, names, "out")
+            self.fragment_source = _qualify_flat(self.fragment_source, names, "in")
+        if depth_mode != "luminance":
+            self.vertex_source = _depth_mode(self.vertex_source, depth_mode)
+            self.fragment_source = _depth_mode(self.fragment_source, depth_mode)
         self.program = link_on_context(ctx, self.vertex_source, self.fragment_source)
         self.renamed = {r["from"]: r["to"] for r in self.manifest.get("renamed", [])}
         self.legacy_names = {}

@@ -115,7 +115,11 @@ def _run(path: Path, ctx) -> Outcome:
     link_error_expected = any(ln.startswith("link error") for ln in lines)
     ctx = ctx or shared_context()
     try:
-        program = GLProgram(ctx, test_sources(test, req.glsl_version), TARGET, synthesize=False)
+        flat = any(line.split()[0] == "shade" and line.split()[-1] == "flat" for line in lines)
+        modes = [line.split()[3] for line in lines if line.split()[:3] == ["texparameter", "2D", "depth_mode"]
+                 and len(line.split()) > 3]
+        program = GLProgram(ctx, test_sources(test, req.glsl_version), TARGET, synthesize=False, flat_colors=flat,
+                            depth_mode=modes[-1] if modes else "luminance")
     except ProgramError as error:
         if link_error_expected:
             return Outcome(PASS, "link error as expected")

@@ -8,7 +8,7 @@ pass: a skipped test must be listed in ``expected_failures/gl.txt`` with a
 reason starting ``skip:``.  A listed reason starting ``not run:`` marks a
 test the driver itself cannot survive (Mesa's native run crashes on it, see
 ``mesa_execution_results.json``); it is reported as xfail without running.
-The GL back end must pass at least 97 % of the tests Mesa passes natively.
+The GL back end must pass at least 99 % of the tests Mesa passes natively.
 """
 
 from __future__ import annotations
@@ -47,11 +47,11 @@ def test_piglit_execution_on_gl(test_id, gl_context):
     judge("gl", test_id, outcome.result == "pass", f"{outcome.result}: {outcome.reason}")
 
 
-def test_gl_passes_97_percent_of_what_mesa_passes():
+def test_gl_passes_99_percent_of_what_mesa_passes():
     require_piglit()
     mesa = json.loads(MESA_RESULTS.read_text())
     mesa_passes = [t for t, r in mesa.items() if r == "pass" and t in TEST_IDS]
     expected = load_expected_failures("gl")
     passed = [t for t in mesa_passes if _OUTCOMES.get(t, "fail" if t in expected else "pass") == "pass"]
     rate = len(passed) / max(len(mesa_passes), 1)
-    assert rate >= 0.97, f"the GL back end passes {len(passed)} of Mesa's {len(mesa_passes)} passes ({rate:.1%})"
+    assert rate >= 0.99, f"the GL back end passes {len(passed)} of Mesa's {len(mesa_passes)} passes ({rate:.1%})"

@@ -43,7 +43,7 @@ def _cases():
     cases = [(_relative(t.path), t.stage, t.text) for t in compiler_tests(ROOT, *TREES) if t.expect_pass]
     for test in shader_tests(ROOT, *SHADER_TEST_TREES):
         for number, shader in enumerate(test.shaders):
-            cases.append((f"{_relative(test.path)}#{shader.stage}{number}", shader.stage, shader.text))
+            cases.append((f"{_relative(test.path)}:{shader.stage}{number}", shader.stage, shader.text))
     return cases
 
 

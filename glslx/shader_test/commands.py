@@ -151,3 +151,19 @@ def parse_uniform_values(type_name: str, words: list[str]) -> list[float]:
         else:
             out.extend(numbers(w))
     return out
+
+
+def rect_attributes(words: list[str], line: str, width: int, height: int) -> dict[str, np.ndarray]:
+    """The vertex attributes of ``draw rect [ortho] [tex] x y w h [tx ty tw th]``:
+    a triangle strip of four corners in normalised device coordinates
+    (``ortho``: the rectangle is given in window pixels), with texture
+    coordinates on ``piglit_texcoord`` / ``gl_MultiTexCoord0``."""
+    values = numbers(line)
+    x, y, w, h = values[:4]
+    if "ortho" in words:
+        x, y = 2 * x / width - 1, 2 * y / height - 1
+        w, h = 2 * w / width, 2 * h / height
+    tx, ty, tw, th = values[4:8] if "tex" in words else (0.0, 0.0, 1.0, 1.0)
+    verts = np.array([[x, y, 0, 1], [x + w, y, 0, 1], [x, y + h, 0, 1], [x + w, y + h, 0, 1]])
+    tex = np.array([[tx, ty, 0, 1], [tx + tw, ty, 0, 1], [tx, ty + th, 0, 1], [tx + tw, ty + th, 0, 1]])
+    return {"piglit_vertex": verts, "gl_Vertex": verts, "piglit_texcoord": tex, "gl_MultiTexCoord0": tex}

@@ -87,17 +87,7 @@ class Session:
     # -- drawing ----------------------------------------------------------
     def _draw(self, words, line) -> bool:
         if words[1] == "rect":
-            values = C.numbers(line)
-            x, y, w, h = values[:4]
-            if "ortho" in words:
-                x, y = 2 * x / self.fb.width - 1, 2 * y / self.fb.height - 1
-                w, h = 2 * w / self.fb.width, 2 * h / self.fb.height
-            tx, ty, tw, th = (values[4:8] if "tex" in words else (0.0, 0.0, 1.0, 1.0))
-            verts = np.array([[x, y, 0, 1], [x + w, y, 0, 1], [x, y + h, 0, 1], [x + w, y + h, 0, 1]])
-            tex = np.array([[tx, ty, 0, 1], [tx + tw, ty, 0, 1], [tx, ty + th, 0, 1],
-                            [tx + tw, ty + th, 0, 1]])
-            attrs = {"piglit_vertex": verts, "gl_Vertex": verts,
-                     "piglit_texcoord": tex, "gl_MultiTexCoord0": tex}
+            attrs = C.rect_attributes(words, line, self.fb.width, self.fb.height)
             draw(self.program, self.fb, self.state, attrs, 4, "GL_TRIANGLE_STRIP", self.textures)
             return True
         if words[1] == "arrays":

@@ -7,7 +7,7 @@ False
 
 __version__ = "0.1.0"
 
-__all__ = ["parse", "check", "__version__"]
+__all__ = ["parse", "check", "translate", "__version__"]
 
 
 def __getattr__(name):
@@ -16,4 +16,9 @@ def __getattr__(name):
         from . import api
 
         return getattr(api, name)
+    if name == "translate":
+        # The callable package: glslx.translate(sources, target="330 core").
+        import importlib
+
+        return importlib.import_module(".translate", __name__)
     raise AttributeError(f"module 'glslx' has no attribute {name!r}")

@@ -66,12 +66,15 @@ def source_from_bytes(path: str, data: bytes) -> tuple[SourceFile, list[Diagnost
     return source, sink.items
 
 
-def run_front_end(source: SourceFile, stage: str | None = None, *, semantic: bool = True) -> FrontEnd:
+def run_front_end(source: SourceFile, stage: str | None = None, *, semantic: bool = True,
+                  later_builtins=None) -> FrontEnd:
     """Preprocess, parse and (unless ``semantic`` is false) analyse ``source``.
 
     The semantic checker runs only on a syntactically sound unit: on a
     recovered, partial tree it would report errors that are not there.
-    Never raises on bad input.
+    ``later_builtins`` (a :class:`~glslx.version.Version`) is passed to the
+    semantic checker: see :func:`glslx.semantic.analyze`.  Never raises on
+    bad input.
     """
     from .syntax.parser import parse
 
@@ -85,7 +88,8 @@ def run_front_end(source: SourceFile, stage: str | None = None, *, semantic: boo
     if semantic and parsed.unit is not None and not result.has_errors:
         from .semantic import analyze
 
-        analysis = analyze(parsed.unit, stage or "fragment", pp.version, source, extensions=pp.extensions)
+        analysis = analyze(parsed.unit, stage or "fragment", pp.version, source, extensions=pp.extensions,
+                           later_builtins=later_builtins)
         result.analysis = analysis
         result.diagnostics.extend(analysis.diagnostics)
     return result

@@ -65,6 +65,8 @@ class CallChecks:
             # name" (Mesa, 1.10 §4.2.3 scoping); ES: user overloads add.
             candidates += [(s, s.param_types, tuple(p.qualifier for p in s.params), s.return_type)
                            for s in builtins]
+        if self.later_builtins is not None and (not user or self.es):
+            candidates += self.later_builtin_overload(node, name, candidates, tuple(arg_types))
         chosen = self.resolve_overload(node, name, candidates, tuple(arg_types))
         if chosen is None:
             return ERROR_TYPE
@@ -92,6 +94,26 @@ class CallChecks:
                 self.function.builtin_calls.add(name)
             self.builtin_constant_call(node, target, return_type)
         return return_type
+
+    def later_builtin_overload(self, node: ast.Call, name: str, candidates: list, args: tuple) -> list:
+        """The built-in overload of the later version (the translation
+        target) that takes ``args`` exactly, when no candidate of this
+        version does; reported as E157.  E.g. ``min(int, int)`` is GLSL 1.30
+        (§8.3 of 1.10 has only the genType overloads) but valid in 330 core."""
+        from ..builtins.functions import lookup_functions
+
+        if any(c[1] == args for c in candidates):
+            return []
+        for sig in lookup_functions(name, self.later_builtins, self.stage, self.extensions):
+            if sig.param_types == args:
+                shown = ", ".join(_describe(a) for a in args)
+                self.warning("E157", node.callee.span,
+                             f"no GLSL {self.version} overload of `{name}` takes ({shown}); "
+                             f"accepted because GLSL {self.later_builtins} has one",
+                             help="the translation is valid; the original needs a later #version "
+                                  "(or a cast to float) on a strict compiler")
+                return [(sig, sig.param_types, tuple(p.qualifier for p in sig.params), sig.return_type)]
+        return []
 
     def _call_use(self, node: ast.Call):
         from .analysis import Use

@@ -38,8 +38,11 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks):
     """State of one analysis; the check methods live in the mixins."""
 
     def __init__(self, stage: str, version: Version, source: Optional[SourceFile],
-                 extensions: Iterable = ()):
+                 extensions: Iterable = (), later_builtins: Optional[Version] = None):
         self.stage = stage
+        #: A later version whose built-in overloads a call may resolve to,
+        #: with a warning (E157): the translator's target.
+        self.later_builtins = later_builtins
         self.version = version
         self.es = version.is_es
         self.number = version.number
@@ -186,15 +189,20 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks):
 
 
 def analyze(unit: ast.TranslationUnit, stage: str, version: Version, source: Optional[SourceFile] = None,
-            *, extensions: Iterable = ()) -> Analysis:
+            *, extensions: Iterable = (), later_builtins: Optional[Version] = None) -> Analysis:
     """Check ``unit`` as a ``stage`` shader of GLSL ``version``.
 
     ``extensions`` are the preprocessor's ``#extension`` directives (objects
     with ``name`` and ``behavior``, or plain names); an enabled extension
     makes its types and built-ins available.  Never raises: an internal
     failure becomes a single E299 diagnostic.
+
+    ``later_builtins`` (the translator passes its target version) lets a call
+    that no overload of ``version`` takes resolve to an exactly matching
+    built-in overload of that later version, reported as warning E157: the
+    program is not valid ``version`` code, but its translation is valid.
     """
-    checker = Checker(stage or "fragment", version, source, extensions)
+    checker = Checker(stage or "fragment", version, source, extensions, later_builtins)
     old_limit = sys.getrecursionlimit()
     try:
         sys.setrecursionlimit(max(old_limit, 12000))

@@ -93,6 +93,7 @@ CODES: dict[str, tuple[str, str]] = {
     "E154": ("switch-not-available", "`switch` before GLSL 1.30"),
     "E155": ("statement-not-allowed", "a statement that this version does not have"),
     "E156": ("missing-return", "a non-void function can end without returning a value"),
+    "E157": ("builtin-from-later-version", "a call resolves only to a built-in overload of the translation target's later version"),
     # -- constants -------------------------------------------------------
     "E200": ("constant-expression-error", "a constant expression cannot be evaluated (e.g. division by zero)"),
     # -- internal --------------------------------------------------------

@@ -46,7 +46,11 @@ class Translation:
         return not any(d.is_error for d in self.diagnostics)
 
 
-def _items(sources: SourceList) -> list[tuple[str, str, str | None]]:
+def _items(sources) -> list[tuple[str, str, str | None]]:
+    """``(name, text, stage)`` of a dict, a list of tuples or a linked
+    :class:`glslx.link.program.Program` (its shaders' sources)."""
+    if hasattr(sources, "shaders"):
+        return [(s.source.path, s.source.text, s.stage) for s in sources.shaders]
     items = sources.items() if isinstance(sources, Mapping) else sources
     out = []
     for item in items:
@@ -73,7 +77,8 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
             program.diagnostics.append(Diagnostic("M007", Severity.ERROR, f"cannot tell the stage of {name!r}",
                                                   Span(0, 0), SourceFile(name, text)))
             continue
-        front = run_front_end(SourceFile(name, text), stage)
+        front = run_front_end(SourceFile(name, text), stage, later_builtins=tgt.version)
+        program.diagnostics.extend(d for d in front.diagnostics if d.code == "E157")
         if front.has_errors or front.analysis is None:
             program.diagnostics.extend(d for d in front.diagnostics if d.is_error)
             program.diagnostics.append(Diagnostic("M001", Severity.ERROR, f"{name} does not compile; not translated",

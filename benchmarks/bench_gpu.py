@@ -8,11 +8,17 @@ the ratios compare numbers of one machine.
     python benchmarks/bench_gpu.py                  # writes benchmarks/results/bench/*
                                                     # and the bench section of RESULTS.md
     python benchmarks/bench_gpu.py --backend gl --device-note "1x H100"
+
+A run on the GPU machine writes its own ``bench.json``; back here,
+``--merge-series FILE`` adds the series of that file that this machine
+cannot run (``gl-gpu``) to this run's rows, so one chart shows every back
+end (the times of the merged series are the GPU machine's).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -50,6 +56,23 @@ def results_body(result, note: str = "") -> str:
     return "\n".join(lines)
 
 
+def merge_series(result, other: dict) -> None:
+    """Append ``other``'s rows of series ``result`` lacks; recompute the front."""
+    from glslx.bench.metrics import pareto_front
+
+    if tuple(other["size"]) != tuple(result.size) or other["scene"] != result.scene:
+        raise SystemExit(f"--merge-series: {other['scene']} {other['size']} is not this run's scene and size")
+    have = {r["backend"] for r in result.rows}
+    added = [dict(r) for r in other["rows"] if r["backend"] not in have]
+    result.rows.extend(added)
+    for series in {r["backend"] for r in added}:
+        result.renderers[series] = other["renderers"].get(series, "") + " (merged from the GPU machine's run)"
+    value = (lambda r: -r["errors"]["psnr"]) if result.metric == "psnr" else (lambda r: r["errors"][result.metric])
+    result.front = pareto_front([(r["frame_s"], value(r)) for r in result.rows])
+    for i, r in enumerate(result.rows):
+        r["pareto"] = i in result.front
+
+
 def main(argv=None) -> int:
     from glslx.bench.run import BenchOptions, run_bench, summary_lines, write_outputs
     from glslx.bench.shapes import default_bench_scene
@@ -60,10 +83,14 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "bench"))
     parser.add_argument("--device-note", default="")
     parser.add_argument("--no-results-md", action="store_true", help="do not touch RESULTS.md")
+    parser.add_argument("--merge-series", metavar="BENCH_JSON",
+                        help="add the series of another run's bench.json that this run lacks (e.g. gl-gpu)")
     args = parser.parse_args(argv)
     scene = default_bench_scene(args.size)
     options = BenchOptions(backends=tuple(b.strip() for b in args.backend.split(",") if b.strip()))
     result = run_bench(scene, options, lambda text: print(f"bench: {text}", file=sys.stderr, flush=True))
+    if args.merge_series:
+        merge_series(result, json.loads(Path(args.merge_series).read_text()))
     write_outputs(result, args.out, scene)
     print("\n".join(summary_lines(result)))
     if not args.no_results_md:

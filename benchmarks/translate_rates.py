@@ -3,7 +3,9 @@
     python benchmarks/translate_rates.py [TARGET ...]  (default: all four)
 
 For each program: translate (exit 0?), then glslangValidator -l on the
-output (compiles and links?).  Writes tests/conformance/translate_report.md.
+output (compiles and links?).  Writes tests/conformance/translate_report.md;
+the rows and failure lists of targets not run this time are kept from the
+report as it was.
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ from glslx.translate.validate import check_piglit_test  # noqa: E402
 
 TREES = ("tests/spec/glsl-1.10/execution", "generated_tests/spec/glsl-1.10/execution")
 REPORT = Path(__file__).resolve().parents[1] / "tests" / "conformance" / "translate_report.md"
+_ROW = re.compile(r"^\| (\d+ (?:core|es)) \|")
+_SECTION = re.compile(r"^## (\d+ (?:core|es)) failures")
 
 
 def _work(job):
@@ -39,31 +43,57 @@ def _reason(kind: str, detail: str) -> str:
     return kind + ": " + (f"{m[0][0]} {re.sub(r'`[^`]*`', '`…`', m[0][1])[:80]}" if m else detail[:90])
 
 
+def previous_report(path: Path = REPORT) -> tuple[dict[str, str], dict[str, list[str]]]:
+    """The table row and the failure section of each target in the report."""
+    rows: dict[str, str] = {}
+    sections: dict[str, list[str]] = {}
+    if not path.exists():
+        return rows, sections
+    current = None
+    for line in path.read_text().splitlines():
+        if (m := _ROW.match(line)) is not None:
+            rows[m.group(1)] = line
+        elif (m := _SECTION.match(line)) is not None:
+            current = m.group(1)
+            sections[current] = ["", line, ""]
+        elif current is not None and line.startswith("- "):
+            sections[current].append(line)
+    return rows, sections
+
+
 def main(targets: list[str]) -> int:
     root = piglit_root()
     if root is None:
         print("piglit is not installed", file=sys.stderr)
         return 2
+    unknown = [t for t in targets if t not in TARGET_NAMES]
+    if unknown:
+        print(f"unknown target {unknown[0]!r}; use one of {', '.join(TARGET_NAMES)}", file=sys.stderr)
+        return 2
     tests = shader_tests(root, *TREES)
-    lines = ["# Translation of piglit GLSL 1.10 execution programs", "",
-             f"{len(tests)} programs (`{TREES[0]}`, `{TREES[1]}`). A program passes when `glslx translate` "
-             "exits 0 and `glslangValidator -l` compiles and links every output stage.", "",
-             "| target | pass | not translated (exit 1) | rejected by glslang | crash | rate |",
-             "|---|---|---|---|---|---|"]
-    details = []
+    rows, sections = previous_report()
     for target in targets:
         start = time.time()
         with ProcessPoolExecutor(min(16, os.cpu_count() or 1)) as pool:
             results = list(pool.map(_work, [(t, target) for t in tests], chunksize=16))
         counts = collections.Counter(kind for kind, _ in results)
         rate = 100.0 * counts["pass"] / len(tests)
-        lines.append(f"| {target} | {counts['pass']} | {counts['translate']} | {counts['glslang']} | "
-                     f"{counts['crash']} | {rate:.1f}% |")
+        rows[target] = (f"| {target} | {counts['pass']} | {counts['translate']} | {counts['glslang']} | "
+                        f"{counts['crash']} | {rate:.1f}% |")
         reasons = collections.Counter(_reason(k, d) for k, d in results if k != "pass")
-        details.append(f"\n## {target} failures ({time.time() - start:.0f} s)\n")
-        details += [f"- {n} × {reason}" for reason, n in reasons.most_common()]
-        print(lines[-1], flush=True)
-    REPORT.write_text("\n".join(lines + details) + "\n")
+        sections[target] = ["", f"## {target} failures ({time.time() - start:.0f} s)", ""]
+        sections[target] += [f"- {n} × {reason}" for reason, n in reasons.most_common()] or ["- none"]
+        print(rows[target], flush=True)
+    order = [t for t in TARGET_NAMES if t in rows]
+    lines = ["# Translation of piglit GLSL 1.10 execution programs", "",
+             f"{len(tests)} programs (`{TREES[0]}`, `{TREES[1]}`). A program passes when `glslx translate` "
+             "exits 0 and `glslangValidator -l` compiles and links every output stage.", "",
+             "| target | pass | not translated (exit 1) | rejected by glslang | crash | rate |",
+             "|---|---|---|---|---|---|"]
+    lines += [rows[t] for t in order]
+    for target in order:
+        lines += sections.get(target, [])
+    REPORT.write_text("\n".join(lines) + "\n")
     return 0
 
 

@@ -26,7 +26,7 @@ def pyplot():
 
 def error_time_chart(result, path, title: str | None = None) -> None:
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(8, 5.5), dpi=90)
+    fig, ax = plt.subplots(figsize=(10, 5.5), dpi=90)
     metric = result.metric
     floor = 0.25 / 255
     for method in dict.fromkeys(r["method"] for r in result.rows):
@@ -52,7 +52,7 @@ def error_time_chart(result, path, title: str | None = None) -> None:
     ax.set_ylabel(f"{metric.replace('_', ' ')} error (0..1 units)")
     ax.set_title(title or f"error against time: scene {result.scene}, {result.size[0]}x{result.size[1]}")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=6, ncol=2, loc="upper right")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside: the points stay visible
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

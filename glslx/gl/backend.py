@@ -8,11 +8,16 @@ and links the translation on a real context; it knows, from the interface
 manifest, which new name stands for which legacy built-in (attributes bound
 by legacy name, legacy uniforms fed from a
 :class:`~glslx.interp.state.FixedFunctionState`) and which user identifiers
-were renamed.  A compile or link error of either step raises
+were renamed.  moderngl takes one source per stage and has no 1D texture
+object, so the translation merges the shaders of a stage and turns 1D
+textures into 2D textures of height 1 (uploaded so by :mod:`.render`).
+A compile or link error of either step raises
 :class:`ProgramError`, as a failed ``glLinkProgram`` would be reported.
 """
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 
@@ -27,17 +32,6 @@ _CACHE_LIMIT = 256
 
 class ProgramError(Exception):
     """The translation or the driver rejected the program."""
-
-
-def _joined(texts: list[str]) -> str:
-    """One source for a stage given as several shaders (moderngl takes one
-    per stage): the first keeps its ``#version``, the others lose theirs."""
-    if len(texts) == 1:
-        return texts[0]
-    out = [texts[0]]
-    for text in texts[1:]:
-        out.append("\n".join("" if ln.strip().startswith("#version") else ln for ln in text.splitlines()))
-    return "\n".join(out)
 
 
 def link_on_context(ctx, vertex_source: str, fragment_source: str):
@@ -60,8 +54,6 @@ _COLOR_VARYINGS = ("gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "g
 
 def _qualify_flat(text: str, names, storage: str) -> str:
     """Add ``flat`` to the ``in``/``out`` declarations of ``names`` in ``text``."""
-    import re
-
     for name in names:
         pattern = re.compile(rf"^(\s*)(?:smooth\s+)?((?:centroid\s+)?{storage}\s+\w+\s+{re.escape(name)}\s*;)", re.M)
         text = pattern.sub(r"\1flat \2", text)
@@ -78,8 +70,6 @@ _DEPTH_MODES = {
 
 def _depth_mode(text: str, mode: str) -> str:
     """Rewrite the ``return vec4(vec3(r), 1.0);`` of the shadow helpers for ``mode``."""
-    import re
-
     template = _DEPTH_MODES.get(mode.lower())
     if template is None:
         return text
@@ -103,7 +93,10 @@ class GLProgram:
         from ..translate import translate
 
         self.ctx = ctx
-        self.translation = translate(sources, target, synthesize=synthesize)
+        # moderngl takes one source per stage: the shaders of a stage are
+        # merged; it has no 1D texture object: 1D textures are 2D of height 1
+        self.translation = translate(sources, target, synthesize=synthesize, merge_stages=True,
+                                     textures_1d_as_2d=True)
         if not self.translation.ok:
             errors = [d for d in self.translation.diagnostics if d.is_error]
             raise ProgramError(f"translation failed: {errors[0].message if errors else 'unknown error'}")
@@ -113,10 +106,10 @@ class GLProgram:
         for kind in texts:
             for name in stages.get(kind, {}).get("files", []):
                 texts[kind].append(self.translation.sources[name])
-        if not texts["vertex"] or not texts["fragment"]:
+        if len(texts["vertex"]) != 1 or len(texts["fragment"]) != 1:
             raise ProgramError("the translation lacks a vertex or a fragment stage")
-        self.vertex_source = _joined(texts["vertex"])
-        self.fragment_source = _joined(texts["fragment"])
+        self.vertex_source = texts["vertex"][0]
+        self.fragment_source = texts["fragment"][0]
         if flat_colors:
             names = [entry["name"] for entry in stages.get("vertex", {}).get("outputs", [])
                      if entry.get("builtin") in _COLOR_VARYINGS]
@@ -135,9 +128,11 @@ class GLProgram:
 
     # -- uniforms -----------------------------------------------------------
     def gl_name(self, user_name: str) -> str:
-        """The translation's name for a user uniform path (``a[1].b``)."""
-        head, sep, rest = _split_root(user_name)
-        return self.renamed.get(head, head) + sep + rest
+        """The translation's name for a user uniform path (``a[1].b``): the
+        root and every struct member renamed where the translation renamed
+        them (a member named like a target built-in, ``tex.mix`` ->
+        ``tex.glx_mix``, is renamed like any other identifier)."""
+        return _IDENTIFIER.sub(lambda m: self.renamed.get(m.group(0), m.group(0)), user_name)
 
     def reset_uniforms(self) -> None:
         """Zero every user uniform (a freshly linked program's values,
@@ -176,21 +171,29 @@ class GLProgram:
             return write_uniform(self.program, base, current)
         return False
 
+    @property
+    def emulates_clipping(self) -> bool:
+        """Whether the translation clips by a fragment discard (a target
+        without gl_ClipDistance) instead of GL_CLIP_DISTANCEi."""
+        return (self.manifest.get("clip_planes") or {}).get("method") == "emulated"
+
     def apply_state(self, state: FixedFunctionState) -> None:
         apply_legacy_state(self.program, self.manifest, state)
+        if self.emulates_clipping:
+            # a disabled plane is (0, 0, 0, 0): its distance never discards
+            planes = [np.asarray(p, np.float64) if on else np.zeros(4)
+                      for p, on in zip(state.clip_planes, state.clip_enabled)]
+            write_uniform(self.program, self.manifest["clip_planes"]["uniform"], np.concatenate(planes))
 
     # -- drawing ------------------------------------------------------------
     def draw(self, target: RenderTarget, state: FixedFunctionState, attributes: dict, count: int,
              mode: str = "GL_TRIANGLES", textures: dict | None = None) -> None:
         self.apply_state(state)
-        draw(self.program, target, state, attributes, count, mode, textures, self.legacy_names)
+        draw(self.program, target, state, attributes, count, mode, textures, self.legacy_names,
+             clip_distances=not self.emulates_clipping)
 
 
-def _split_root(name: str):
-    for i, ch in enumerate(name):
-        if ch in ".[":
-            return name[:i], "", name[i:]
-    return name, "", ""
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 
 
 def _array_element(name: str):

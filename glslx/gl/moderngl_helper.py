@@ -19,6 +19,9 @@ from the state (:mod:`glslx.gl.legacy_state`) whenever a piece changes::
 matrix current at the call (OpenGL 2.1 §2.14.1); here the position is given
 already in eye coordinates.  The core profile has no current vertex
 colour: feed ``gl_Color`` as an attribute, or :meth:`Legacy.bind_constant`.
+moderngl has no 1D texture object: a ``sampler1D`` becomes a ``sampler2D``
+that reads a width x 1 2D texture (the manifest marks it ``texture: 2D,
+height 1``).
 """
 
 from __future__ import annotations

@@ -123,10 +123,13 @@ def attribute_data(name: str, legacy: str, attribute, attributes: dict, count: i
 
 
 def draw(program, target: RenderTarget, state: FixedFunctionState, attributes: dict, count: int,
-         mode: str = "GL_TRIANGLES", textures: dict | None = None, legacy_names: dict | None = None) -> None:
+         mode: str = "GL_TRIANGLES", textures: dict | None = None, legacy_names: dict | None = None,
+         clip_distances: bool = True) -> None:
     """Draw ``count`` vertices of ``attributes`` (legacy name -> (count, k))
     with moderngl ``program``; ``legacy_names`` maps the program's
-    attribute names to the legacy names the data uses."""
+    attribute names to the legacy names the data uses.  ``clip_distances``:
+    enable GL_CLIP_DISTANCEi for each enabled clip plane (off for a program
+    that clips by itself)."""
     import moderngl
 
     ctx = target.ctx
@@ -150,7 +153,7 @@ def draw(program, target: RenderTarget, state: FixedFunctionState, attributes: d
         content.append((buffer, fmt, name))
     vertices = len(index) if index is not None else count
     vao = ctx.vertex_array(program, content)
-    enabled_clip = [i for i, on in enumerate(state.clip_enabled) if on]
+    enabled_clip = [i for i, on in enumerate(state.clip_enabled) if on] if clip_distances else []
     bound = bind_textures(ctx, textures or {})
     try:
         target.use()
@@ -202,10 +205,12 @@ def _rgba8(level: np.ndarray) -> bytes:
 
 
 def upload_texture(ctx, tex):
-    """One GL texture for an interpreter texture (2D, 3D, Cube; 1D has no
-    moderngl object and is not uploaded)."""
+    """One GL texture for an interpreter texture (2D, 3D, Cube).  A 1D
+    texture (moderngl has no 1D texture object) is uploaded as a width x 1
+    2D texture, which the translation samples at t = 0.5
+    (:mod:`glslx.translate.rewrite.textures_1d`)."""
     levels = tex.levels
-    if tex.target == "2D":
+    if tex.target in ("1D", "2D"):
         base = np.asarray(levels[0])[0]
         h, w = base.shape[:2]
         if tex.compare:

@@ -2,7 +2,10 @@
 
 The test's shaders (with the same fixed-function stand-ins the
 interpreter's runner uses for a missing stage) are translated to GLSL 3.30
-core and linked on the process's one headless context; the ``[test]``
+core (or, ``target="300 es"``, to GLSL ES 3.00, which a desktop driver with
+GL_ARB_ES3_compatibility compiles too), the shaders of a stage merged into
+one source and 1D textures made 2D textures of height 1, and linked on the
+process's one headless context; the ``[test]``
 commands run through the interpreter runner's parsing and command
 execution (:class:`glslx.shader_test.execute.Session`), with drawing,
 clearing, uniforms and probes going to GL instead:
@@ -86,18 +89,20 @@ class GLSession(Session):
         return True  # an inactive uniform: GL ignores location -1
 
 
-def run_shader_test(path, ctx=None) -> Outcome:
-    """Run one test file on GL; never raises."""
+def run_shader_test(path, ctx=None, target: str = TARGET) -> Outcome:
+    """Run one test file on GL; never raises.  ``target``: the translation
+    target ("300 es" runs where the driver compiles ES 3.00 shaders in a
+    desktop context, GL_ARB_ES3_compatibility)."""
     start = time.perf_counter()
     try:
-        outcome = _run(Path(path), ctx)
+        outcome = _run(Path(path), ctx, target)
     except Exception as error:  # a back-end limitation, reported as a failure
         outcome = Outcome(FAIL, f"{type(error).__name__}: {error}")
     outcome.seconds = time.perf_counter() - start
     return outcome
 
 
-def _run(path: Path, ctx) -> Outcome:
+def _run(path: Path, ctx, target: str = TARGET) -> Outcome:
     test = read_shader_test(path)
     req = C.parse_requirements(test.sections.get("require", []))
     if req.skip_reason:
@@ -107,9 +112,9 @@ def _run(path: Path, ctx) -> Outcome:
     ctx = ctx or shared_context()
     try:
         flat = any(line.split()[0] == "shade" and line.split()[-1] == "flat" for line in lines)
-        modes = [line.split()[3] for line in lines if line.split()[:3] == ["texparameter", "2D", "depth_mode"]
-                 and len(line.split()) > 3]
-        program = GLProgram(ctx, test_sources(test, req.glsl_version), TARGET, synthesize=False, flat_colors=flat,
+        modes = [line.split()[3] for line in lines if len(line.split()) > 3 and line.split()[0] == "texparameter"
+                 and line.split()[1] in ("1D", "2D") and line.split()[2] == "depth_mode"]
+        program = GLProgram(ctx, test_sources(test, req.glsl_version), target, synthesize=False, flat_colors=flat,
                             depth_mode=modes[-1] if modes else "luminance")
     except ProgramError as error:
         if link_error_expected:

@@ -10,8 +10,9 @@ void main() { glx_FragColor = vec4(1.0); }
 ['a.frag', 'a.vert']
 
 The translation of a program is one unit: the stages are translated
-together so their interfaces stay matched, and a missing vertex or fragment
-stage is generated (:mod:`glslx.translate.synthesize`).  Every rewrite is a
+together so their interfaces stay matched, a missing vertex or fragment
+stage is generated (:mod:`glslx.translate.synthesize`), and the shaders of
+one stage can be merged into one source (:mod:`glslx.translate.merge`).  Every rewrite is a
 set of text edits on the original source (:mod:`glslx.translate.edits`), so
 comments, layout and preprocessor directives survive.
 """
@@ -40,6 +41,8 @@ class Translation:
     diagnostics: list[Diagnostic] = field(default_factory=list)
     #: names of the stages this translation generated
     generated: list[str] = field(default_factory=list)
+    #: output name -> the input shaders merged into it
+    merged: dict[str, list[str]] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -61,17 +64,36 @@ def _items(sources) -> list[tuple[str, str, str | None]]:
 
 
 def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, clamp_colors: bool = True,
-              synthesize: bool = True, format: bool = False, pipeline=None) -> Translation:
+              synthesize: bool = True, format: bool = False, pipeline=None, merge_stages: bool | None = None,
+              textures_1d_as_2d: bool = False) -> Translation:
     """Translate a program: ``sources`` is a dict name -> text or a list of
-    ``(name, text[, stage])``; the stage comes from the name when not given."""
+    ``(name, text[, stage])``; the stage comes from the name when not given.
+
+    ``merge_stages``: merge the shaders of a stage into one translated
+    source (:mod:`glslx.translate.merge`); ``None`` (the default) merges for
+    ES targets, which link one shader per stage.  ``textures_1d_as_2d``:
+    rewrite 1D samplers and lookups as 2D textures of height 1
+    (:mod:`glslx.translate.rewrite.textures_1d`); always on for targets
+    without 1D textures."""
     from ..frontend import run_front_end
     from . import finalise, manifest as manifest_module
+    from .merge import merge_items
     from .pipeline import PIPELINE
     from .synthesize import fragment_for, vertex_for
 
     tgt = Target.named(target) if isinstance(target, str) else target
-    program = ProgramContext(tgt, clamp_colors=clamp_colors)
+    program = ProgramContext(tgt, clamp_colors=clamp_colors,
+                             textures_1d_as_2d=textures_1d_as_2d or not tgt.HAS_TEXTURE_1D)
+    merge = tgt.is_es if merge_stages is None else merge_stages
     items = _items(sources)
+    merges = []
+    if merge:
+        items, merges = merge_items(items, run_front_end, program.diagnostics)
+        program.merged = [m.manifest_entry() for m in merges]
+        for entry in (entry for m in merges for entry in m.renamed):
+            program.renamed.append(entry)
+            # a stage that renames the same name later takes the same new name
+            program.facts.setdefault("fresh", {})["glx_" + entry["from"]] = entry["to"]
     for name, text, stage in items:
         if stage is None:
             program.diagnostics.append(Diagnostic("M007", Severity.ERROR, f"cannot tell the stage of {name!r}",
@@ -89,16 +111,16 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
                                                   Span(0, 0), front.source))
             continue
         program.stages.append(StageContext(name, stage, text, front, program))
-    if tgt.is_es:
+    if tgt.is_es and not merge:
         for kind in ("vertex", "fragment"):
             extra = program.of(kind)[1:]
             for stage in extra:
                 program.diagnostics.append(Diagnostic(
                     "M011", Severity.ERROR, f"{tgt.name} links one {kind} shader per program; "
                     f"{stage.name} is a second one", Span(0, 0), stage.source,
-                    help="merge the shaders of this stage into one source"))
+                    help="merge the shaders of this stage into one source (merge_stages, --merge)"))
     if any(d.is_error for d in program.diagnostics):
-        return Translation({}, {}, program.diagnostics)
+        return Translation({}, {}, _remapped(program.diagnostics, merges))
     generated = []
     if synthesize and program.stages:
         kinds = {s.stage for s in program.stages}
@@ -123,7 +145,15 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
     if format:
         out = {name: _formatted(name, text, stage.stage)
                for (name, text), stage in zip(out.items(), program.stages)}
-    return Translation(out, manifest_module.build(program), program.diagnostics, generated)
+    return Translation(out, manifest_module.build(program), _remapped(program.diagnostics, merges), generated,
+                       {m.name: list(m.inputs) for m in merges})
+
+
+def _remapped(diagnostics: list[Diagnostic], merges: list) -> list[Diagnostic]:
+    """Diagnostics about a merged source pointed back at the inputs."""
+    for merged in merges:
+        diagnostics = [merged.remap(d) for d in diagnostics]
+    return diagnostics
 
 
 def _add_generated(program: ProgramContext, name: str, text: str, stage: str, run_front_end) -> str:

@@ -8,7 +8,12 @@
   same directory, then ``os.replace``), so a failure never leaves a
   half-written shader;
 * ``--diff`` prints a unified diff (and the generated stages in full);
-* ``--format`` prints the translation through the normalising printer.
+* ``--format`` prints the translation through the normalising printer;
+* ``--merge`` translates the shaders of a stage as one source, named like
+  the first of them (always for ES targets, which link one shader per
+  stage); ``--in-place`` cannot write a merge back (use ``-o DIR``);
+* ``--1d-as-2d`` rewrites 1D samplers and lookups as 2D textures of
+  height 1 (always for ES targets, which have no 1D textures).
 
 Exit status: 0 clean, 1 when some construct could not be translated (each
 is reported; nothing is written), 2 usage or I/O error.
@@ -40,6 +45,10 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     parser.add_argument("--no-clamp-colors", action="store_true",
                         help="do not clamp vertex colour outputs to [0, 1] (GL_CLAMP_VERTEX_COLOR off)")
     parser.add_argument("--no-synthesize", action="store_true", help="do not generate a missing vertex/fragment stage")
+    parser.add_argument("--merge", action="store_const", const=True, default=None,
+                        help="merge the shaders of each stage into one source (always for ES targets)")
+    parser.add_argument("--1d-as-2d", dest="textures_1d_as_2d", action="store_true",
+                        help="rewrite 1D textures as 2D textures of height 1 (always for ES targets)")
     parser.set_defaults(run=run)
     return parser
 
@@ -75,11 +84,17 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
             return EXIT_USAGE
         sources.append((path, text))
     result = translate(sources, args.target, format=args.format, clamp_colors=not args.no_clamp_colors,
-                       synthesize=not args.no_synthesize)
+                       synthesize=not args.no_synthesize, merge_stages=args.merge,
+                       textures_1d_as_2d=args.textures_1d_as_2d)
     for diagnostic in result.diagnostics:
         print(render_concise(diagnostic), file=err)
     if not result.ok:
         return EXIT_UNTRANSLATED
+    if args.in_place and result.merged:
+        for output, inputs in result.merged.items():
+            print(f"glslx: cannot translate in place: {', '.join(inputs)} were merged into one source "
+                  f"({output}); write the translation with -o DIR", file=err)
+        return EXIT_USAGE
     originals = dict(sources)
     try:
         if args.output_dir:

@@ -10,8 +10,9 @@ A rewrite reads the tree and its Analysis and records:
 * the spelling of each legacy name in the target (:meth:`StageContext.token`),
   used to rewrite ``#define`` bodies and macro arguments token by token;
 * declarations for the header inserted after ``#version``
-  (:meth:`StageContext.declare`), helper functions, and statements that run
-  after the user's ``main`` (:meth:`StageContext.epilogue`);
+  (:meth:`StageContext.declare`), helper functions, statements that run
+  first in the user's ``main`` (:meth:`StageContext.prologue`) and after it
+  (:meth:`StageContext.epilogue`);
 * interface entries for the manifest.
 """
 
@@ -49,6 +50,8 @@ class StageContext:
     header_at: int = 0
     prefix: str = ""
     helpers: list[str] = field(default_factory=list)
+    #: statements that run before the user's ``main`` body / after it
+    prologue_lines: list[str] = field(default_factory=list)
     epilogue_lines: list[str] = field(default_factory=list)
     tokens: dict[str, str] = field(default_factory=dict)
     regions: set[tuple[int, int]] = field(default_factory=set)
@@ -135,6 +138,10 @@ class StageContext:
         if line not in self.epilogue_lines:
             self.epilogue_lines.append(line)
 
+    def prologue(self, line: str) -> None:
+        """A statement inserted at the start of the user's ``main`` body."""
+        self.prologue_lines.append(line)
+
     def error(self, code: str, span: Span, message: str, help: str | None = None) -> None:
         self.program.diagnostics.append(
             Diagnostic(code, Severity.ERROR, message or CODES[code][1], span, self.source, help=help))
@@ -178,6 +185,10 @@ class ProgramContext:
     #: program-wide facts computed by one rewrite for another
     facts: dict = field(default_factory=dict)
     clamp_colors: bool = True
+    #: 1D samplers and lookups become 2D textures of height 1
+    textures_1d_as_2d: bool = False
+    #: manifest entries of the stages whose shaders were merged
+    merged: list[dict] = field(default_factory=list)
     _taken: Optional[set[str]] = None
 
     def of(self, stage: str) -> list[StageContext]:

@@ -9,8 +9,9 @@ Besides the rewrites' own edits this:
 * scans the text the preprocessor skipped (inactive ``#if`` branches) for
   legacy names: those with a spelling are rewritten like macro bodies, any
   other is reported (M002), never left silently;
-* inserts the header (``#version`` when missing, declarations, helpers) and
-  the epilogue ``main`` that runs statements after the user's ``main``.
+* inserts the header (``#version`` when missing, declarations, helpers),
+  the prologue statements at the start of the user's ``main`` and the
+  epilogue ``main`` that runs statements after it.
 """
 
 from __future__ import annotations
@@ -87,30 +88,27 @@ def macro_and_inactive_edits(stage: StageContext) -> list[Edit]:
                 line_kind[start] = ("code", 0)
         return line_kind[start]
 
-    def respell(start: int, end: int, *, report: bool) -> None:
+    def respell(start: int, end: int) -> None:
         for m in _TOKENS.finditer(text, start, end):
             word = m.group(0)
             if not (word[0].isalpha() or word[0] == "_"):
                 continue
             at = m.start()
             line = _line_start(text, at)
-            if report:
-                kind, body = kind_of(at)
-                if kind == "directive" or kind == "define" and at < body:
-                    continue
-                code = "M003" if kind == "define" else "M002"
-            else:
-                code = ""
+            kind, body = kind_of(at)
+            if kind == "directive" or kind == "define" and at < body:
+                continue
+            code = "M003" if kind == "define" else "M002"
             new = stage.tokens.get(word)
             if new is not None and new != word:
                 edits.append(Edit(Span(at, m.end()), new))
-            elif new is None and report and _is_legacy(stage, word):
+            elif new is None and _is_legacy(stage, word):
                 missing.setdefault((line, code), set()).add(word)
 
     for start, end in _gaps(stage):
-        respell(start, end, report=True)
+        respell(start, end)
     for start, end in sorted(stage.regions):
-        respell(start, end, report=False)
+        edits += respelled(stage, start, end)
     for (line, code), words in sorted(missing.items()):
         end = text.find("\n", line)
         end = len(text) if end < 0 else end
@@ -118,6 +116,19 @@ def macro_and_inactive_edits(stage: StageContext) -> list[Edit]:
                 else "not translated: legacy name in a macro that is never expanded")
         stage.error(code, Span(line, end), f"{what}: {', '.join(sorted(words))}",
                     help="make the branch active and translate again, or translate it by hand")
+    return edits
+
+
+def respelled(stage: StageContext, start: int, end: int) -> list[Edit]:
+    """Edits spelling each name of ``text[start:end]`` (a macro invocation)
+    as the stage's rewrites spell it."""
+    edits = []
+    for m in _TOKENS.finditer(stage.text, start, end):
+        word = m.group(0)
+        if word[0].isalpha() or word[0] == "_":
+            new = stage.tokens.get(word)
+            if new is not None and new != word:
+                edits.append(Edit(Span(m.start(), m.end()), new))
     return edits
 
 
@@ -129,6 +140,33 @@ def _merge_regions(regions: set[tuple[int, int]]) -> set[tuple[int, int]]:
         else:
             out.append([start, end])
     return {(a, b) for a, b in out}
+
+
+def prologue_edits(stage: StageContext) -> list[Edit]:
+    """The prologue statements inserted after the ``{`` of ``main``, indented
+    like its first statement."""
+    if not stage.prologue_lines:
+        return []
+    bodies = [d.body for d in stage.unit.declarations
+              if isinstance(d, ast.FunctionDefinition) and d.prototype.name == "main"]
+    if not bodies:
+        stage.error("M013", Span(0, 0), "this shader defines no `main` to run the moved statements in",
+                    help="translate the shaders of this stage together (merge_stages, --merge)")
+        return []
+    body = bodies[0]
+    if body.span.expansion is not None or stage.text[body.span.start:body.span.start + 1] != "{":
+        stage.error("M010", body.span, "the body of `main` comes from a macro; cannot add statements to it")
+        return []
+    indent, at, end, tail = "    ", body.span.start + 1, body.span.start + 1, ""
+    if body.statements and body.statements[0].span.expansion is None:
+        first = body.statements[0].span.start
+        line_start = stage.text.rfind("\n", 0, first) + 1
+        if line_start > body.span.start and not stage.text[line_start:first].strip():
+            indent = stage.text[line_start:first]
+        elif line_start <= body.span.start and not stage.text[at:first].strip():
+            end, tail = first, f"\n{indent}"  # ``{ stmt; }``: the statements go on lines of their own
+    text = "".join(f"\n{indent}{line}" for line in stage.prologue_lines) + tail
+    return [Edit(Span(at, end), text)]
 
 
 def epilogue_edits(stage: StageContext) -> list[Edit]:
@@ -168,6 +206,7 @@ def finish(stage: StageContext) -> str:
     stage.regions = _merge_regions(stage.regions)
     edits = list(stage.edits)
     edits += macro_and_inactive_edits(stage)
+    edits += prologue_edits(stage)
     edits += epilogue_edits(stage)
     header = header_text(stage)
     if header:

@@ -9,6 +9,17 @@ Schema ``glslx-interface/1``::
      "fragment_outputs": [{"name": "glx_FragColor", "location": 0, ...}],
      "notes": [...]}
 
+Only when they apply::
+
+     "merged": [{"stage": "fragment", "output": "a.frag", "inputs": ["a.frag", "b.frag"]}],
+     "clip_planes": {"uniform": "glx_ClipPlane", "count": 8, "method": "gl_ClipDistance" | "emulated", ...}
+
+``merged``: the shaders of a stage translated as one source (named like
+the first); the stage's ``files`` lists the output.  ``clip_planes``: how
+gl_ClipVertex clipping is expressed (:mod:`.rewrite.clip_vertex`).  A user
+sampler whose texture target changed has ``declared`` (the legacy type)
+and ``texture`` (what to bind) in the stage's ``uniforms``.
+
 Each entry replacing a built-in has ``name``, ``kind`` (input, output or
 uniform), ``type`` (GLSL), ``location`` where explicit, ``builtin`` (the
 legacy name) and ``legacy`` (the GL state it stands for, from the built-in
@@ -33,14 +44,19 @@ def build(program) -> dict:
             for item in items:
                 if all(e.get("name") != item.get("name") for e in entry[key]):
                     entry[key].append({k: v for k, v in item.items() if v is not None})
-    return {
+    manifest = {
         "schema": SCHEMA,
         "target": program.target.name,
         "stages": stages,
         "renamed": program.renamed,
         "fragment_outputs": program.fragment_outputs,
-        "notes": program.notes,
     }
+    if program.merged:
+        manifest["merged"] = program.merged
+    if program.facts.get("clip_planes"):
+        manifest["clip_planes"] = program.facts["clip_planes"]
+    manifest["notes"] = program.notes
+    return manifest
 
 
 def dumps(manifest: dict) -> str:

@@ -9,14 +9,18 @@ from .rewrite.builtin_varyings import builtin_varyings, remove_redeclarations
 from .rewrite.clip_vertex import clip_vertex
 from .rewrite.extensions import drop_core_extensions
 from .rewrite.frag_outputs import frag_outputs
+from .rewrite.global_initializers import global_initializers
+from .rewrite.implicit_arrays import implicit_array_sizes
 from .rewrite.ftransform import ftransform
 from .rewrite.precision import precision_defaults
 from .rewrite.varyings import varying_to_in_out
 from .rewrite.texture_calls import register_renames, texture_calls
+from .rewrite.textures_1d import textures_1d
 from .rewrite.version import set_version
 
 #: Order matters where one rewrite asks for a built-in another declares
-#: (ftransform and clip_vertex before the attribute and uniform rewrites).
+#: (ftransform and clip_vertex before the attribute and uniform rewrites);
+#: global_initializers moves translated text, so it runs last.
 PIPELINE = (
     set_version,
     drop_core_extensions,
@@ -25,6 +29,7 @@ PIPELINE = (
     ftransform,
     clip_vertex,
     register_renames,
+    textures_1d,
     texture_calls,
     remove_redeclarations,
     builtin_attributes,
@@ -34,4 +39,6 @@ PIPELINE = (
     builtin_uniforms,
     removed_constants,
     frag_outputs,
+    implicit_array_sizes,
+    global_initializers,
 )

@@ -13,16 +13,26 @@ from glslx.translate import translate
 ROOT = Path(__file__).resolve().parents[2]
 CORPUS = ROOT / "corpus" / "translate"
 GOLDEN = ROOT / "tests" / "golden" / "translate"
+#: one directory per program: the shaders of the translator's own goldens
+#: (several shaders of one stage among them)
+GOLDEN_INPUTS = ROOT / "tests" / "golden" / "inputs"
 TARGET_TAGS = {"330 core": "330", "410 core": "410", "450 core": "450", "300 es": "300es"}
 
 
 def corpus_programs() -> dict[str, list[Path]]:
-    """Program stem -> its files (corpus/translate plus the lambert program)."""
+    """Program stem -> its files (corpus/translate plus the lambert program),
+    and directory name -> its files (tests/golden/inputs, vertex shaders
+    first, then fragment shaders, each sorted: the link order)."""
     programs: dict[str, list[Path]] = defaultdict(list)
     paths = sorted(glob.glob(str(CORPUS / "*.vert")) + glob.glob(str(CORPUS / "*.frag")))
     paths += sorted(glob.glob(str(ROOT / "corpus" / "lambert" / "lambert.*")))
     for path in paths:
         programs[stem_of(os.path.basename(path))].append(Path(path))
+    for directory in sorted(GOLDEN_INPUTS.iterdir()) if GOLDEN_INPUTS.is_dir() else ():
+        files = sorted(directory.glob("*.vert")) + sorted(directory.glob("*.frag"))
+        if files:
+            assert directory.name not in programs, f"{directory.name} is a corpus program too"
+            programs[directory.name] = files
     return dict(sorted(programs.items()))
 
 

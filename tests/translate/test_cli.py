@@ -62,9 +62,10 @@ def test_in_place_failure_leaves_files_whole(program, monkeypatch):
 
 
 def test_untranslatable_exit_1(tmp_path):
-    (tmp_path / "c.vert").write_text("void main() { gl_ClipVertex = gl_Vertex; gl_Position = gl_Vertex; }\n")
-    code, _, err = _run(str(tmp_path / "c.vert"), "--target", "300 es")
-    assert code == 1 and "M005" in err
+    (tmp_path / "r.frag").write_text("#extension GL_ARB_texture_rectangle : enable\nuniform sampler2DRect r;\n"
+                                     "void main() { gl_FragColor = texture2DRect(r, vec2(1.0)); }\n")
+    code, _, err = _run(str(tmp_path / "r.frag"), "--target", "300 es")
+    assert code == 1 and "M004" in err
 
 
 def test_missing_file_exit_2(tmp_path):
@@ -76,3 +77,34 @@ def test_bad_target_is_usage_error(program):
     with pytest.raises(SystemExit) as exit_:
         _run(str(program / "a.frag"), "--target", "120")
     assert exit_.value.code == 2
+
+
+SHADE = "vec4 shade() { return gl_Color * 0.5; }\n"
+MAIN = "vec4 shade();\nvoid main() { gl_FragColor = shade(); }\n"
+
+
+def test_merge_writes_one_source_per_stage(tmp_path):
+    (tmp_path / "a.frag").write_text(MAIN)
+    (tmp_path / "b.frag").write_text(SHADE)
+    out_dir = tmp_path / "out"
+    code, _, err = _run(str(tmp_path / "a.frag"), str(tmp_path / "b.frag"), "--merge", "-o", str(out_dir))
+    assert code == 0, err
+    assert sorted(os.listdir(out_dir)) == ["a.frag", "a.vert", "interface.json"]
+    manifest = json.loads((out_dir / "interface.json").read_text())
+    assert [m["inputs"] for m in manifest["merged"]] == [[str(tmp_path / "a.frag"), str(tmp_path / "b.frag")]]
+
+
+def test_merge_in_place_is_refused(tmp_path):
+    (tmp_path / "a.frag").write_text(MAIN)
+    (tmp_path / "b.frag").write_text(SHADE)
+    code, _, err = _run(str(tmp_path / "a.frag"), str(tmp_path / "b.frag"), "--target", "300 es", "--in-place")
+    assert code == 2 and "-o DIR" in err
+    assert (tmp_path / "a.frag").read_text() == MAIN and (tmp_path / "b.frag").read_text() == SHADE
+
+
+def test_1d_as_2d_for_a_core_target(tmp_path):
+    (tmp_path / "t.frag").write_text("uniform sampler1D t;\nvoid main() { gl_FragColor = texture1D(t, 0.5); }\n")
+    code, out, _ = _run(str(tmp_path / "t.frag"), "--1d-as-2d")
+    assert code == 0 and "uniform sampler2D t;" in out and "glx_texture1D(t, 0.5)" in out
+    code, out, _ = _run(str(tmp_path / "t.frag"))
+    assert code == 0 and "uniform sampler1D t;" in out

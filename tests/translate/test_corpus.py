@@ -19,7 +19,7 @@ from .helpers import corpus_programs, translate_files
 PROGRAMS = corpus_programs()
 COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 TARGETS = ("330 core", "410 core", "450 core", "300 es")
-NOT_ES = {"clip", "rect"}
+NOT_ES = {"rect"}
 
 
 @pytest.mark.parametrize("stem", sorted(PROGRAMS))

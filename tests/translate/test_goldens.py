@@ -1,4 +1,6 @@
-"""Goldens: every corpus program translated to 330 core and 300 es.
+"""Goldens: every corpus program translated to 330 core and 300 es (the
+corpus, and the programs of ``tests/golden/inputs/<program>/``: merged
+stages, 1D textures, the ES-only rewrites).
 
 ``tests/golden/translate/<file>.<target>.glsl`` and
 ``<program>.<target>.interface.json``; ``pytest --update-goldens`` rewrites them.

@@ -130,8 +130,9 @@ def test_inactive_branch_with_known_names_translated():
     assert "  glx_FragColor = texture(t, vec2(0.0));" in result.sources["a.frag"]
 
 
-def test_clip_vertex_es_not_translatable():
-    result = translate({"a.vert": "void main() { gl_ClipVertex = gl_Vertex; gl_Position = gl_Vertex; }"}, "300 es")
+def test_clip_vertex_es_without_a_fragment_stage_not_translatable():
+    result = translate({"a.vert": "void main() { gl_ClipVertex = gl_Vertex; gl_Position = gl_Vertex; }"}, "300 es",
+                       synthesize=False)
     assert not result.ok and result.diagnostics[0].code == "M005"
 
 

@@ -11,7 +11,8 @@ result expanded by GL_DEPTH_TEXTURE_MODE, whose default GL_LUMINANCE gives
 (r, r, r, 1) (GL 2.1 §3.8.14, table 3.20); the modern shadow lookups return
 the float r.  The translation calls a helper ``vec4 glx_shadow2D(...)`` that
 returns ``vec4(vec3(r), 1.0)``, the default mode (the manifest says so).
-The ES ``shadow2DEXT`` returns float already and is only renamed.
+The ES ``shadow2DEXT`` returns float already and is only renamed.  1D
+lookups on 2D textures of height 1 are :mod:`.textures_1d`'s.
 """
 
 from __future__ import annotations
@@ -41,6 +42,8 @@ def texture_calls(stage: StageContext, program: ProgramContext) -> None:
         m = LEGACY.match(signature.name)
         if m is None:
             continue
+        if m.group(2) == "1D" and program.textures_1d_as_2d:
+            continue  # see textures_1d
         if m.group(2) == "1D" and not target.HAS_TEXTURE_1D:
             stage.error("M004", call.callee.span, f"`{signature.name}`: {target.name} has no 1D textures")
             continue
@@ -67,7 +70,8 @@ def register_renames(stage: StageContext, program: ProgramContext) -> None:
     """Legacy lookup names that need no declaration are spelled in the target
     wherever they appear (macro bodies, inactive branches)."""
     for kind in ("1D", "2D", "3D", "Cube", "2DRect"):
-        if kind == "1D" and not program.target.HAS_TEXTURE_1D or kind == "2DRect" and not program.target.HAS_TEXTURE_RECT:
+        if kind == "1D" and (program.textures_1d_as_2d or not program.target.HAS_TEXTURE_1D) \
+                or kind == "2DRect" and not program.target.HAS_TEXTURE_RECT:
             continue
         for proj in ("", "Proj"):
             for lod in ("", "Lod", "Grad"):

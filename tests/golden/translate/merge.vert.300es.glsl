@@ -1,0 +1,14 @@
+#version 300 es
+uniform highp mat3 glx_NormalMatrix;
+uniform highp mat4 glx_ModelViewProjectionMatrix;
+layout(location = 0) in vec4 glx_Vertex;
+layout(location = 2) in vec3 glx_Normal;
+
+// merge.vert: the vertex stage of a fragment stage given as two shaders.
+out vec3 normal;
+
+void main()
+{
+    normal = glx_NormalMatrix * glx_Normal;
+    gl_Position = glx_ModelViewProjectionMatrix * glx_Vertex;
+}

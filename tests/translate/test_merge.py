@@ -140,3 +140,24 @@ def test_a_name_renamed_by_the_merge_is_renamed_alike_in_other_stages():
     assert "float glx_abs(float x)" in result.sources["a.vert"]
     assert result.manifest["renamed"] == [{"from": "abs", "to": "glx_abs", "kind": "function",
                                            "stages": ["fragment", "vertex"]}]
+
+
+def test_unmerged_vertex_shaders_of_one_program_get_distinct_attribute_locations():
+    import re
+
+    from glslx.translate import translate
+
+    lib = "attribute vec4 weight;\nvec4 weighted() { return weight * gl_Vertex; }\n"
+    main = "attribute vec3 offset;\nattribute vec4 weight;\nvec4 weighted();\n" \
+           "void main() { gl_Position = weighted() + vec4(offset, 0.0); }\n"
+    result = translate([("lib.vert", lib, "vertex"), ("main.vert", main, "vertex")], "330 core",
+                       merge_stages=False)
+    assert result.ok
+    found: dict[str, set[int]] = {}
+    for text in (result.sources["lib.vert"], result.sources["main.vert"]):
+        for location, name in re.findall(r"layout\(location = (\d+)\) in \w+ (\w+);", text):
+            found.setdefault(name, set()).add(int(location))
+    assert all(len(slots) == 1 for slots in found.values()), found  # one name, one location
+    slots = [next(iter(v)) for v in found.values()]
+    assert len(slots) == len(set(slots)), found  # no two inputs share a slot
+    assert {"weight", "offset", "glx_Vertex"} <= set(found)

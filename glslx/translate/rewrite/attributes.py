@@ -38,27 +38,34 @@ def _attribute_declarations(stage: StageContext):
 
 
 def locations(stage: StageContext) -> dict[str, int]:
-    """Location of every vertex input of ``stage`` (built-in or user), by
-    legacy name; computed once."""
-    cached = stage.program.facts.get(("locations", id(stage)))
+    """Location of every vertex input (built-in or user), by legacy name,
+    over all the vertex shaders of the program: shaders of one stage that
+    are linked together share their inputs (one name, one location) and no
+    two inputs share a slot.  Computed once per program."""
+    program = stage.program
+    cached = program.facts.get("locations")
     if cached is not None:
         return cached
+    vertex_stages = [s for s in program.of("vertex")] or [stage]
     table: dict[str, int] = {}
     used: set[int] = set()
     for name, slot in SLOTS.items():
-        if stage.uses(name):
+        if any(s.uses(name) for s in vertex_stages):
             table[name] = slot
             used.add(slot)
-    for decl in _attribute_declarations(stage):
-        for declarator in decl.declarators:
-            symbol = stage.analysis.symbol_of.get(declarator)
-            width = _slots(symbol.type) if symbol is not None else 1
-            slot = 0
-            while any(s in used for s in range(slot, slot + width)):
-                slot += 1
-            table[declarator.name] = slot
-            used.update(range(slot, slot + width))
-    stage.program.facts[("locations", id(stage))] = table
+    for each in vertex_stages:
+        for decl in _attribute_declarations(each):
+            for declarator in decl.declarators:
+                if declarator.name in table:
+                    continue
+                symbol = each.analysis.symbol_of.get(declarator)
+                width = _slots(symbol.type) if symbol is not None else 1
+                slot = 0
+                while any(s in used for s in range(slot, slot + width)):
+                    slot += 1
+                table[declarator.name] = slot
+                used.update(range(slot, slot + width))
+    program.facts["locations"] = table
     return table
 
 

@@ -12,6 +12,7 @@ recorded, so the results say which driver they come from.
     python benchmarks/render.py              # writes benchmarks/results/render.json
                                              # and the render section of RESULTS.md
     python benchmarks/render.py --device-note "1x H100"   # adds a note on the machine
+    python benchmarks/render.py --no-write --profile 25   # and where an interpreter frame's time goes
 """
 
 from __future__ import annotations
@@ -42,7 +43,23 @@ def _frames(render, count: int) -> list[float]:
     return times
 
 
-def measure(interp_frames: int, gl_frames: int, size: int) -> dict:
+def profile_frames(render, count: int, top: int) -> str:
+    """cProfile of ``count`` frames: the ``top`` functions by own time."""
+    import cProfile
+    import io
+    import pstats
+
+    profiler = cProfile.Profile()
+    profiler.enable()
+    for _ in range(count):
+        render()
+    profiler.disable()
+    out = io.StringIO()
+    pstats.Stats(profiler, stream=out).sort_stats("tottime").print_stats(top)
+    return out.getvalue()
+
+
+def measure(interp_frames: int, gl_frames: int, size: int, profile_top: int = 0) -> dict:
     from glslx.gl.context import describe, renderer, shared_context
     from glslx.verify.compare import compare
     from glslx.verify.run import prepare_gl, prepare_interpreter
@@ -62,6 +79,9 @@ def measure(interp_frames: int, gl_frames: int, size: int) -> dict:
             translated = gl_program.render(scene)
             interp = _frames(lambda: interp_program.render(scene), interp_frames)
             gl = _frames(lambda: gl_program.render(scene), gl_frames)
+            if profile_top:  # after the timed frames, so the measurement is unchanged
+                print(f"-- {label}: interpreter, {interp_frames} frames --")
+                print(profile_frames(lambda: interp_program.render(scene), interp_frames, profile_top))
         finally:
             gl_program.release()
         m_interp, m_gl = statistics.median(interp), statistics.median(gl)
@@ -71,7 +91,10 @@ def measure(interp_frames: int, gl_frames: int, size: int) -> dict:
                      "ratio": round(m_interp / m_gl, 1), "interpreter_frames": interp_frames,
                      "gl_frames": gl_frames, "pixels_over_tolerance": diff.pixels_over,
                      "triangles": scene.objects[0].mesh.triangle_count})
+    from glslx.interp.memory import retain_freed_memory
+
     return {"scene": f"sphere(32, 16), {size}x{size}", "renderer": renderer(ctx), "driver": describe(ctx),
+            "keeps_freed_memory": retain_freed_memory(),
             "python": platform.python_version(), "machine": platform.machine(), "rows": rows}
 
 
@@ -84,7 +107,10 @@ def markdown(result: dict, note: str | None) -> str:
         lines.append(f"| {row['shading']} | {row['interpreter_ms']} | {row['gl_ms']} | {row['ratio']}x |")
     lines += ["", "Frame = clear + draw + read back, median of "
               f"{result['rows'][0]['interpreter_frames']} interpreter and {result['rows'][0]['gl_frames']} GL frames "
-              "in one run (`python benchmarks/render.py`).", ""]
+              "in one run (`python benchmarks/render.py`). The interpreter "
+              + ("keeps freed memory between frames (glibc `mallopt`, `glslx/interp/memory.py`; "
+                 "`GLSLX_KEEP_FREED_MEMORY=0` turns that off)." if result.get("keeps_freed_memory")
+                 else "ran without keeping freed memory between frames."), ""]
     return "\n".join(lines)
 
 
@@ -95,8 +121,11 @@ def main(argv=None) -> int:
     parser.add_argument("--size", type=int, default=512)
     parser.add_argument("--device-note", default=None, help="a note on the machine, recorded with the results")
     parser.add_argument("--no-write", action="store_true", help="print only")
+    parser.add_argument("--profile", type=int, default=0, metavar="N",
+                        help="also print the N functions taking the most time in the interpreter's frames "
+                             "(cProfile, after the measurement)")
     args = parser.parse_args(argv)
-    result = measure(args.interp_frames, args.gl_frames, args.size)
+    result = measure(args.interp_frames, args.gl_frames, args.size, args.profile)
     result["device_note"] = args.device_note
     print(f"GL_RENDERER: {result['renderer']}")
     for row in result["rows"]:

@@ -162,7 +162,14 @@ _register_float({
 
 
 def _sum_components(x):
-    return x if np.ndim(x) == 1 else np.sum(x, axis=-1, dtype=x.dtype)
+    """The components of (N, k) vectors added in order, x[0] + x[1] + ... (as
+    ``np.sum`` adds a handful of them, but one pass over N per component)."""
+    if np.ndim(x) == 1:
+        return x
+    total = x[:, 0]
+    for i in range(1, x.shape[1]):
+        total = total + x[:, i]
+    return total
 
 
 @builtin("dot")

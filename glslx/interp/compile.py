@@ -110,7 +110,7 @@ class StageProgram:
         ctx.continue_mask = np.zeros(n, bool)
         for name, sym in self.globals_declared.items():
             if name not in globals_ and not sym.type.is_sampler:
-                globals_[name] = V.zeros(sym.type, n, self.float_dtype)
+                globals_[name] = V.shared_zeros(sym.type, n, self.float_dtype)
         for init in self.global_inits:
             init(ctx)
         self.main(ctx, [])
@@ -157,7 +157,7 @@ class ShaderCompiler:
             for sym, value in zip(params, args):
                 if sym is not None:
                     ctx.frame[sym] = value
-            ctx.return_value = None if return_type.is_void else V.zeros(return_type, ctx.n, fd)
+            ctx.return_value = None if return_type.is_void else V.shared_zeros(return_type, ctx.n, fd)
             body(ctx)
             result = ctx.return_value
             outs = [ctx.frame.get(sym) if sym is not None else None for sym in params]
@@ -202,7 +202,7 @@ class ShaderCompiler:
                 if init is not None:
                     store[key] = V.broadcast_value(conv(init(ctx)), ctx.n)
                 elif not sym.is_global or key not in store:
-                    store[key] = V.zeros(sym.type, ctx.n, fd)
+                    store[key] = V.shared_zeros(sym.type, ctx.n, fd)
         return run
 
     def condition_declaration(self, cond: ast.ConditionDeclaration):
@@ -508,7 +508,7 @@ class ShaderCompiler:
                 ref = out(ctx) if out is not None else None
                 refs.append(ref)
                 if kind == "out":
-                    values.append(V.zeros(param.type, ctx.n, fd))
+                    values.append(V.shared_zeros(param.type, ctx.n, fd))
                 elif ref is not None:
                     values.append(V.broadcast_value(ref.get(), ctx.n))
                 else:

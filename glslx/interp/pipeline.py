@@ -26,7 +26,10 @@ import numpy as np
 
 from . import values as V
 from .compile import StageProgram
-from .raster import VIEW_VOLUME, Triangles, Viewport, clip_polygon, rasterize_many, signed_area, signed_areas, spreader
+from .fragments import (fragment_traits, quantise, rasterize_shade_write,  # noqa: F401 (re-exported)
+                        stored_colour)
+from .memory import retain_freed_memory
+from .raster import VIEW_VOLUME, Triangles, Viewport, clip_polygon, signed_area, signed_areas
 from .state import FixedFunctionState
 from ..types import ScalarKind, vector_of
 
@@ -42,25 +45,28 @@ _ATTRIBUTE_DEFAULTS = {"gl_Color": (1.0, 1.0, 1.0, 1.0), "gl_SecondaryColor": (0
 
 @dataclass
 class Framebuffer:
+    """An RGBA8 colour buffer and a depth buffer, (height, width) with row 0
+    at the bottom.  ``color`` holds what the RGBA8 buffer stores, as floats
+    k / 255 (the default), or with ``levels`` as the 8-bit levels k (uint8)."""
+
     width: int
     height: int
     color: np.ndarray = None
     depth: np.ndarray = None
+    levels: bool = False
 
     def __post_init__(self):
         if self.color is None:
-            self.color = np.zeros((self.height, self.width, 4))
+            self.color = np.zeros((self.height, self.width, 4), np.uint8 if self.levels else np.float64)
+        self.levels = self.color.dtype == np.uint8
         if self.depth is None:
             self.depth = np.ones((self.height, self.width))
 
     def clear(self, rgba, depth=1.0):
-        self.color[:] = quantise(np.asarray(rgba, float))
+        row = np.empty((self.width, 4), self.color.dtype)
+        row[:] = stored_colour(np.asarray(rgba, float), self.color.dtype)
+        self.color[:] = row  # whole rows at a time
         self.depth[:] = depth
-
-
-def quantise(rgba: np.ndarray) -> np.ndarray:
-    """A colour as an RGBA8 buffer stores it (clamped, 8 bits per channel)."""
-    return np.round(np.clip(np.nan_to_num(rgba, nan=0.0), 0, 1) * 255) / 255
 
 
 def _to_dtype(value, dtype):
@@ -87,12 +93,14 @@ class LinkedProgram:
         self.uniform_types = {}
         self.builtin_uniforms = set()
         self.stage_uniform_names = {"vertex": set(), "fragment": set()}
+        self.stage_builtin_uniforms = {"vertex": {"gl_ModelViewProjectionMatrix"}, "fragment": set()}
         for stage, shaders in (("vertex", self.vertex_shaders), ("fragment", self.fragment_shaders)):
             for fe in shaders:
                 for sym in fe.analysis.symbols:
                     if sym.is_global and sym.storage == "uniform":
                         if sym.kind == "builtin":
                             self.builtin_uniforms.add(sym.name)
+                            self.stage_builtin_uniforms[stage].add(sym.name)
                         else:
                             self.uniform_types.setdefault(sym.name, sym.type)
                             self.stage_uniform_names[stage].add(sym.name)
@@ -110,10 +118,12 @@ class LinkedProgram:
             self.vertex_attribute_names |= {s.name for s in fe.analysis.attributes}
 
     def stage_uniforms(self, state: FixedFunctionState, n: int, stage: str) -> dict:
+        """The uniforms ``stage`` reads (its own and the built-in ones; the vertex
+        stage also gets the MVP matrix ``ftransform`` uses), for ``n`` invocations."""
         out = {}
         for name in self.stage_uniform_names[stage]:
             out[name] = V.broadcast_value(self.uniforms[name], n)
-        for name in self.builtin_uniforms:
+        for name in self.stage_builtin_uniforms[stage]:
             value = state.uniform(name)
             if value is not None:
                 out[name] = V.broadcast_value(_to_dtype(value, self.float_dtype), n)
@@ -170,6 +180,7 @@ def _flat_inputs(program: LinkedProgram, outputs: dict, n: int):
 def draw(program: LinkedProgram, fb: Framebuffer, state: FixedFunctionState, attributes: dict,
          count: int, mode: str = "GL_TRIANGLES", textures: dict | None = None) -> None:
     """Draw ``count`` vertices of ``attributes`` (name -> (count, k) arrays)."""
+    retain_freed_memory()
     textures = textures or {}
     fd = program.float_dtype
     vglobals = program.stage_uniforms(state, count, "vertex")
@@ -234,7 +245,7 @@ def draw(program: LinkedProgram, fb: Framebuffer, state: FixedFunctionState, att
         if not windows:
             return
         window, attrs, front = np.stack(windows), np.stack(attr_list), np.array(fronts, bool)
-    _rasterize_shade_write(program, fb, state, Triangles.setup(window), attrs, front, layout, textures)
+    rasterize_shade_write(program, fb, state, Triangles.setup(window), attrs, front, layout, textures)
 
 
 def assemble_arrays(mode: str, count: int) -> tuple[np.ndarray, np.ndarray]:
@@ -283,214 +294,3 @@ def _flatten_colours_many(data, provoking_rows, layout):
             data[:, :, offset:offset + width] = provoking_rows[:, None, offset:offset + width]
         offset += width
     return data
-
-
-_DERIVATIVE_FUNCTIONS = ("dFdx", "dFdy", "fwidth")
-
-
-def fragment_traits(program: LinkedProgram) -> tuple[bool, bool]:
-    """(may discard, may need derivatives) of the fragment stage: a
-    ``discard`` anywhere, and a call of a derivative or texture function
-    (implicit LOD comes from derivatives) anywhere in its shaders."""
-    traits = getattr(program, "_fragment_traits", None)
-    if traits is None:
-        from ..ast import nodes as ast
-        from ..ast.visit import walk
-
-        discard = derivatives = False
-        for fe in program.fragment_shaders:
-            discard = discard or any(isinstance(node, ast.DiscardStatement) for node in walk(fe.unit))
-            for callee in fe.analysis.callee_of.values():
-                name = getattr(callee, "name", "") or ""
-                if name in _DERIVATIVE_FUNCTIONS or name.startswith(("texture", "shadow")):
-                    derivatives = True
-        traits = (discard, derivatives)
-        program._fragment_traits = traits
-    return traits
-
-
-def _depth_winners(pid: np.ndarray, depth: np.ndarray, stored: np.ndarray) -> np.ndarray:
-    """Which of the fragments (in draw order; at most one per pixel per
-    triangle) are left in the framebuffer by the sequential ``LESS`` depth
-    test: per pixel the first fragment of least depth, if that is less than
-    the stored depth.  ``stored`` is the flat depth buffer."""
-    best = stored.copy()
-    np.fmin.at(best, pid, depth)
-    won = depth == best[pid]
-    won &= depth < stored[pid]
-    picked = pid[won]
-    if picked.size and np.bincount(picked, minlength=stored.size).max() > 1:  # equal depths: the first
-        seq = np.nonzero(won)[0]
-        first = np.full(stored.size, depth.size, np.int64)
-        np.minimum.at(first, picked, seq)
-        won[seq[first[picked] != seq]] = False
-    return won
-
-
-def _last_writers(pid: np.ndarray, size: int) -> np.ndarray:
-    """Without the depth test: per pixel the last fragment in draw order."""
-    last = np.full(size, -1, np.int64)
-    seq = np.arange(pid.size)
-    np.maximum.at(last, pid, seq)
-    return last[pid] == seq
-
-
-def _quads(tris, tri, x, y, width, height, owner=None):
-    """Every 2x2 quad (of its triangle) holding one of the fragments given,
-    whole, in quad order (x, y), (x+1, y), (x, y+1), (x+1, y+1), triangle
-    by triangle: (tri, x, y, covered, edges).  ``covered``: inside the
-    triangle and the window, or, with ``owner`` (flat pixel -> triangle),
-    the pixels whose owner is the quad's triangle."""
-    qw, qh = (width + 2) // 2, (height + 2) // 2
-    keys = np.unique((tri * qh + (y >> 1)) * qw + (x >> 1))
-    qtri, rest = np.divmod(keys, qw * qh)
-    qy, qx = np.divmod(rest, qw)
-    tri4 = np.repeat(qtri, 4)
-    x4 = (qx[:, None] * 2 + np.array([0, 1, 0, 1])).reshape(-1)
-    y4 = (qy[:, None] * 2 + np.array([0, 0, 1, 1])).reshape(-1)
-    edges = tris.edges(tri4, x4 + 0.5, y4 + 0.5)
-    on_screen = (x4 < width) & (y4 < height)
-    if owner is None:
-        covered = tris.inside(tri4, edges) & on_screen
-    else:
-        pid = np.where(on_screen, y4 * width + x4, 0)
-        covered = on_screen & (owner[pid] == tri4)
-    return tri4, x4, y4, covered, edges
-
-
-def _needed_columns(layout, two_side: bool, total: int) -> np.ndarray:
-    """The interpolated columns the fragment stage gets (back colours only with two-sided colour)."""
-    columns, offset = [], 0
-    for name, shape, is_colour in layout:
-        width = int(np.prod(shape))
-        columns.extend(range(offset, offset + width))
-        offset += width
-        if is_colour:
-            if two_side:
-                columns.extend(range(offset, offset + width))
-            offset += width
-    return np.array(columns, np.int64)
-
-
-def _rasterize_shade_write(program, fb, state, tris, attrs, front_of, layout, textures):
-    """Rasterize all triangles of a draw, run the fragment stage once for
-    the fragments that matter and write the framebuffer.
-
-    With the depth test on and a fragment stage that neither discards nor
-    writes gl_FragDepth, the fragments left by the depth test are known
-    before shading (shading has no other effect), so only those are shaded
-    (with their quads' helper pixels when the stage takes derivatives).
-    Otherwise every fragment is shaded and the test runs after."""
-    width, height = fb.width, fb.height
-    size = width * height
-    fd = program.float_dtype
-    tri, x, y, edges = rasterize_many(tris, width, height)
-    if tri.size == 0:
-        return
-    discard, derivatives = fragment_traits(program)
-    writes_depth = "gl_FragDepth" in program.fragment_written
-    count = tris.p.shape[0]
-    pz = np.ascontiguousarray(tris.p[:, :, 2])
-    stored = fb.depth.reshape(-1)  # read only (a copy where the buffer is not contiguous)
-    early = state.depth_test and not discard and not writes_depth
-    covered = lam = None
-    if early:
-        spread = spreader(tri, count)
-        lam = tris.lambdas(tri, edges, spread)
-        corner_z = spread(pz)
-        z = lam[0] * corner_z[:, 0] + lam[1] * corner_z[:, 1] + lam[2] * corner_z[:, 2]
-        won = _depth_winners(y * width + x, z, stored)
-        tri, x, y = tri[won], x[won], y[won]
-        if tri.size == 0:
-            return
-        if derivatives:
-            owner = np.full(size, -1, np.int64)
-            owner[y * width + x] = tri
-            tri, x, y, covered, edges = _quads(tris, tri, x, y, width, height, owner)
-            lam = None
-        else:
-            lam, z = [v[won] for v in lam], z[won]
-    elif derivatives:
-        tri, x, y, covered, edges = _quads(tris, tri, x, y, width, height)
-    spread = spreader(tri, count)
-    if lam is None or not early:
-        lam = tris.lambdas(tri, edges, spread)
-        corner_z = spread(pz)
-        z = lam[0] * corner_z[:, 0] + lam[1] * corner_z[:, 1] + lam[2] * corner_z[:, 2]
-    n = tri.size
-    # Perspective-correct weights: f_i (1/w_i) / sum_j f_j (1/w_j), in corner order p.
-    corner_w = spread(np.ascontiguousarray(tris.p[:, :, 3]))
-    weights = [lam[k] * corner_w[:, k] for k in range(3)]
-    inv_w = weights[0] + weights[1] + weights[2]
-    safe = np.where(inv_w == 0, 1, inv_w)
-    front = np.take(front_of, tri)
-    fglobals = program.stage_uniforms(state, n, "fragment")
-    needed = _needed_columns(layout, state.two_side, attrs.shape[2])
-    interpolated = None
-    if needed.size:
-        # The attributes in corner order p, only the columns the fragment stage reads.
-        per_tri = attrs[:, :, needed]
-        # (float64, so that an attribute equal at the corners stays exact in float32)
-        per_tri = np.where(tris.swapped[:, None, None], per_tri[:, [0, 2, 1]], per_tri)
-        w = np.stack(weights, axis=1)
-        w /= safe[:, None]
-        packed = np.einsum("ni,nik->nk", w, spread(per_tri))
-        if needed.size == attrs.shape[2]:
-            interpolated = packed.astype(fd)
-        else:
-            interpolated = np.zeros((n, attrs.shape[2]), fd)
-            interpolated[:, needed] = packed
-    offset = 0
-    for name, shape, is_colour in layout:
-        width_k = int(np.prod(shape))
-        if is_colour:
-            front_value = interpolated[:, offset:offset + width_k]
-            if state.two_side:
-                back_value = interpolated[:, offset + width_k:offset + 2 * width_k]
-                chosen = np.where(front[:, None], front_value, back_value)
-            else:
-                chosen = front_value
-            fglobals[name] = chosen
-            offset += 2 * width_k
-        else:
-            fglobals[name] = interpolated[:, offset:offset + width_k].reshape((n,) + tuple(shape))
-            offset += width_k
-    fglobals["gl_FragCoord"] = np.stack([x + 0.5, y + 0.5, z, inv_w], axis=1).astype(fd)
-    fglobals["gl_FrontFacing"] = front
-    fglobals["gl_PointCoord"] = np.zeros((n, 2), fd)
-    fctx = program.fragment.run(n, fglobals, textures=textures, quads=derivatives, is_fragment=True)
-    out = fctx.globals
-    if "gl_FragColor" in program.fragment_written or "gl_FragData" not in out:
-        color = out.get("gl_FragColor")
-    else:
-        color = np.asarray(out["gl_FragData"])[:, 0]
-    if color is None:
-        color = np.zeros((n, 4))
-    if writes_depth:
-        depth = np.clip(np.broadcast_to(np.asarray(out["gl_FragDepth"], float), (n,)), 0, 1)
-    else:
-        depth = z
-    keep = ~fctx.discarded
-    if covered is not None:
-        keep &= covered
-    if not early:
-        idx = np.nonzero(keep)[0]
-        pid = y[idx] * width + x[idx]
-        won = _depth_winners(pid, depth[idx], stored) if state.depth_test else _last_writers(pid, size)
-        keep = idx[won]
-    elif not keep.all():
-        keep = np.nonzero(keep)[0]
-    else:
-        keep = slice(None)
-    px, py = x[keep], y[keep]
-    color = quantise(np.asarray(np.broadcast_to(np.asarray(color), (n, 4))[keep], float))
-    pid = py * width + px
-    if fb.color.flags.c_contiguous:
-        fb.color.reshape(-1, 4)[pid] = color
-    else:
-        fb.color[py, px] = color
-    if state.depth_test:
-        if fb.depth.flags.c_contiguous:
-            fb.depth.reshape(-1)[pid] = depth[keep]
-        else:
-            fb.depth[py, px] = depth[keep]

@@ -164,9 +164,10 @@ def rasterize_triangle(window: np.ndarray, width: int, height: int) -> Fragments
 
 # -- many triangles at once ----------------------------------------------------
 #
-# The functions below follow exactly the rules of :func:`rasterize_triangle`
+# The set-up below follows exactly the rules of :func:`rasterize_triangle`
 # (same edge functions, evaluated with the same floating-point operations,
-# same top-left rule, same barycentrics) for a whole batch of triangles.
+# same top-left rule) for a whole batch of triangles; :mod:`.spans`
+# rasterizes them.
 
 
 def signed_areas(window: np.ndarray) -> np.ndarray:
@@ -223,102 +224,6 @@ class Triangles:
             keep &= edges[i] > np.take(limits[:, i], tri)
         return keep
 
-    def barycentrics(self, tri: np.ndarray, edges: list) -> np.ndarray:
-        """(M, 3) window-space barycentrics in the caller's corner order."""
-        lam = self.lambdas(tri, edges)
-        swapped = np.take(self.swapped, tri)
-        bary = np.stack(lam, axis=1)
-        bary[swapped, 1] = lam[2][swapped]
-        bary[swapped, 2] = lam[1][swapped]
-        return bary
-
-    def lambdas(self, tri: np.ndarray, edges: list, spread=None) -> list:
-        """The barycentrics of the counter-clockwise corners ``p`` (three
-        arrays); ``spread(per_triangle)`` gives a per-triangle array per point."""
-        area = spread(self.twice_area) if spread is not None else np.take(self.twice_area, tri)
-        # Edge i (from corner i to i+1) is opposite corner i+2.
-        return [edges[1] / area, edges[2] / area, edges[0] / area]
-
-
-def spreader(tri: np.ndarray, count: int):
-    """``spread(values)``: per-triangle ``values`` (count, ...) per point of
-    ``tri`` -- a repeat when ``tri`` is non-decreasing (as the rasterizer
-    emits it), else a gather."""
-    if tri.size and np.all(tri[1:] >= tri[:-1]):
-        counts = np.bincount(tri, minlength=count)
-        return lambda values: np.repeat(values, counts, axis=0)
-    return lambda values: np.take(values, tri, axis=0)
-
 
 #: ``e > _BELOW_ZERO`` is ``e >= 0`` for every float (-0.0 included).
 _BELOW_ZERO = -np.nextafter(0.0, 1.0)
-
-
-def _ranges(starts: np.ndarray, counts: np.ndarray):
-    """(owner, value) for every value of the ranges starts[i] .. starts[i] + counts[i] - 1."""
-    counts = np.maximum(counts, 0)
-    total = int(counts.sum())
-    owner = np.repeat(np.arange(counts.size), counts)
-    first = np.cumsum(counts) - counts
-    value = np.arange(total) - np.repeat(first - starts, counts)
-    return owner, value
-
-
-def rasterize_many(tris: Triangles, width: int, height: int):
-    """The fragments (pixel centres inside, top-left rule) of every valid
-    triangle: (tri, x, y, edges), triangle-major in triangle order.
-
-    Per triangle and bounding-box row, the span of columns that may be
-    inside is found from the edge equations, widened by one pixel either
-    side; only those candidates are tested exactly."""
-    p = tris.p
-    idx = np.nonzero(tris.valid)[0]
-    if idx.size == 0:
-        empty = np.zeros(0, np.int64)
-        return empty, empty, empty, [np.zeros(0)] * 3
-    q = p[idx]
-    with np.errstate(all="ignore"):
-        xmin = np.maximum(np.floor(q[:, :, 0].min(axis=1) - 0.5), 0)
-        xmax = np.minimum(np.ceil(q[:, :, 0].max(axis=1) + 0.5), width - 1)
-        ymin = np.maximum(np.floor(q[:, :, 1].min(axis=1) - 0.5), 0)
-        ymax = np.minimum(np.ceil(q[:, :, 1].max(axis=1) + 0.5), height - 1)
-    ok = (xmin <= xmax) & (ymin <= ymax)
-    idx, xmin, xmax, ymin, ymax = idx[ok], xmin[ok], xmax[ok], ymin[ok], ymax[ok]
-    xmin, xmax = xmin.astype(np.int64), xmax.astype(np.int64)
-    ymin, ymax = ymin.astype(np.int64), ymax.astype(np.int64)
-    row_owner, row_y = _ranges(ymin, ymax - ymin + 1)
-    row_tri = idx[row_owner]
-    gy = row_y + 0.5
-    lo = xmin[row_owner].astype(np.float64)
-    hi = xmax[row_owner].astype(np.float64)
-    with np.errstate(all="ignore"):
-        for i in range(3):
-            a, b = p[row_tri, i], p[row_tri, (i + 1) % 3]
-            ex, ey = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
-            # e >= 0  <=>  ey * (gx - ax) <= ex * (gy - ay)
-            bound = a[:, 0] + ex * (gy - a[:, 1]) / ey - 0.5  # in pixel columns
-            upper = ey > 0
-            lower = ey < 0
-            hi = np.where(upper, np.minimum(hi, np.floor(np.nan_to_num(bound, nan=np.inf)) + 1), hi)
-            lo = np.where(lower, np.maximum(lo, np.ceil(np.nan_to_num(bound, nan=-np.inf)) - 1), lo)
-    lo = np.clip(lo, xmin[row_owner], None)
-    hi = np.clip(hi, None, xmax[row_owner])
-    counts = np.where(hi >= lo, hi - lo + 1, 0).astype(np.int64)
-    owner, x = _ranges(np.where(counts > 0, lo, 0).astype(np.int64), counts)
-    # Per candidate, e = (b_x - a_x) (g_y - a_y) - (b_y - a_y) (g_x - a_x), as
-    # rasterize_triangle computes it; the first product is the row's.
-    gx = x + 0.5
-    limits = tris.thresholds()
-    keep = None
-    edges = []
-    for i in range(3):
-        ax, ay, ex, ey = (tris.edge_terms[row_tri, i, k] for k in range(4))
-        row_term = ex * (gy - ay)
-        e = np.repeat(row_term, counts) - np.repeat(ey, counts) * (gx - np.repeat(ax, counts))
-        edges.append(e)
-        inside = e > np.repeat(limits[row_tri, i], counts)
-        keep = inside if keep is None else keep & inside
-    keep = np.nonzero(keep)[0]
-    tri = row_tri[owner[keep]]
-    y = row_y[owner[keep]]
-    return tri, x[keep], y, [e[keep] for e in edges]

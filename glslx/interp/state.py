@@ -94,9 +94,9 @@ class FixedFunctionState:
     def uniform(self, name: str):
         """The value of built-in uniform ``name`` for one invocation, in
         :mod:`.values` layout (shape (1, ...)), or None if unknown."""
-        matrices = self._matrices()
-        if name in matrices:
-            return _matrix_value(matrices[name])
+        matrix = self._matrix(name)
+        if matrix is not None:
+            return _matrix_value(matrix)
         if name.startswith("gl_TextureMatrix"):
             suffix = name[len("gl_TextureMatrix"):]
             mats = [_derive(m, suffix) for m in self.texture_matrices]
@@ -141,14 +141,15 @@ class FixedFunctionState:
                 return np.tile(np.array(planes[name[len(kind):]], float), (1, MAX_TEXTURE_COORDS, 1))
         return None
 
-    def _matrices(self) -> dict:
-        mvp = self.projection @ self.modelview
-        out = {}
-        for base, m in (("gl_ModelViewMatrix", self.modelview), ("gl_ProjectionMatrix", self.projection),
-                        ("gl_ModelViewProjectionMatrix", mvp)):
-            for suffix in ("", "Inverse", "Transpose", "InverseTranspose"):
-                out[base + suffix] = _derive(m, suffix)
-        return out
+    def _matrix(self, name: str):
+        """gl_ModelViewMatrix, gl_ProjectionMatrix, gl_ModelViewProjectionMatrix
+        and their Inverse, Transpose, InverseTranspose forms; None for other names."""
+        for base in ("gl_ModelViewProjectionMatrix", "gl_ModelViewMatrix", "gl_ProjectionMatrix"):
+            suffix = name[len(base):] if name.startswith(base) else None
+            if suffix in _MATRIX_SUFFIXES:
+                m = {"gl_ModelViewMatrix": self.modelview, "gl_ProjectionMatrix": self.projection}.get(base)
+                return _derive(self.projection @ self.modelview if m is None else m, suffix)
+        return None
 
     def _light_value(self, light: dict) -> dict:
         pos = light["position"]
@@ -159,6 +160,9 @@ class FixedFunctionState:
         value["halfVector"] = _vec(np.append(half, 0.0))
         value["spotCosCutoff"] = _scalar(np.cos(np.radians(light["spotCutoff"])))
         return value
+
+
+_MATRIX_SUFFIXES = ("", "Inverse", "Transpose", "InverseTranspose")
 
 
 def _derive(m: np.ndarray, suffix: str) -> np.ndarray:

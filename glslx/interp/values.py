@@ -67,6 +67,13 @@ def zeros(t: Type, n: int, float_dtype=np.float32):
     return np.zeros((n,) + element_shape(t), dtype)
 
 
+def shared_zeros(t: Type, n: int, float_dtype=np.float32):
+    """:func:`zeros` for ``n`` invocations as one row broadcast to all of them
+    (read only; values are never modified in place, so nothing is allocated
+    per invocation until the value is replaced)."""
+    return broadcast_value(zeros(t, 1, float_dtype), n)
+
+
 def from_components(t: Type, data, n: int, float_dtype=np.float32):
     """A value of type ``t`` broadcast to ``n`` invocations from flat
     components (matrices column-major, GLSL 1.10 §5.4.2)."""
@@ -94,13 +101,23 @@ def mask_for(mask: np.ndarray, value: np.ndarray) -> np.ndarray:
 
 
 def select(mask, new, old):
-    """Per invocation: ``new`` where ``mask``, else ``old`` (any value layout)."""
+    """Per invocation: ``new`` where ``mask``, else ``old`` (any value layout).
+
+    Where every invocation is active (no divergence, the common case) the
+    result is ``new`` itself when it already has the layout ``np.where``
+    would give; values are never modified in place, so sharing it is safe."""
     if mask is None:
         return new
+    return _select(mask, bool(mask.all()), new, old)
+
+
+def _select(mask, everywhere, new, old):
     if isinstance(old, dict):
-        return {k: select(mask, new[k], old[k]) for k in old}
+        return {k: _select(mask, everywhere, new[k], old[k]) for k in old}
     if isinstance(old, list):
-        return [select(mask, a, b) for a, b in zip(new, old)]
+        return [_select(mask, everywhere, a, b) for a, b in zip(new, old)]
+    if everywhere and isinstance(new, np.ndarray) and new.shape == old.shape and new.dtype == old.dtype:
+        return new
     return np.where(mask_for(mask, old), new, old)
 
 

@@ -86,15 +86,26 @@ class InterpreterRenderer:
 
     def __init__(self, vertex_text: str, fragment_text: str, names=("program.vert", "program.frag")):
         self.program = _interp_program(vertex_text, fragment_text, names)
+        self._framebuffer = None
+
+    def _framebuffer_for(self, width: int, height: int):
+        """The framebuffer of this size (holding the RGBA8 levels), kept
+        between frames; every frame clears it."""
+        from ..interp.pipeline import Framebuffer
+
+        fb = self._framebuffer
+        if fb is None or (fb.width, fb.height) != (width, height):
+            fb = self._framebuffer = Framebuffer(width, height, levels=True)
+        return fb
 
     def render(self, scene: Scene, progress=None) -> np.ndarray:
         """(h, w, 4) uint8, row 0 at the bottom."""
-        from ..interp.pipeline import Framebuffer, draw
+        from ..interp.pipeline import draw
 
         program = self.program
         _set_interp_uniforms(program, scene.uniforms)
         textures = _interp_textures(scene)
-        fb = Framebuffer(scene.width, scene.height)
+        fb = self._framebuffer_for(scene.width, scene.height)
         fb.clear(scene.background)
         for i, obj in enumerate(scene.objects):
             _progress(progress, f"interpreter: {obj.mesh.name} ({i + 1}/{len(scene.objects)}, "
@@ -102,10 +113,7 @@ class InterpreterRenderer:
             attrs = obj.mesh.unindexed()
             draw(program, fb, scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES",
                  textures)
-        # Every stored colour is quantised (k / 255, clamped), so this is round(clip(c) * 255).
-        scaled = np.multiply(fb.color, 255.0)
-        scaled += 0.5
-        return scaled.astype(np.uint8)
+        return fb.color.copy()  # the RGBA8 levels, as GL reads them back
 
 
 def prepare_interpreter(vertex_text: str, fragment_text: str,

@@ -92,3 +92,14 @@ def test_binary_builtins_match_the_scalar_constant_folder(name):
         want = fold_builtin(name, [make_value(VEC3, a[i].tolist()), make_value(VEC3, b[i].tolist())],
                             result_type).data
         assert np.atleast_1d(got[i]) == pytest.approx(list(want), rel=1e-5, abs=1e-6)
+
+
+@pytest.mark.parametrize("size", [2, 3, 4])
+def test_dot_adds_the_products_in_component_order_as_numpy_sums_them(size):
+    rng = np.random.default_rng(size)
+    x = rng.uniform(-1e3, 1e3, (500, size)).astype(np.float32)
+    y = rng.uniform(-1, 1, (500, size)).astype(np.float32)
+    for a, b in ((x, y), (np.asfortranarray(x), np.asfortranarray(y))):
+        result = call_builtin("dot", [a, b])
+        assert result.dtype == np.float32
+        assert np.array_equal(result, np.sum(x * y, axis=-1, dtype=np.float32))

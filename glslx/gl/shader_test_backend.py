@@ -143,21 +143,26 @@ def _one(path):
     return path, outcome.result, outcome.reason, outcome.seconds
 
 
-def run_cli(args, out=None) -> int:
-    """``glslx shader-test --backend gl``: the interpreter CLI's reporting
-    and exit status, one context per process."""
-    from ..shader_test import cli
+class GLOutcomes:
+    """``(path, result, reason, seconds)`` of each test on the GL back end,
+    in order: one context per process, ``-j`` worker processes (spawned, so
+    no process inherits another's context)."""
 
-    out = out or sys.stdout
-    files = list(args.files)
-    if args.jobs > 1 and len(files) > 1:
-        from multiprocessing import get_context
+    def __init__(self, files, args):
+        self.files = list(files)
+        self.workers = args.jobs
+        self.pool = None
 
-        with get_context("spawn").Pool(args.jobs) as pool:
-            results = list(cli._report(pool.imap(_one, files), args.json, out))
-    else:
-        results = list(cli._report(map(_one, files), args.json, out))
-    kinds = [r for _, r, _, _ in results]
-    if len(kinds) == 1:
-        return {"pass": cli.EXIT_PASS, "skip": cli.EXIT_SKIP}.get(kinds[0], cli.EXIT_FAIL)
-    return cli.EXIT_FAIL if "fail" in kinds else cli.EXIT_PASS
+    def __enter__(self):
+        if self.workers > 1 and len(self.files) > 1:
+            from multiprocessing import get_context
+
+            self.pool = get_context("spawn").Pool(self.workers)
+            return self.pool.imap(_one, self.files)
+        return map(_one, self.files)
+
+    def __exit__(self, *exc):
+        if self.pool is not None:
+            self.pool.terminate()
+            self.pool.join()
+        return False

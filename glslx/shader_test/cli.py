@@ -1,30 +1,58 @@
-"""``glslx shader-test FILE... --backend interp [--json] [-j N]``.
+"""``glslx shader-test FILE|DIR... --backend interp [--json] [-j N]``.
 
-Runs piglit ``.shader_test`` files and reports each as pass, fail or skip.
-Exit status: one file -> 0 pass, 1 fail, 77 skip (piglit's convention);
-several -> 1 if any failed, else 0.  ``--backend gl`` translates each
-program first (the original never reaches the driver) and renders it with
-moderngl on EGL.  numpy is imported only when a test runs, so the lint path
-never loads it.
+Runs piglit ``.shader_test`` files (a directory: every ``*.shader_test``
+below it, sorted) and reports each as pass, fail or skip.  Exit status: one
+file -> 0 pass, 1 fail, 77 skip (piglit's convention); several -> 1 if any
+failed, else 0; 2 for a path that does not exist or holds no test.
+``--backend gl`` translates each program first (the original never
+reaches the driver) and renders it with moderngl on EGL.  A long run shows
+its progress: each line of the text report starts ``[n/N]``, with
+``--json`` a line on stderr every few seconds, and a summary line ends the
+run.  numpy is imported only when a test runs, so the lint path never
+loads it.
 """
 
 from __future__ import annotations
 
 import json
 import sys
+import time
+from collections import Counter
+from pathlib import Path
 
 EXIT_PASS, EXIT_FAIL, EXIT_SKIP, EXIT_USAGE = 0, 1, 77, 2
+#: Seconds between progress lines on stderr with ``--json``.
+PROGRESS_EVERY_S = 5.0
 
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("shader-test", help="run piglit .shader_test files")
-    parser.add_argument("files", nargs="+", metavar="FILE", help=".shader_test files")
+    parser.add_argument("files", nargs="+", metavar="FILE",
+                        help=".shader_test files, or directories searched for them")
     parser.add_argument("--backend", choices=("interp", "gl"), default="interp",
                         help="interp: the numpy interpreter; gl: the translation on the GL driver (EGL)")
     parser.add_argument("--json", action="store_true", help="one JSON line per test")
     parser.add_argument("-j", "--jobs", type=int, default=1, help="tests run in parallel")
     parser.add_argument("--float64", action="store_true", help="compute in double precision")
     parser.set_defaults(run=run)
+
+
+def test_files(paths) -> tuple[list[Path], list[str]]:
+    """The test files named by ``paths`` (directories searched recursively),
+    and a problem line for each path that names none."""
+    files, problems = [], []
+    for raw in paths:
+        path = Path(raw)
+        if path.is_dir():
+            found = sorted(path.rglob("*.shader_test"))
+            if not found:
+                problems.append(f"{raw}: no .shader_test files in this directory")
+            files.extend(found)
+        elif path.is_file():
+            files.append(path)
+        else:
+            problems.append(f"{raw}: no such file or directory")
+    return files, problems
 
 
 def _one(job):
@@ -37,33 +65,78 @@ def _one(job):
     return path, outcome.result, outcome.reason, outcome.seconds
 
 
-def run(args, out=None) -> int:
+def run(args, out=None, err=None) -> int:
     out = out or sys.stdout
+    err = err or sys.stderr
+    files, problems = test_files(args.files)
+    for line in problems:
+        err.write(f"error: {line}\n")
+    if problems:
+        err.write("  = help: name .shader_test files or directories that hold them\n")
+        return EXIT_USAGE
     if args.backend == "gl":
-        from ..gl.shader_test_backend import run_cli
-
-        return run_cli(args, out)
-    jobs = [(f, args.float64) for f in args.files]
-    if args.jobs > 1 and len(jobs) > 1:
-        from multiprocessing import Pool
-
-        with Pool(args.jobs) as pool:
-            results = pool.imap(_one, jobs)
-            results = list(_report(results, args.json, out))
+        from ..gl.shader_test_backend import GLOutcomes as outcomes
     else:
-        results = list(_report(map(_one, jobs), args.json, out))
-    kinds = [r for _, r, _, _ in results]
+        outcomes = InterpOutcomes
+    with outcomes(files, args) as results:
+        kinds = report(results, len(files), args.json, out, err)
     if len(kinds) == 1:
         return {"pass": EXIT_PASS, "skip": EXIT_SKIP}.get(kinds[0], EXIT_FAIL)
     return EXIT_FAIL if "fail" in kinds else EXIT_PASS
 
 
-def _report(results, as_json: bool, out):
+class InterpOutcomes:
+    """``(path, result, reason, seconds)`` of each test on the interpreter,
+    in order, in a process pool with ``-j``."""
+
+    def __init__(self, files, args):
+        self.jobs = [(f, args.float64) for f in files]
+        self.workers = args.jobs
+        self.pool = None
+
+    def __enter__(self):
+        if self.workers > 1 and len(self.jobs) > 1:
+            from multiprocessing import Pool
+
+            self.pool = Pool(self.workers)
+            return self.pool.imap(_one, self.jobs)
+        return map(_one, self.jobs)
+
+    def __exit__(self, *exc):
+        if self.pool is not None:
+            self.pool.terminate()
+            self.pool.join()
+        return False
+
+
+def report(results, total: int, as_json: bool, out, err) -> list[str]:
+    """Write one line per test (text with ``[n/N]``, or JSON), progress on
+    ``err`` with JSON, and a summary on ``err``; the results in order."""
+    kinds: list[str] = []
+    counts: Counter = Counter()
+    start = last_progress = time.monotonic()
+    width = len(str(total))
     for path, result, reason, seconds in results:
+        kinds.append(result)
+        counts[result] += 1
+        n = len(kinds)
         if as_json:
             out.write(json.dumps({"test": str(path), "result": result, "reason": reason or None,
                                   "seconds": round(seconds, 4)}) + "\n")
+            now = time.monotonic()
+            if total > 1 and now - last_progress >= PROGRESS_EVERY_S:
+                last_progress = now
+                err.write(f"[{n}/{total}] {_counts(counts)}, {now - start:.0f} s\n")
+                err.flush()
         else:
-            out.write(f"{result.upper():4} {path}" + (f"  ({reason})" if reason else "") + "\n")
+            prefix = f"[{n:>{width}}/{total}] " if total > 1 else ""
+            out.write(f"{prefix}{result.upper():4} {path}" + (f"  ({reason})" if reason else "") + "\n")
         out.flush()
-        yield path, result, reason, seconds
+    if total > 1:
+        err.write(f"{total} tests: {_counts(counts)} in {time.monotonic() - start:.1f} s\n")
+        err.flush()
+    return kinds
+
+
+def _counts(counts: Counter) -> str:
+    return ", ".join(f"{counts[k]} {k}" for k in ("pass", "fail", "skip") if counts[k] or k == "fail")

@@ -67,7 +67,7 @@ def parse_requirements(lines: list[str]) -> Requirements:
             version = _version_number(words[-1], glsl=True)
             req.glsl_version = max(req.glsl_version, version)
             if version > 120:
-                req.skip_reason = f"requires GLSL {words[-1]} (the interpreter runs 1.10 and 1.20)"
+                req.skip_reason = f"requires GLSL {words[-1]} (glslx runs GLSL 1.10 and 1.20 programs)"
         elif words[0] == "GL" and len(words) >= 3:
             if "ES" in words:
                 req.skip_reason = "requires GL ES"

@@ -1,4 +1,4 @@
-"""``glslx verify a.vert a.frag [--scene FILE] [--out DIR] [--tolerance STEPS[,SHARE]] [--size WxH]``.
+"""``glslx verify a.vert a.frag [--scene FILE]... [--out DIR] [--tolerance STEPS[,SHARE]] [--size WxH]``.
 
 Renders the original program on the interpreter and its translation on
 GL over the scene (the lecture's four objects unless ``--scene`` names a
@@ -9,9 +9,13 @@ the transcendental-precision differences of two float32 implementations (a
 few 1/255 steps) and rasterization differences at silhouette edges (a
 small share of pixels); see :mod:`glslx.verify.compare`.
 
-Exit status: 0 within tolerance, 1 outside it (or a program either back
-end cannot run), 2 usage or I/O error.  Progress goes to stderr, one line
-per object and back end.
+``--scene`` may be given several times: each scene is verified in turn,
+its PNGs under ``--out``/<scene file stem>, and a summary line ends the run.
+
+Exit status: 0 within tolerance, 1 outside it on any scene (or a program
+either back end cannot run), 2 usage or I/O error.  Progress goes to
+stderr, one line per object and back end (prefixed ``[scene n/N]`` when
+there are several scenes).
 """
 
 from __future__ import annotations
@@ -27,7 +31,8 @@ def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("verify", help="render a program on the interpreter and its translation on GL")
     parser.add_argument("vertex", metavar="VERT", help="vertex shader of the legacy program")
     parser.add_argument("fragment", metavar="FRAG", help="fragment shader of the legacy program")
-    parser.add_argument("--scene", metavar="FILE", help="scene TOML (default: the lecture's four objects)")
+    parser.add_argument("--scene", metavar="FILE", action="append",
+                        help="scene TOML (default: the lecture's four objects); repeat for several scenes")
     parser.add_argument("--out", metavar="DIR", default="verify-out", help="where the PNGs go (default verify-out)")
     parser.add_argument("--tolerance", metavar="STEPS[,SHARE]", default=None,
                         help="per-channel 0..255 steps, and the share of pixels allowed over them (default 3,0.5%%)")
@@ -57,17 +62,32 @@ def run(args, out=None) -> int:
     try:
         tolerance = Tolerance.parse(args.tolerance) if args.tolerance else Tolerance()
         size = _size(args.size) if args.size else None
-        scene = load_scene(args.scene) if args.scene else default_scene()
+        scenes = [(Path(p).stem, load_scene(p)) for p in args.scene] if args.scene else [("lecture", default_scene())]
     except (ValueError, SceneError) as error:
         print(f"glslx: error: {error}", file=sys.stderr)
         return EXIT_USAGE
-    if size:
-        scene.width, scene.height = size
     from .run import stderr_progress, verify
 
     names = (Path(args.vertex).name, Path(args.fragment).name)
-    result = verify(texts[0], texts[1], scene, args.out, tolerance,
-                    None if args.quiet else stderr_progress, names=names)
+    several = len(scenes) > 1
+    passed = []
+    for number, (stem, scene) in enumerate(scenes, 1):
+        if size:
+            scene.width, scene.height = size
+        progress = None
+        if not args.quiet:
+            progress = (lambda text, n=number: stderr_progress(f"[scene {n}/{len(scenes)}] {text}")) \
+                if several else stderr_progress
+        out_dir = Path(args.out) / stem if several else args.out
+        result = verify(texts[0], texts[1], scene, out_dir, tolerance, progress, names=names)
+        passed.append(result.passed)
+        _write_result(out, args, scene, result)
+    if several:
+        print(f"glslx verify: {sum(passed)} of {len(scenes)} scenes within tolerance", file=sys.stderr)
+    return EXIT_PASS if all(passed) else EXIT_FAIL
+
+
+def _write_result(out, args, scene, result) -> None:
     if args.json:
         payload = {"passed": result.passed, "error": result.error, "renderer": result.renderer,
                    "scene": scene.name, "size": [scene.width, scene.height],
@@ -80,7 +100,6 @@ def run(args, out=None) -> int:
                   f"GL: {result.renderer or 'n/a'}\n{result.summary()}\n")
         for kind, path in result.images.items():
             out.write(f"  {kind}: {path}\n")
-    return EXIT_PASS if result.passed else EXIT_FAIL
 
 
 def main(argv=None) -> int:

@@ -41,3 +41,19 @@ def test_usage_errors_exit_2(tmp_path, capsys):
     assert main([str(CORPUS / "lambert.vert"), str(CORPUS / "lambert.frag"), "--scene", str(bad)]) == 2
     assert main([str(tmp_path / "missing.vert"), str(CORPUS / "lambert.frag")]) == 2
     assert "has no key 'oops'" in capsys.readouterr().err
+
+
+def test_several_scenes_each_get_their_own_images_progress_and_a_summary(tmp_path, capsys):
+    scenes = Path(__file__).resolve().parents[2] / "corpus" / "scenes"
+    status = main([str(CORPUS / "phong.vert"), str(CORPUS / "phong.frag"), "--out", str(tmp_path),
+                   "--scene", str(scenes / "grazing-teapot.toml"), "--scene", str(scenes / "scaled-spheres.toml"),
+                   "--size", "96x96", "--json"])
+    captured = capsys.readouterr()
+    results = [json.loads(line) for line in captured.out.splitlines()]
+    assert status == 0 and [r["passed"] for r in results] == [True, True]
+    for stem in ("grazing-teapot", "scaled-spheres"):
+        for kind in ("original", "translated", "diff"):
+            assert (tmp_path / stem / f"{kind}.png").exists()
+    assert "[scene 1/2] interpreter: teapot" in captured.err
+    assert "[scene 2/2] GL: torus" in captured.err
+    assert "2 of 2 scenes within tolerance" in captured.err

@@ -42,7 +42,7 @@ tar czf "$out/bench.tgz" -C /tmp bench
 if [ -n "${GLSLX_PIGLIT:-}" ]; then
     step "shader-test gl"
     find "$GLSLX_PIGLIT" -path '*/execution/*' -name '*.shader_test' | sort > /tmp/tests.txt
-    timeout 240 python3 -m glslx shader-test --backend gl --json -j 12 $(cat /tmp/tests.txt) \
+    timeout "${SHADER_TEST_TIMEOUT:-240}" python3 -m glslx shader-test --backend gl --json -j 12 $(cat /tmp/tests.txt) \
         > "$out/shader-test-gl.jsonl" 2>> "$log"
     echo "exit $?" | tee -a "$log"
 fi

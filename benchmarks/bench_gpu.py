@@ -33,7 +33,7 @@ def results_body(result, note: str = "") -> str:
     levels = sorted({r["level"] for r in result.rows})
     series = list(dict.fromkeys(r["backend"] for r in result.rows))
     methods = list(dict.fromkeys(r["method"] for r in result.rows))
-    lines = [f"## Shading methods: speed against accuracy (`benchmarks/bench_gpu.py`)", "",
+    lines = ["## Shading methods: speed against accuracy (`benchmarks/bench_gpu.py`)", "",
              f"Scene `{result.scene}`, {result.size[0]}x{result.size[1]}; frame = clear + draw + read back, "
              f"median after one untimed frame; error = mean |error| against the exact image (0..255 steps)."]
     for name, renderer in result.renderers.items():
@@ -58,7 +58,7 @@ def results_body(result, note: str = "") -> str:
 
 def merge_series(result, other: dict) -> None:
     """Append ``other``'s rows of series ``result`` lacks; recompute the front."""
-    from glslx.bench.metrics import pareto_front
+    from glslx.bench.run import mark_pareto_front
 
     if tuple(other["size"]) != tuple(result.size) or other["scene"] != result.scene:
         raise SystemExit(f"--merge-series: {other['scene']} {other['size']} is not this run's scene and size")
@@ -67,10 +67,7 @@ def merge_series(result, other: dict) -> None:
     result.rows.extend(added)
     for series in {r["backend"] for r in added}:
         result.renderers[series] = other["renderers"].get(series, "") + " (merged from the GPU machine's run)"
-    value = (lambda r: -r["errors"]["psnr"]) if result.metric == "psnr" else (lambda r: r["errors"][result.metric])
-    result.front = pareto_front([(r["frame_s"], value(r)) for r in result.rows])
-    for i, r in enumerate(result.rows):
-        r["pareto"] = i in result.front
+    result.front = mark_pareto_front(result.rows, result.metric)
 
 
 def main(argv=None) -> int:

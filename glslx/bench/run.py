@@ -130,10 +130,7 @@ def run_bench(scene: BenchScene, options: BenchOptions = BenchOptions(), progres
                         f"mean |err| {errors.mean_abs * 255:6.2f}/255, PSNR {errors.psnr:5.1f} dB")
             finally:
                 renderer.close()
-    points = [(r["frame_s"], _metric_value(r, options.metric)) for r in rows]
-    front = pareto_front(points)
-    for i, r in enumerate(rows):
-        r["pareto"] = i in front
+    front = mark_pareto_front(rows, options.metric)
     answer = cheapest_under(rows, options.tolerance, options.metric) if options.tolerance is not None else None
     return BenchResult(rows, front, answer, scene.name, (scene.width, scene.height), options.metric,
                        time.perf_counter() - start, renderers, images, references)
@@ -142,6 +139,15 @@ def run_bench(scene: BenchScene, options: BenchOptions = BenchOptions(), progres
 def _metric_value(row, metric):
     v = row["errors"][metric]
     return -v if metric == "psnr" else v
+
+
+def mark_pareto_front(rows: list, metric: str) -> list:
+    """Indices of the rows on the Pareto front of frame time against
+    ``metric`` (lower is better; PSNR is negated); sets each row's ``pareto``."""
+    front = pareto_front([(r["frame_s"], _metric_value(r, metric)) for r in rows])
+    for i, r in enumerate(rows):
+        r["pareto"] = i in front
+    return front
 
 
 CSV_COLUMNS = ("method", "level", "backend", "triangles", "frame_ms", "frames") + METRICS + ("pareto",)

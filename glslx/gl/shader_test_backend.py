@@ -24,16 +24,14 @@ is a failure with the reason; nothing is retried on the interpreter.
 
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 
 
-from ..piglit import read_shader_test
 from ..shader_test import commands as C
 from ..shader_test.execute import Session
 from ..shader_test.runner import (FAIL, FIXED_FUNCTION_FRAGMENT, FIXED_FUNCTION_VERTEX, PASS, PASSTHROUGH_VERTEX,
-                                  SKIP, Outcome, _test_lines, _with_version)
+                                  SKIP, Outcome, _with_version, load_test)
 from .backend import GLFramebuffer, GLProgram, ProgramError
 from .context import shared_context
 
@@ -103,12 +101,10 @@ def run_shader_test(path, ctx=None, target: str = TARGET) -> Outcome:
 
 
 def _run(path: Path, ctx, target: str = TARGET) -> Outcome:
-    test = read_shader_test(path)
-    req = C.parse_requirements(test.sections.get("require", []))
+    loaded = load_test(path)
+    test, req, lines = loaded.test, loaded.requirements, loaded.lines
     if req.skip_reason:
         return Outcome(SKIP, req.skip_reason)
-    lines = [ln for ln in _test_lines(test) if ln and not ln.startswith("#")]
-    link_error_expected = any(ln.startswith("link error") for ln in lines)
     ctx = ctx or shared_context()
     try:
         flat = any(line.split()[0] == "shade" and line.split()[-1] == "flat" for line in lines)
@@ -117,10 +113,10 @@ def _run(path: Path, ctx, target: str = TARGET) -> Outcome:
         program = GLProgram(ctx, test_sources(test, req.glsl_version), target, synthesize=False, flat_colors=flat,
                             depth_mode=modes[-1] if modes else "luminance")
     except ProgramError as error:
-        if link_error_expected:
+        if loaded.link_error_expected:
             return Outcome(PASS, "link error as expected")
         return Outcome(FAIL, str(error))
-    if link_error_expected:
+    if loaded.link_error_expected:
         return Outcome(FAIL, "a link error was expected but the program links")
     program.reset_uniforms()
     fb = GLFramebuffer(ctx, req.width, req.height)
@@ -138,31 +134,7 @@ def _run(path: Path, ctx, target: str = TARGET) -> Outcome:
     return Outcome(PASS) if ok else Outcome(FAIL, "; ".join(failures))
 
 
-def _one(path):
+def outcome_row(path):
+    """``(path, result, reason, seconds)`` for ``glslx shader-test --backend gl``."""
     outcome = run_shader_test(path)
     return path, outcome.result, outcome.reason, outcome.seconds
-
-
-class GLOutcomes:
-    """``(path, result, reason, seconds)`` of each test on the GL back end,
-    in order: one context per process, ``-j`` worker processes (spawned, so
-    no process inherits another's context)."""
-
-    def __init__(self, files, args):
-        self.files = list(files)
-        self.workers = args.jobs
-        self.pool = None
-
-    def __enter__(self):
-        if self.workers > 1 and len(self.files) > 1:
-            from multiprocessing import get_context
-
-            self.pool = get_context("spawn").Pool(self.workers)
-            return self.pool.imap(_one, self.files)
-        return map(_one, self.files)
-
-    def __exit__(self, *exc):
-        if self.pool is not None:
-            self.pool.terminate()
-            self.pool.join()
-        return False

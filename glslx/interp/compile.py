@@ -413,7 +413,6 @@ class ShaderCompiler:
 
     def _UnaryOp(self, node):
         operand = self.expr(node.operand)
-        t = self.type_of(node.operand)
         if node.op in ("++", "--"):
             target = self.lvalue(node.operand)
             step = 1 if node.op == "++" else -1

@@ -75,32 +75,35 @@ def run(args, out=None, err=None) -> int:
         err.write("  = help: name .shader_test files or directories that hold them\n")
         return EXIT_USAGE
     if args.backend == "gl":
-        from ..gl.shader_test_backend import GLOutcomes as outcomes
+        from ..gl.shader_test_backend import outcome_row
+
+        # spawned workers: no process inherits another's GL context
+        results = Outcomes(outcome_row, files, args.jobs, start_method="spawn")
     else:
-        outcomes = InterpOutcomes
-    with outcomes(files, args) as results:
-        kinds = report(results, len(files), args.json, out, err)
+        results = Outcomes(_one, [(f, args.float64) for f in files], args.jobs)
+    with results as rows:
+        kinds = report(rows, len(files), args.json, out, err)
     if len(kinds) == 1:
         return {"pass": EXIT_PASS, "skip": EXIT_SKIP}.get(kinds[0], EXIT_FAIL)
     return EXIT_FAIL if "fail" in kinds else EXIT_PASS
 
 
-class InterpOutcomes:
-    """``(path, result, reason, seconds)`` of each test on the interpreter,
-    in order, in a process pool with ``-j``."""
+class Outcomes:
+    """``worker(job)`` -- a ``(path, result, reason, seconds)`` row -- of
+    each job, in order: in this process, or with ``workers`` > 1 in a pool
+    of processes (``start_method``: the multiprocessing start method)."""
 
-    def __init__(self, files, args):
-        self.jobs = [(f, args.float64) for f in files]
-        self.workers = args.jobs
+    def __init__(self, worker, jobs, workers: int, start_method: str | None = None):
+        self.worker, self.jobs, self.workers, self.start_method = worker, list(jobs), workers, start_method
         self.pool = None
 
     def __enter__(self):
         if self.workers > 1 and len(self.jobs) > 1:
-            from multiprocessing import Pool
+            from multiprocessing import get_context
 
-            self.pool = Pool(self.workers)
-            return self.pool.imap(_one, self.jobs)
-        return map(_one, self.jobs)
+            self.pool = get_context(self.start_method).Pool(self.workers)
+            return self.pool.imap(self.worker, self.jobs)
+        return map(self.worker, self.jobs)
 
     def __exit__(self, *exc):
         if self.pool is not None:

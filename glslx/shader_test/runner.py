@@ -109,26 +109,41 @@ def run_shader_test(path: Path, float_dtype=np.float32) -> Outcome:
     return outcome
 
 
-def _test_lines(test: ShaderTest) -> list[str]:
-    return [ln.strip() for ln in test.sections.get("test", [])]
+@dataclass
+class LoadedTest:
+    """A ``.shader_test`` read for running: its sections, its ``[require]``
+    and the command lines of ``[test]`` (comments and blank lines dropped)."""
+
+    test: ShaderTest
+    requirements: C.Requirements
+    lines: list[str]
+
+    @property
+    def link_error_expected(self) -> bool:
+        return any(ln.startswith("link error") for ln in self.lines)
+
+
+def load_test(path: Path) -> LoadedTest:
+    test = read_shader_test(path)
+    lines = [ln.strip() for ln in test.sections.get("test", [])]
+    return LoadedTest(test, C.parse_requirements(test.sections.get("require", [])),
+                      [ln for ln in lines if ln and not ln.startswith("#")])
 
 
 def _run(path: Path, float_dtype) -> Outcome:
     from ..interp.pipeline import Framebuffer, LinkedProgram
     from .execute import Session
 
-    test = read_shader_test(path)
-    req = C.parse_requirements(test.sections.get("require", []))
+    loaded = load_test(path)
+    test, req, lines = loaded.test, loaded.requirements, loaded.lines
     if req.skip_reason:
         return Outcome(SKIP, req.skip_reason)
-    lines = [ln for ln in _test_lines(test) if ln and not ln.startswith("#")]
-    link_error_expected = any(ln.startswith("link error") for ln in lines)
     vertex, fragment, error = compile_program(test, req.glsl_version)
     if error is not None:
-        if link_error_expected:
+        if loaded.link_error_expected:
             return Outcome(PASS, "link error as expected")
         return Outcome(FAIL, error)
-    if link_error_expected:
+    if loaded.link_error_expected:
         return Outcome(FAIL, "a link error was expected but the program links")
     program = LinkedProgram(vertex, fragment, float_dtype)
     session = Session(program, Framebuffer(req.width, req.height), test)

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from .diagnostics import Diagnostic, relocate
-from .frontend import FrontEnd, front_end_bytes, run_front_end
-from .source import SourceFile
+from .frontend import FrontEnd
+from .program import read_shader, read_shader_bytes
 
 
 def parse(text: str, path: str = "<string>", stage: str | None = None, options=None) -> FrontEnd:
@@ -19,13 +19,13 @@ def parse(text: str, path: str = "<string>", stage: str | None = None, options=N
     ``options`` is a :class:`glslx.source_options.SourceOptions` (dialect,
     macros, include directories, preludes).
     """
-    return run_front_end(SourceFile(path, text), stage, options=options)
+    return read_shader(text, stage, path=path, options=options)
 
 
 def check_bytes(path: str, data: bytes, stage: str | None, options=None) -> list[Diagnostic]:
     """Every diagnostic glslx reports for one shader file (spans inside
     included files and preludes named after those files)."""
-    return [relocate(d) for d in front_end_bytes(path, data, stage, options).diagnostics]
+    return [relocate(d) for d in read_shader_bytes(path, data, stage, options).diagnostics]
 
 
 def check(sources, path: str | None = None, stage: str | None = None, options=None, *, select=None, extend_select=None,
@@ -39,7 +39,7 @@ def check(sources, path: str | None = None, stage: str | None = None, options=No
 
     ``sources`` is the text of one shader (named ``path``, stage ``stage``
     or from the name), a dict name -> text, or a list of ``(name, text[,
-    stage])`` or a linked :class:`glslx.link.program.Program`, as
+    stage])`` or a :class:`glslx.program.Program` (its sources), as
     :func:`glslx.translate` takes.  ``select``/``extend_select``/
     ``ignore`` take codes as ``--select`` does; ``program``, ``config`` and
     ``isolated`` are ``--program``, ``--config`` and ``--isolated``;
@@ -61,12 +61,12 @@ def check(sources, path: str | None = None, stage: str | None = None, options=No
     >>> [d.code for d in check("precision mediump float; void main() { gl_FragColor = vec4(1.0); }", stage="fragment")]
     ['P080']
     """
-    from .cli import UsageError, _Settings, check_arguments, check_inputs
+    from .cli import UsageError, CheckSettings, check_arguments, check_inputs
     from .stages import ALIASES, stage_from_filename
 
     if isinstance(sources, str):
         items = [(path or "<string>", sources, stage)]
-    elif hasattr(sources, "shaders"):  # a linked glslx.link.program.Program
+    elif hasattr(sources, "shaders"):  # a glslx.program.Program
         items = [(s.source.path, s.source.text, s.stage) for s in sources.shaders]
     else:
         items = [(item[0], item[1], item[2] if len(item) > 2 else None)
@@ -93,7 +93,7 @@ def check(sources, path: str | None = None, stage: str | None = None, options=No
     argv += ["--all-configurations"] if all_configurations else []
     try:
         args = check_arguments(argv)
-        return check_inputs(inputs, args, _Settings(args),
+        return check_inputs(inputs, args, CheckSettings(args),
                             options_for=(lambda _path: options) if options is not None else None)
     except UsageError as error:
         raise ValueError(str(error)) from None

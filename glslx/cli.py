@@ -194,7 +194,7 @@ class _Settings:
         return self.config_for(os.path.join(os.curdir, "-"))
 
     def selection_for(self, path: str):
-        from .rules.runner import full_code_table
+        from .checking import full_code_table
         from .rules.selection import Selection, SelectionError, parse_per_file_ignore, per_file_ignore
 
         table = full_code_table()
@@ -223,6 +223,10 @@ class _Settings:
                 raise UsageError(f"{error}{where}") from None
             self._selections[id(config)] = selection
         return selection.for_path(path)
+
+
+#: the settings of a check run, by its public name (the API, the language server and --watch use it)
+CheckSettings = _Settings
 
 
 def _exclusion_globs(args: argparse.Namespace, settings: "_Settings"):
@@ -308,7 +312,7 @@ def _convention_stage(path: str, data: bytes) -> str | None:
     """``convention:NAME`` for a whole program in one file (see
     :mod:`glslx.conventions`), else None."""
     from .conventions import convention_for
-    from .rules.runner import CONVENTION_PREFIX
+    from .checking import CONVENTION_PREFIX
 
     convention = convention_for(path, data.decode("utf-8", errors="surrogateescape"))
     return CONVENTION_PREFIX + convention.name if convention else None
@@ -331,7 +335,7 @@ def _variants(args, config, inputs, source_options) -> tuple[list, list]:
         texts = [data.decode("utf-8", errors="surrogateescape") for _, data, _ in inputs]
         given = {name for path, _, _ in inputs for name, _ in source_options.for_path(path).defines}
         from .conventions import named
-        from .rules.runner import CONVENTION_PREFIX
+        from .checking import CONVENTION_PREFIX
 
         given |= {name for _, _, stage in inputs if stage.startswith(CONVENTION_PREFIX)
                   for build in named(stage[len(CONVENTION_PREFIX):]).builds for name, _ in build.defines}
@@ -369,12 +373,12 @@ def check_inputs(inputs: list[tuple[str, bytes, str]], args: argparse.Namespace,
         options["common"]["options_for"] = options_for
     variants, cut = _variants(args, settings.config_for(inputs[0][0]), inputs, options["source_options"])
     if variants:
-        from .rules.runner import check_variants
+        from .checking import check_variants
 
         reports = check_variants(inputs, settings.selection_for, variants, report_never_active=args.all_configurations,
                                  cut=cut, **options["common"])
     else:
-        from .rules.runner import check_files
+        from .checking import check_files
 
         reports = check_files(inputs, settings.selection_for, **options["common"])
     return [d for report in reports for d in report.diagnostics]
@@ -399,7 +403,7 @@ def check_arguments(argv: Sequence[str]) -> argparse.Namespace:
 
 def run_check(args: argparse.Namespace, out=None) -> int:
     from . import output
-    from .rules.runner import full_code_table
+    from .checking import full_code_table
 
     out = out or sys.stdout
     settings = _Settings(args)
@@ -411,7 +415,7 @@ def run_check(args: argparse.Namespace, out=None) -> int:
     fix_outcome = None
     if args.fix or args.fix_only or args.diff:
         from .fix.cli import apply_and_write
-        from .rules.runner import check_files
+        from .checking import check_files
 
         common = _check_options(args, settings)["common"]
 
@@ -466,7 +470,7 @@ def run_rule(args: argparse.Namespace, out=None) -> int:
     :mod:`glslx.code_pages`); ``--all`` prints every page."""
     from . import code_pages
     from .rules.registry import all_rules, rule_for
-    from .rules.runner import full_code_table
+    from .checking import full_code_table
     from .rules.selection import unknown_message
 
     out = out or sys.stdout

@@ -142,13 +142,16 @@ def front_end_bytes(path: str, data: bytes, stage: str | None = None, options=No
     return run_front_end(source, stage, options=options)
 
 
-def align_program_dialect(fronts: list[FrontEnd], options_of=lambda front: None) -> list[FrontEnd]:
+def align_program_dialect(fronts: list[FrontEnd], options_of=lambda front: None, *,
+                          later_builtins=None) -> list[FrontEnd]:
     """The shaders of one program, with those that have no ``#version``
     read as GLSL ES 1.00 when another shader of the program was detected
     as ES (note P080): a WebGL vertex shader often has no precision
     statement of its own, while its fragment shader must have one.  A shader
     whose options name a default version is left as it is.  ``options_of``
-    gives each shader's :class:`~glslx.source_options.SourceOptions`."""
+    gives each shader's :class:`~glslx.source_options.SourceOptions`;
+    ``later_builtins``: the shaders read again are analysed with it (see
+    :func:`run_front_end`)."""
     detected = next((f for f in fronts if any(d.code == "P080" for d in f.diagnostics)), None)
     if detected is None:
         return fronts
@@ -163,7 +166,7 @@ def align_program_dialect(fronts: list[FrontEnd], options_of=lambda front: None)
         from .source_options import SourceOptions
 
         base = options or SourceOptions()
-        again = run_front_end(front.source, front.stage,
+        again = run_front_end(front.source, front.stage, later_builtins=later_builtins,
                               options=SourceOptions(ESSL_100, base.defines, base.include_dirs, base.preludes))
         again.diagnostics.append(Diagnostic(
             "P080", Severity.NOTE,

@@ -26,13 +26,13 @@ def _stamp(path: str):
 
 def watched_paths(args) -> list[str]:
     """The given files, their programs' partners on disk and their configuration files."""
-    from .cli import _Settings
+    from .cli import CheckSettings
     from .link.grouping import group_files
     from .stages import stage_from_filename
 
     files = [(path, (args.stage or [None])[0] or stage_from_filename(path)) for path in args.files]
     paths = list(args.files)
-    settings = _Settings(args)
+    settings = CheckSettings(args)
     try:
         config_for = None if args.isolated else settings.config_for
         for group in group_files([(p, s) for p, s in files if s], one_program=args.program, config_for=config_for):

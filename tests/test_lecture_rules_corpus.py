@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from glslx.rules.runner import check_file
+from glslx.checking import check_file
 from glslx.rules.selection import Selection
 
 CORPUS = Path(__file__).resolve().parent.parent / "corpus" / "lambert"
@@ -47,7 +47,7 @@ def test_each_broken_line_is_the_one_its_comment_names():
 def test_the_lint_path_imports_neither_numpy_nor_moderngl():
     import subprocess
 
-    code = ("import sys; from glslx.rules.runner import check_file; from glslx.rules.selection import Selection; "
+    code = ("import sys; from glslx.checking import check_file; from glslx.rules.selection import Selection; "
             f"p = {str(CORPUS / 'lambert-broken.vert')!r}; check_file(p, open(p, 'rb').read(), 'vertex', "
             "Selection.build()); print(sorted(m for m in ('numpy', 'moderngl') if m in sys.modules))")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,

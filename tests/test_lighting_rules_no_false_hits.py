@@ -12,7 +12,8 @@ from glslx.frontend import front_end_bytes
 from glslx.link import Program, link
 from glslx.piglit import piglit_root, shader_tests
 from glslx.rules.registry import all_rules
-from glslx.rules.runner import check_files, run_rules
+from glslx.checking import check_files
+from glslx.rules.context import run_rules
 from glslx.rules.selection import Selection
 
 CODES = {"W008", "W009", "W010", "L007"}

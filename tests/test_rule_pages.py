@@ -23,7 +23,7 @@ import pytest
 
 from glslx.output import OutputContext, render
 from glslx.rules.registry import all_rules
-from glslx.rules.runner import check_file
+from glslx.checking import check_file
 from glslx.rules.selection import Selection
 from glslx.stages import ALIASES
 
@@ -56,7 +56,7 @@ def check_block(info: list[str], body: str, program=()):
     path = f"test.{SUFFIX[stage]}"
     if not program:
         return check_file(path, body.encode(), stage, Selection.build()).diagnostics
-    from glslx.rules.runner import check_files
+    from glslx.checking import check_files
 
     inputs = []
     for other_info, other_body in program:

@@ -159,10 +159,10 @@ def _teapot_frame(size: float) -> np.ndarray:
 
 def _patch_eval(patch, u, v):
     """Points and partial derivatives of one bicubic patch at (u, v) arrays."""
-    from ..verify.meshes import _bernstein
+    from ..verify.meshes import bernstein
 
-    bu, dbu = _bernstein(u)
-    bv, dbv = _bernstein(v)
+    bu, dbu = bernstein(u)
+    bv, dbv = bernstein(v)
     p = np.einsum("ni,nj,ijk->nk", bu, bv, patch)
     pu = np.einsum("ni,nj,ijk->nk", dbu, bv, patch)
     pv = np.einsum("ni,nj,ijk->nk", bu, dbv, patch)
@@ -261,11 +261,11 @@ def _hit_teapot(shape: Shape, o, d, mv_total, projection, width, height):
     u, v = param[idx, 1].copy(), param[idx, 2].copy()
     oo, dd = o[idx], d[idx]
     stack = np.stack(patches)  # (32, 4, 4, 3)
-    from ..verify.meshes import _bernstein
+    from ..verify.meshes import bernstein
 
     def evaluate(u, v):
-        bu, dbu = _bernstein(u)
-        bv, dbv = _bernstein(v)
+        bu, dbu = bernstein(u)
+        bv, dbv = bernstein(v)
         cp = stack[k]
         p = np.einsum("ni,nj,nijk->nk", bu, bv, cp)
         pu = np.einsum("ni,nj,nijk->nk", dbu, bv, cp)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..records import record
 from .methods import Method, facet_normal_attributes
 
 BACKENDS = ("interp32", "interp64", "gl")
@@ -47,81 +48,61 @@ def draw_list(scene, method: Method, attributes_hook=None) -> list:
     return out
 
 
-class InterpreterRenderer:
-    def __init__(self, method: Method, dtype=np.float32, sources=None):
-        from ..frontend import run_front_end
-        from ..interp.pipeline import LinkedProgram
-        from ..source import SourceFile
-        from ..verify.run import _set_interp_uniforms
+@record(frozen=True)
+class _Frame:
+    """What a bench frame feeds a renderer: the scene's size and background,
+    the method's uniforms (set once: they do not change between frames), no
+    textures."""
+
+    width: int
+    height: int
+    background: tuple
+    uniforms: dict
+    textures: tuple = ()
+
+
+class BenchRenderer:
+    """A method's program built once on one back end (a
+    :class:`glslx.render.renderer.Renderer`); :meth:`frame` draws the
+    prepared draw list and reads the pixels back."""
+
+    def __init__(self, method: Method, backend, sources=None, check: bool = True):
+        from ..program import Program
 
         texts = sources or method.sources()
-        fronts = []
-        for name, text, stage in zip(method.names, texts, ("vertex", "fragment")):
-            fe = run_front_end(SourceFile(name, text), stage)
-            errors = [d for d in fe.diagnostics if d.is_error]
-            if errors or fe.analysis is None:
-                raise ValueError(f"{name} does not compile: {errors[0].message if errors else 'no analysis'}")
-            fronts.append(fe)
-        self.program = LinkedProgram([fronts[0]], [fronts[1]], float_dtype=dtype)
-        _set_interp_uniforms(self.program, method.uniforms)
-        self.renderer = f"numpy interpreter ({np.dtype(dtype).name})"
+        self.method = method
+        self.backend = backend
+        self.program = Program.from_sources(list(zip(method.names, texts, ("vertex", "fragment"))), align=False,
+                                            semantic=check)
+        if check:
+            for fe in self.program.shaders:
+                errors = [d for d in fe.diagnostics if d.is_error]
+                if errors or fe.analysis is None:
+                    raise ValueError(f"{fe.source.path} does not compile: "
+                                     f"{errors[0].message if errors else 'no analysis'}")
+        backend.build(self.program)
+        self.renderer = backend.name
 
     def frame(self, scene, draws) -> np.ndarray:
-        from ..interp.pipeline import Framebuffer, draw
-
-        fb = Framebuffer(scene.width, scene.height)
-        fb.clear(scene.background)
+        self.backend.prepare(self.program, _Frame(scene.width, scene.height, scene.background, self.method.uniforms))
         for state, attrs, count in draws:
-            draw(self.program, fb, state, attrs, count, "GL_TRIANGLES")
-        return np.round(np.clip(fb.color, 0, 1) * 255).astype(np.uint8)
+            self.backend.draw(state, attrs, count, "GL_TRIANGLES")
+        return self.backend.read()
 
     def close(self):
-        pass
-
-
-class GLRenderer:
-    def __init__(self, method: Method, ctx=None, sources=None):
-        from ..gl.backend import GLProgram
-        from ..gl.context import renderer, shared_context
-
-        self.ctx = ctx or shared_context()
-        texts = sources or method.sources()
-        self.program = GLProgram(self.ctx, [(method.names[0], texts[0], "vertex"),
-                                            (method.names[1], texts[1], "fragment")])
-        self.program.reset_uniforms()
-        for name, values in method.uniforms.items():
-            self.program.set_uniform(name, values)
-        self.renderer = renderer(self.ctx)
-        self._target = None
-
-    def frame(self, scene, draws) -> np.ndarray:
-        from ..gl.render import RenderTarget
-
-        if self._target is None or (self._target.width, self._target.height) != (scene.width, scene.height):
-            if self._target is not None:
-                self._target.release()
-            self._target = RenderTarget(self.ctx, scene.width, scene.height)
-        target = self._target
-        target.clear(scene.background, 1.0)
-        for state, attrs, count in draws:
-            self.program.draw(target, state, attrs, count, "GL_TRIANGLES")
-        self.ctx.finish()
-        target._cache = None
-        return target.read_bytes().copy()
-
-    def close(self):
-        if self._target is not None:
-            self._target.release()
-            self._target = None
+        self.backend.close()
 
 
 def make_renderer(method: Method, backend: str, sources=None):
-    if backend == "interp32":
-        return InterpreterRenderer(method, np.float32, sources)
-    if backend == "interp64":
-        return InterpreterRenderer(method, np.float64, sources)
+    if backend in ("interp32", "interp64"):
+        from ..interp.renderer import InterpreterRenderer
+
+        dtype = np.float32 if backend == "interp32" else np.float64
+        return BenchRenderer(method, InterpreterRenderer(dtype, levels=False), sources)
     if backend == "gl":
-        return GLRenderer(method, sources=sources)
+        from ..gl.renderer import GLRenderer
+
+        return BenchRenderer(method, GLRenderer(), sources, check=False)
     raise ValueError(f"unknown back end {backend!r}; use {', '.join(BACKENDS)}")
 
 

@@ -128,11 +128,11 @@ def load_bench_scene(path) -> BenchScene:
     bench sets them per level."""
     from pathlib import Path
 
-    from ..verify.scene import _load_toml, load_scene
+    from ..verify.scene import load_toml, load_scene
 
     path = Path(path)
     scene = load_scene(path)
-    raw = _load_toml(path)
+    raw = load_toml(path)
     tables = raw.get("objects")
     if tables is None:
         default = default_bench_scene(scene.width)

@@ -1,6 +1,6 @@
 """The passes of ``glslx check --fix``.
 
-Each pass checks the current texts (the same :func:`glslx.rules.runner.check_files`
+Each pass checks the current texts (the same :func:`glslx.checking.check_files`
 as ``glslx check``, so only diagnostics that are reported -- selected and not
 suppressed -- are fixed), applies the applicable fixes of every file, and
 checks again.  It stops when no applicable fix is left, or after

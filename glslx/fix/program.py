@@ -116,11 +116,11 @@ def vec3_varying_fix(vertex, others, name: str) -> Fix | None:
 
 def attach_program_fixes(programs, reports) -> None:
     """Attach the W001 fix to the W001 diagnostics of ``reports``; each
-    entry of ``programs`` is the list of the front ends of one program."""
+    entry of ``programs`` is a :class:`glslx.program.Program`."""
     by_source = {}
-    for fronts in programs:
-        for front in fronts:
-            by_source[id(front.source)] = fronts
+    for program in programs:
+        for front in program.shaders:
+            by_source[id(front.source)] = program.shaders
     for report in reports:
         for diagnostic in report.diagnostics:
             if diagnostic.code != "W001" or diagnostic.fix is not None:

@@ -7,7 +7,7 @@
 and links the translation on a real context; it knows, from the interface
 manifest, which new name stands for which legacy built-in (attributes bound
 by legacy name, legacy uniforms fed from a
-:class:`~glslx.interp.state.FixedFunctionState`) and which user identifiers
+:class:`~glslx.render.state.FixedFunctionState`) and which user identifiers
 were renamed.  moderngl takes one source per stage and has no 1D texture
 object, so the translation merges the shaders of a stage and turns 1D
 textures into 2D textures of height 1 (uploaded so by :mod:`.render`).
@@ -21,7 +21,7 @@ import re
 
 import numpy as np
 
-from ..interp.state import FixedFunctionState
+from ..render.state import FixedFunctionState
 from .legacy_state import apply_legacy_state, write_uniform
 from .render import RenderTarget, draw
 

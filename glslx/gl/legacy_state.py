@@ -9,7 +9,7 @@ per field, ``i`` for every element) or ``gl_TextureMatrix`` (an array, its
 ``type`` saying how many elements the program reads).
 
 Values come from the interpreter's
-:class:`~glslx.interp.state.FixedFunctionState`, so both back ends read one
+:class:`~glslx.render.state.FixedFunctionState`, so both back ends read one
 state and one set of derivations (GLSL 1.10 §7.5): "gl_NormalMatrix ... the
 transpose of the inverse of the upper leftmost 3x3 of gl_ModelViewMatrix",
 the ``Inverse``/``Transpose``/``InverseTranspose`` variants of the
@@ -26,7 +26,7 @@ import re
 
 import numpy as np
 
-from ..interp.state import MAX_LIGHTS, FixedFunctionState
+from ..render.state import MAX_LIGHTS, FixedFunctionState
 
 _PART = re.compile(r"\.?([A-Za-z_]\w*)|\[(\d+|i)\]")
 _ARRAY_TYPE = re.compile(r"\[(\d+)\]$")

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..interp.state import FixedFunctionState
+from ..render.state import FixedFunctionState
 from .backend import GLProgram
 from .context import glsl_target
 from .legacy_state import apply_legacy_state

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..interp.state import FixedFunctionState
+from ..render.state import FixedFunctionState
 
 _GL_CLIP_DISTANCE0 = 0x3000
 _ATTRIBUTE_DEFAULTS = {"gl_Normal": (0.0, 0.0, 1.0, 1.0), "gl_SecondaryColor": (0.0, 0.0, 0.0, 1.0)}
@@ -53,6 +53,10 @@ class RenderTarget:
             self.fbo.color_mask = (False, False, False, False)
             self.fbo.clear(depth=depth)
             self.fbo.color_mask = saved
+        self._cache = None
+
+    def invalidate(self):
+        """Forget the copy read back last: the next read reads the framebuffer."""
         self._cache = None
 
     def read_bytes(self) -> np.ndarray:
@@ -93,7 +97,7 @@ def _mode_constant(mode: str):
 
 def _expanded(mode: str, count: int) -> np.ndarray:
     """Vertex indices of the triangles a removed primitive mode makes."""
-    from ..interp.pipeline import assemble
+    from ..render.assembly import assemble
 
     if mode == "GL_QUAD_STRIP":
         tris = []

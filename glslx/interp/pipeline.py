@@ -30,7 +30,8 @@ from .fragments import (fragment_traits, quantise, rasterize_shade_write,  # noq
                         stored_colour)
 from .memory import retain_freed_memory
 from .raster import VIEW_VOLUME, Triangles, Viewport, clip_polygon, signed_area, signed_areas
-from .state import FixedFunctionState
+from ..render.assembly import assemble, assemble_arrays  # noqa: F401 (re-exported)
+from ..render.state import FixedFunctionState
 from ..types import ScalarKind, vector_of
 
 _VEC4 = vector_of(ScalarKind.FLOAT, 4)
@@ -112,6 +113,12 @@ class LinkedProgram:
     float_dtype: object = np.float32
     uniforms: dict = field(default_factory=dict)
 
+    @classmethod
+    def of(cls, program, float_dtype=np.float32) -> "LinkedProgram":
+        """The interpreter's program of a :class:`glslx.program.Program`
+        (its vertex and fragment shaders, which must be analysed)."""
+        return cls(program.all_shaders_of("vertex"), program.all_shaders_of("fragment"), float_dtype)
+
     def __post_init__(self):
         self.vertex = StageProgram(self.vertex_shaders, "vertex", self.float_dtype)
         self.fragment = StageProgram(self.fragment_shaders, "fragment", self.float_dtype)
@@ -171,28 +178,6 @@ def _initial_value(fe, symbol):
     if initializer is None:
         return None
     return fe.analysis.constants.get(initializer)
-
-
-def assemble(mode: str, count: int) -> list[tuple[tuple[int, int, int], int]]:
-    """(triangle vertex indices, provoking vertex) of a draw of ``count`` vertices."""
-    tris = []
-    if mode == "GL_TRIANGLES":
-        for i in range(0, count - 2, 3):
-            tris.append(((i, i + 1, i + 2), i + 2))
-    elif mode == "GL_TRIANGLE_STRIP":
-        for i in range(count - 2):
-            tri = (i, i + 1, i + 2) if i % 2 == 0 else (i + 1, i, i + 2)
-            tris.append((tri, i + 2))
-    elif mode in ("GL_TRIANGLE_FAN", "GL_POLYGON"):
-        for i in range(1, count - 1):
-            tris.append(((0, i, i + 1), i + 1 if mode == "GL_TRIANGLE_FAN" else 0))
-    elif mode == "GL_QUADS":
-        for i in range(0, count - 3, 4):
-            tris.append(((i, i + 1, i + 2), i + 3))
-            tris.append(((i, i + 2, i + 3), i + 3))
-    else:
-        raise NotImplementedError(f"primitive mode {mode}")
-    return tris
 
 
 def _flat_inputs(program: LinkedProgram, outputs: dict, n: int):
@@ -326,18 +311,6 @@ def _draw_points(program, fb, state, viewport, vertex_data, distances, outputs, 
     attrs = np.concatenate([np.repeat(data[:, None, 4:], 3, axis=1)] * 2)
     front = np.ones(len(triangles), bool)  # GL 2.1 §3.3: points are front-facing
     rasterize_shade_write(program, fb, state, Triangles.setup(triangles), attrs, front, layout, textures)
-
-
-def assemble_arrays(mode: str, count: int) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`assemble` as arrays: (T, 3) corner indices and (T,) provoking vertices."""
-    if mode == "GL_TRIANGLES":
-        t = max((count - 2 + 2) // 3, 0) if count >= 3 else 0
-        base = np.arange(t) * 3
-        return base[:, None] + np.arange(3)[None, :], base + 2
-    tris = assemble(mode, count)
-    if not tris:
-        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
-    return np.array([c for c, _ in tris], np.int64), np.array([v for _, v in tris], np.int64)
 
 
 def _default_attribute(t):

@@ -1,22 +1,20 @@
-"""A program: the shaders linked together, and lookups across them.
+"""Lookups across the shaders of a program.
 
 GLSL 1.10 §2.1 (and ES 1.00 §2.1): "A shader is a unit of source code in
 one stage; a program is a set of shaders that are compiled and linked
-together."  Desktop GLSL 1.x lets several shaders of one stage link into one
-executable (GLSL 1.10 §2.1: "multiple shaders of the same type ... linked
-together"), so a :class:`Program` holds any number of shaders per stage.
+together."  The :class:`~glslx.program.Program` is built in
+:mod:`glslx.program`; this module holds the lookups the link checks make
+across its shaders.
 """
 
 from __future__ import annotations
 
-from ..records import field, record
+from ..records import record
 from typing import Iterator, Optional
 
 from ..frontend import FrontEnd
+from ..program import STAGE_ORDER, Program  # noqa: F401  (the program model, built in glslx.program)
 from ..source import SourceFile, Span
-from ..version import Version
-
-STAGE_ORDER = ("vertex", "geometry", "fragment")
 
 
 @record(eq=False, slots=True)
@@ -49,41 +47,6 @@ class Declared:
     @property
     def declarator(self):
         return self.symbol.declaration
-
-
-@record(eq=False)
-class Program:
-    """The shaders of one program (front-end results), in the order given."""
-
-    shaders: list[FrontEnd] = field(default_factory=list)
-    name: Optional[str] = None
-
-    @property
-    def version(self) -> Optional[Version]:
-        """The highest version among the shaders (None if none has one)."""
-        versions = [s.version for s in self.shaders if s.version is not None]
-        return max(versions) if versions else None
-
-    @property
-    def is_es(self) -> bool:
-        version = self.version
-        return bool(version and version.is_es)
-
-    @property
-    def is_analysed(self) -> bool:
-        """Every shader has a semantic analysis (none stopped at an error)."""
-        return bool(self.shaders) and all(s.analysis is not None for s in self.shaders)
-
-    @property
-    def stages(self) -> list[str]:
-        present = {s.stage or "fragment" for s in self.shaders}
-        return [stage for stage in STAGE_ORDER if stage in present] + sorted(present - set(STAGE_ORDER))
-
-    def shaders_of(self, stage: str) -> list[FrontEnd]:
-        return [s for s in self.shaders if (s.stage or "fragment") == stage and s.analysis is not None]
-
-    def has_stage(self, stage: str) -> bool:
-        return bool(self.shaders_of(stage))
 
 
 def globals_by_name(shaders: list[FrontEnd], storage: Optional[str] = None) -> dict[str, list[Declared]]:

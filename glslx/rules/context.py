@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from ..records import field, record
 from typing import TYPE_CHECKING
 
@@ -58,3 +58,21 @@ class RuleContext:
     def walk(self) -> Iterator[object]:
         """Every AST node of the unit, parents before children, in source order."""
         return walk(self.unit)
+
+
+def run_rules(rules: "Iterable[Rule]", front) -> list[Diagnostic]:
+    """Run ``rules`` on the front end's result ``front`` (which must have a unit)."""
+    context = RuleContext(
+        source=front.source,
+        stage=front.stage,
+        version=front.version,
+        unit=front.unit,
+        analysis=getattr(front, "analysis", None),
+    )
+    for rule in rules:
+        context.rule = rule
+        try:
+            rule.check(context)
+        except Exception as error:  # a bug in a rule must name the rule and the file
+            raise RuntimeError(f"rule {rule.code} ({rule.name}) failed on {front.source.path}: {error!r}") from error
+    return context.diagnostics

@@ -4,7 +4,7 @@ A document's program is found as ``glslx check`` finds it
 (:func:`glslx.link.grouping.group_files`: same stem, or the configuration's
 ``programs`` table); the program's other stages are taken from the open
 documents when they are open (their unsaved text) and from disk otherwise.
-Diagnostics come from the same :func:`glslx.rules.runner.check_files` as the
+Diagnostics come from the same :func:`glslx.checking.check_files` as the
 command line, with the nearest ``glslx.toml``/``pyproject.toml`` deciding
 the selection of each file.
 """
@@ -58,10 +58,10 @@ class Workspace:
     """The open documents, their programs and their diagnostics."""
 
     def __init__(self) -> None:
-        from ..cli import _Settings
+        from ..cli import CheckSettings
 
         self.documents: dict[str, Document] = {}
-        self.settings = _Settings(_settings_args())
+        self.settings = CheckSettings(_settings_args())
         self._fronts: dict[tuple[str, str, str], object] = {}
 
     # -- documents --------------------------------------------------------
@@ -122,14 +122,14 @@ class Workspace:
         return members
 
     def _front(self, path: str, text: str, stage: str):
-        from ..frontend import front_end_bytes
+        from ..program import read_shader_bytes
 
         key = (path, stage, text)
         front = self._fronts.get(key)
         if front is None:
             if len(self._fronts) > 64:
                 self._fronts.clear()
-            front = front_end_bytes(path, text.encode("utf-8", errors="surrogateescape"), stage)
+            front = read_shader_bytes(path, text.encode("utf-8", errors="surrogateescape"), stage)
             self._fronts[key] = front
         return front
 
@@ -145,7 +145,7 @@ class Workspace:
         """The diagnostics of every file of ``uri``'s program, by path, as
         ``glslx check`` reports them on the program's files."""
         from ..cli import UsageError
-        from ..rules.runner import check_files
+        from ..checking import check_files
 
         members = self.program_members(uri)
         inputs = [(path, text.encode("utf-8", errors="surrogateescape"), stage) for path, text, stage in members]

@@ -92,10 +92,10 @@ def _did_change(ls: GlslxServer, params: lsp.DidChangeTextDocumentParams) -> Non
 
 @server.feature(lsp.TEXT_DOCUMENT_DID_SAVE)
 def _did_save(ls: GlslxServer, params: lsp.DidSaveTextDocumentParams) -> None:
-    from ..cli import _Settings
+    from ..cli import CheckSettings
     from .documents import _settings_args
 
-    ls.glslx.settings = _Settings(_settings_args())  # the configuration may have changed
+    ls.glslx.settings = CheckSettings(_settings_args())  # the configuration may have changed
     ls.sync(params.text_document.uri)
     ls.publish(params.text_document.uri)
 

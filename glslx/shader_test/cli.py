@@ -103,7 +103,7 @@ def run(args, out=None, err=None) -> int:
         err.write(f"glslx: error: {error}\n")
         return EXIT_USAGE
     if args.backend == "gl":
-        from ..gl.shader_test_backend import outcome_row
+        from .gl_backend import outcome_row
 
         # spawned workers: no process inherits another's GL context
         results = Outcomes(outcome_row, [(f, options[f]) for f in files], args.jobs, start_method="spawn")

@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..render.uniforms import uniform_path  # noqa: F401 (re-exported: the `uniform` command names)
+
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:inf|nan)\b|0x[0-9a-fA-F]+")
 
 #: Limits this implementation reports for ``GL_MAX_*`` requirements.
@@ -139,14 +141,6 @@ def parse_vertex_data(lines: list[str]) -> VertexData:
         data.columns[name] = values[:, offset:offset + count]
         offset += count
     return data
-
-
-_PATH_PART = re.compile(r"\.?([A-Za-z_]\w*)|\[(\d+)\]")
-
-
-def uniform_path(name: str) -> list:
-    """``a[2].b`` -> ["a", 2, "b"]."""
-    return [m.group(1) if m.group(1) else int(m.group(2)) for m in _PATH_PART.finditer(name)]
 
 
 def parse_uniform_values(type_name: str, words: list[str]) -> list[float]:

@@ -12,7 +12,8 @@ import numpy as np
 
 from ..interp import texture as T
 from ..interp.pipeline import InterpreterLimit, check_draw_count, draw, quantise
-from ..interp.state import FixedFunctionState, frustum_matrix, ortho_matrix
+from ..render.state import FixedFunctionState, frustum_matrix, ortho_matrix
+from ..render.uniforms import set_path
 from . import commands as C
 
 
@@ -158,7 +159,7 @@ class Session:
         if root not in self.program.uniforms:
             return True  # an inactive uniform: GL ignores location -1
         t = self.program.uniform_types[root]
-        self.program.uniforms[root] = _set_path(self.program.uniforms[root], t, path[1:], values)
+        self.program.uniforms[root] = set_path(self.program.uniforms[root], t, path[1:], values)
         return True
 
     # -- state ------------------------------------------------------------
@@ -253,62 +254,6 @@ def checkerboard_image(w, h, square_w, square_h, black, white) -> np.ndarray:
     odd = ((xs // max(square_w, 1)) ^ (ys // max(square_h, 1))) & 1
     image = np.where(odd[..., None].astype(bool), np.asarray(white), np.asarray(black))
     return image[None].astype(float)
-
-
-def _set_path(value, t, path, numbers):
-    """``value`` (1 invocation) with the part named by ``path`` set from ``numbers``."""
-    from ..types import ArrayType, StructType
-    from ..interp import values as V
-
-    if not path:
-        if isinstance(t, ArrayType):
-            # Consecutive elements from one command.
-            size = t.element.components or 1
-            for i in range(min(t.size or 0, max(len(numbers) // size, 1))):
-                value = _set_path(value, t, [i], numbers[i * size:(i + 1) * size])
-            return value
-        if isinstance(t, StructType):
-            return value
-        dtype = value.dtype
-        if t.is_sampler:
-            return np.array([int(numbers[0])], np.int32)
-        n = t.components
-        data = np.asarray(numbers[:n] + [0.0] * (n - len(numbers[:n])), float)
-        if dtype == np.bool_:
-            new = data != 0
-        elif dtype.kind in "iu":
-            new = data.astype(np.int64).astype(dtype)
-        else:
-            new = data.astype(dtype)
-        return new.reshape((1,) + V.element_shape(t))
-    head = path[0]
-    if isinstance(head, str) and isinstance(t, StructType):
-        new = dict(value)
-        new[head] = _set_path(value[head], t.field_type(head), path[1:], numbers)
-        return new
-    if isinstance(head, int) and isinstance(t, ArrayType):
-        if head >= (t.size or 0):
-            return value
-        if isinstance(value, list):
-            new = list(value)
-            new[head] = _set_path(value[head], t.element, path[1:], numbers)
-            return new
-        new = np.array(value, copy=True)
-        elem = _set_path(new[:, head], t.element, path[1:], numbers)
-        new[:, head] = elem
-        if not path[1:]:
-            size = t.element.components or 1
-            rest = numbers[size:]
-            i = head + 1
-            while rest and i < (t.size or 0):
-                new[:, i] = _set_path(new[:, i], t.element, [], rest[:size])
-                rest, i = rest[size:], i + 1
-        return new
-    if isinstance(head, int):  # a matrix column or vector component
-        new = np.array(value, copy=True)
-        new[:, head] = np.asarray(numbers[:new[:, head].size], new.dtype).reshape(new[:, head].shape)
-        return new
-    return value
 
 
 def _rgba(values) -> str:

@@ -11,7 +11,7 @@ commands run in order against a 250x250 RGBA8 window (``SIZE w h`` in
 * ``probe ...`` reads pixels with origin at the bottom left and compares
   each channel "within tolerance" (piglit's ``piglit_tolerance``, 0.01 by
   default, ``tolerance`` sets it);
-* fixed-function state commands set :class:`~glslx.interp.state.FixedFunctionState`.
+* fixed-function state commands set :class:`~glslx.render.state.FixedFunctionState`.
 
 A test without a vertex shader gets the fixed-function vertex stage as a
 shader (``ftransform``, colours and texture coordinates passed through); a
@@ -26,9 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..frontend import run_front_end
 from ..piglit import ShaderTest, read_shader_test
-from ..source import SourceFile
 from . import commands as C
 
 PASS, FAIL, SKIP = "pass", "fail", "skip"
@@ -67,7 +65,7 @@ class TestFailure(Exception):
     """A ``[test]`` command that cannot run (piglit reports these as fail)."""
 
 
-def _with_version(text: str, glsl_version: int) -> str:
+def with_version(text: str, glsl_version: int) -> str:
     """piglit adds ``#version`` from the GLSL requirement when the shader has
     none (``#version 100`` for ``GLSL ES >= 1.00``)."""
     if "#version" in text:
@@ -75,38 +73,47 @@ def _with_version(text: str, glsl_version: int) -> str:
     return f"#version {glsl_version}\n#line 1\n{text}" if glsl_version != 110 else text
 
 
+def program_sources(test: ShaderTest, glsl_version: int) -> tuple[list[tuple[str, str, str]], str | None]:
+    """(name, text, stage) of the program a test links, the interpreter's
+    way (the test's own sections first, then the stand-ins for a missing
+    stage), and the reason when a section's stage is not supported."""
+    sources = []
+    for number, section in enumerate(test.shaders):
+        if section.stage not in ("vertex", "fragment"):
+            return [], f"{section.stage} shaders are not supported"
+        sources.append((f"{test.path.name}:{section.stage}{number}", with_version(section.text, glsl_version),
+                        section.stage))
+    stages = {stage for _, _, stage in sources}
+    if test.passthrough_vertex:
+        sources.append(("passthrough.vert", passthrough_vertex(glsl_version), "vertex"))
+        stages.add("vertex")
+    if "vertex" not in stages:
+        sources.append(("fixed-function.vert", FIXED_FUNCTION_VERTEX, "vertex"))
+    if "fragment" not in stages:
+        sources.append(("fixed-function.frag", FIXED_FUNCTION_FRAGMENT, "fragment"))
+    return sources, None
+
+
 def compile_program(test: ShaderTest, glsl_version: int, options=None):
-    """(vertex FrontEnds, fragment FrontEnds, error message or None);
+    """(the :class:`glslx.program.Program`, error message or None);
     ``options`` (:class:`glslx.source_options.SourceOptions`) apply to the
     test's own shader sections."""
-    from ..link import Program, link
+    from ..program import Program
 
-    stages = {"vertex": [], "fragment": []}
-    for number, section in enumerate(test.shaders):
-        if section.stage not in stages:
-            return [], [], f"{section.stage} shaders are not supported"
-        name = f"{test.path.name}:{section.stage}{number}"
-        fe = run_front_end(SourceFile(name, _with_version(section.text, glsl_version)), section.stage,
-                           options=options)
-        stages[section.stage].append(fe)
-    if test.passthrough_vertex:
-        stages["vertex"].append(run_front_end(SourceFile("passthrough.vert", passthrough_vertex(glsl_version)),
-                                              "vertex"))
-    if not stages["vertex"]:
-        stages["vertex"].append(run_front_end(SourceFile("fixed-function.vert", FIXED_FUNCTION_VERTEX), "vertex"))
-    if not stages["fragment"]:
-        stages["fragment"].append(run_front_end(SourceFile("fixed-function.frag", FIXED_FUNCTION_FRAGMENT),
-                                                "fragment"))
-    for fe in stages["vertex"] + stages["fragment"]:
+    sources, unsupported = program_sources(test, glsl_version)
+    if unsupported is not None:
+        return Program(), unsupported
+    own = {name for name, _, _ in sources[:len(test.shaders)]}
+    program = Program.from_sources(sources, options=lambda name: options if name in own else None, align=False)
+    for fe in program.all_shaders_of("vertex") + program.all_shaders_of("fragment"):
         errors = [d for d in fe.diagnostics if d.is_error]
         if errors or fe.analysis is None:
             message = errors[0].message if errors else "no analysis"
-            return stages["vertex"], stages["fragment"], f"compile error in {fe.source.path}: {message}"
-    diagnostics = link(Program(stages["vertex"] + stages["fragment"]))
-    errors = [d for d in diagnostics if d.is_error]
+            return program, f"compile error in {fe.source.path}: {message}"
+    errors = [d for d in program.link_diagnostics if d.is_error]
     if errors:
-        return stages["vertex"], stages["fragment"], f"link error: {errors[0].message}"
-    return stages["vertex"], stages["fragment"], None
+        return program, f"link error: {errors[0].message}"
+    return program, None
 
 
 def run_shader_test(path: Path, float_dtype=np.float32, options=None) -> Outcome:
@@ -173,15 +180,21 @@ def shader_runner_verdict(loaded: LoadedTest) -> Outcome | None:
         return Outcome(FAIL, "no shader section: no program to run the [test] commands with")
     if test.has_test_section:
         return None
+    from ..program import Program
+
+    supported = []  # the sections before the first of a stage glslx does not run
     for number, section in enumerate(test.shaders):
         if section.stage not in ("vertex", "fragment"):
-            return Outcome(FAIL, f"{section.stage} shaders are not supported")
-        name = f"{test.path.name}:{section.stage}{number}"
-        fe = run_front_end(SourceFile(name, _with_version(section.text, req.glsl_version)), section.stage)
+            break
+        supported.append((f"{test.path.name}:{section.stage}{number}",
+                          with_version(section.text, req.glsl_version), section.stage))
+    for fe in Program.from_sources(supported, align=False).shaders:
         errors = [d for d in fe.diagnostics if d.is_error]
         if errors or fe.analysis is None:
             message = errors[0].message if errors else "no analysis"
-            return Outcome(FAIL, f"compile error in {name}: {message}")
+            return Outcome(FAIL, f"compile error in {fe.source.path}: {message}")
+    if len(supported) < len(test.shaders):
+        return Outcome(FAIL, f"{test.shaders[len(supported)].stage} shaders are not supported")
     return Outcome(PASS, "no [test] section: every shader compiles (shader_runner's rule; not linked, nothing drawn)")
 
 
@@ -194,15 +207,14 @@ def _run(path: Path, float_dtype, options=None) -> Outcome:
     verdict = shader_runner_verdict(loaded)
     if verdict is not None:
         return verdict
-    vertex, fragment, error = compile_program(test, req.glsl_version, options)
+    program, error = compile_program(test, req.glsl_version, options)
     if error is not None:
         if loaded.link_error_expected:
             return Outcome(PASS, "link error as expected")
         return Outcome(FAIL, error)
     if loaded.link_error_expected:
         return Outcome(FAIL, "a link error was expected but the program links")
-    program = LinkedProgram(vertex, fragment, float_dtype)
-    session = Session(program, Framebuffer(req.width, req.height), test)
+    session = Session(LinkedProgram.of(program, float_dtype), Framebuffer(req.width, req.height), test)
     ok = True
     failures = []
     for line in lines:

@@ -55,7 +55,7 @@ class Translation:
 
 def _items(sources) -> list[tuple[str, str, str | None]]:
     """``(name, text, stage)`` of a dict, a list of tuples or a linked
-    :class:`glslx.link.program.Program` (its shaders' sources)."""
+    :class:`glslx.program.Program` (its shaders' sources)."""
     if hasattr(sources, "shaders"):
         return [(s.source.path, s.source.text, s.stage) for s in sources.shaders]
     items = sources.items() if isinstance(sources, Mapping) else sources
@@ -82,7 +82,7 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
     :class:`~glslx.source_options.SourceOptions` for every source, or a
     callable name -> options (dialect, macros, include directories,
     preludes)."""
-    from ..frontend import run_front_end
+    from ..program import Program, read_shader
     from . import finalise, manifest as manifest_module
     from .merge import merge_items
     from .pipeline import PIPELINE
@@ -94,10 +94,9 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
     merge = tgt.is_es if merge_stages is None else merge_stages
     items = _items(sources)
     options_of = options if callable(options) else (lambda name: options)
-    front_end = run_front_end
-    if options is not None:
-        def front_end(source, stage, **kw):
-            return run_front_end(source, stage, options=options_of(source.path), **kw)
+
+    def front_end(source, stage, **kw):
+        return read_shader(source, stage, options=options_of(source.path), **kw)
     merges = []
     if merge:
         items, merges = merge_items(items, front_end, program.diagnostics)
@@ -106,11 +105,10 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
             program.renamed.append(entry)
             # a stage that renames the same name later takes the same new name
             program.facts.setdefault("fresh", {})["glx_" + entry["from"]] = entry["to"]
-    fronts = {}
-    for name, text, stage in items:
-        if stage is not None:
-            fronts[name] = front_end(SourceFile(name, text), stage, later_builtins=tgt.version)
-    fronts = dict(zip(fronts, _aligned(list(fronts.values()), options_of, tgt.version)))
+    # the target's built-ins as the translator reads them (see glslx.semantic.analyze)
+    staged = [(name, text, stage) for name, text, stage in items if stage is not None]
+    fronts = dict(zip([name for name, _, _ in staged],
+                      Program.from_sources(staged, options=options_of, later_builtins=tgt.version).shaders))
     for name, text, stage in items:
         if stage is None:
             program.diagnostics.append(Diagnostic("M007", Severity.ERROR, f"cannot tell the stage of {name!r}",
@@ -147,10 +145,10 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
         stem = stem_of(program.stages[0].name)
         if "vertex" not in kinds:
             text = vertex_for([s.front for s in program.of("fragment")])
-            generated.append(_add_generated(program, stem + ".vert", text, "vertex", run_front_end))
+            generated.append(_add_generated(program, stem + ".vert", text, "vertex"))
         elif "fragment" not in kinds:
             text = fragment_for([s.front for s in program.of("vertex")])
-            generated.append(_add_generated(program, stem + ".frag", text, "fragment", run_front_end))
+            generated.append(_add_generated(program, stem + ".frag", text, "fragment"))
     out: dict[str, str] = {}
     for stage in program.stages:
         for rewrite in pipeline if pipeline is not None else PIPELINE:
@@ -174,26 +172,6 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
                        {m.name: list(m.inputs) for m in merges})
 
 
-def _aligned(fronts: list, options_of, later_builtins) -> list:
-    """ES 1.00 for every stage without #version once one was detected as ES
-    (:func:`glslx.frontend.align_program_dialect`), analysed with the
-    target's built-ins as the translator reads them."""
-    from ..frontend import align_program_dialect, run_front_end
-
-    aligned = align_program_dialect(fronts, lambda front: options_of(front.source.path))
-    out = []
-    for before, after in zip(fronts, aligned):
-        if after is not before:
-            from ..source_options import SourceOptions
-
-            base = options_of(before.source.path) or SourceOptions()
-            after = run_front_end(before.source, before.stage, later_builtins=later_builtins,
-                                  options=SourceOptions(after.version, base.defines, base.include_dirs,
-                                                        base.preludes))
-        out.append(after)
-    return out
-
-
 def _line_ends_like(original: str, text: str) -> str:
     """``text`` with CRLF line ends when every line of ``original`` ends
     with CRLF, so the lines the translation inserts match the file's."""
@@ -210,11 +188,13 @@ def _remapped(diagnostics: list[Diagnostic], merges: list) -> list[Diagnostic]:
     return diagnostics
 
 
-def _add_generated(program: ProgramContext, name: str, text: str, stage: str, run_front_end) -> str:
+def _add_generated(program: ProgramContext, name: str, text: str, stage: str) -> str:
+    from ..program import read_shader
+
     taken = {s.name for s in program.stages}
     while name in taken:
         name = "generated-" + name
-    front = run_front_end(SourceFile(name, text), stage)
+    front = read_shader(SourceFile(name, text), stage)
     program.stages.append(StageContext(name, stage, text, front, program, generated=True))
     return name
 
@@ -222,9 +202,9 @@ def _add_generated(program: ProgramContext, name: str, text: str, stage: str, ru
 def _formatted(name: str, text: str, stage: str) -> str:
     """The translation re-parsed and printed by the normalising printer."""
     from ..ast.printer import print_unit
-    from ..frontend import run_front_end
+    from ..program import read_shader
 
-    front = run_front_end(SourceFile(name, text), stage, semantic=False)
+    front = read_shader(SourceFile(name, text), stage, semantic=False)
     if front.unit is None or front.has_errors:
         return text
     version = front.preprocessed.version_span

@@ -192,7 +192,7 @@ class _Part:
                 if isinstance(c, ast.Call) and isinstance(c.callee, ast.Identifier)}
 
 
-def merge_stage(stage: str, parts: list[tuple[str, str]], run_front_end,
+def merge_stage(stage: str, parts: list[tuple[str, str]], read_shader,
                 taken: set[str] | None = None) -> MergedStage | None:
     """The shaders ``parts`` ((name, text), in link order) of ``stage`` as
     one source; None when a part does not parse (its errors are reported
@@ -200,7 +200,7 @@ def merge_stage(stage: str, parts: list[tuple[str, str]], run_front_end,
     (every stage's).  Raises :class:`MergeError`."""
     loaded = []
     for index, (name, text) in enumerate(parts):
-        front = run_front_end(SourceFile(name, text), stage, semantic=False)
+        front = read_shader(SourceFile(name, text), stage, semantic=False)
         if front.has_errors or front.unit is None:
             return None
         loaded.append(_Part(index, name, text, front))
@@ -387,7 +387,7 @@ def _build(parts: list[_Part], merged: MergedStage) -> None:
     merged.text = "".join(out)
 
 
-def merge_items(items: list[tuple[str, str, str | None]], run_front_end,
+def merge_items(items: list[tuple[str, str, str | None]], read_shader,
                 diagnostics: list[Diagnostic]) -> tuple[list[tuple[str, str, str | None]], list[MergedStage]]:
     """``items`` with the shaders of each stage that has several replaced by
     one merged item (where the first of them was); a stage that cannot be
@@ -403,7 +403,7 @@ def merge_items(items: list[tuple[str, str, str | None]], run_front_end,
         if len(indices) < 2:
             continue
         try:
-            merged = merge_stage(stage, [(items[i][0], items[i][1]) for i in indices], run_front_end, taken)
+            merged = merge_stage(stage, [(items[i][0], items[i][1]) for i in indices], read_shader, taken)
         except MergeError as error:
             diagnostics.append(Diagnostic("M012", Severity.ERROR, f"cannot merge the {stage} shaders: {error}",
                                           error.span, error.source,

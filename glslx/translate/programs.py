@@ -19,9 +19,9 @@ from .api import Translation, translate
 
 def group_sources(sources: list[tuple[str, str]], *, one_program: bool) -> list[tuple[str, list[tuple[str, str]]]]:
     """``(program name, sources)`` of each program the files form."""
-    from ..frontend import front_end_bytes
+    from ..checking import defines_main, resolver
     from ..link.grouping import group_files
-    from ..rules.runner import defines_main, resolver
+    from ..program import read_shader_bytes
 
     text_of = dict(sources)
     if one_program or len(sources) < 2:
@@ -29,7 +29,7 @@ def group_sources(sources: list[tuple[str, str]], *, one_program: bool) -> list[
     staged = [(path, stage_from_filename(path)) for path, _ in sources]
     if any(stage is None for _, stage in staged):
         return [("program", sources)]  # the translator reports the file it cannot place (M007)
-    fronts = {path: front_end_bytes(path, text_of[path].encode("utf-8", "surrogateescape"), stage)
+    fronts = {path: read_shader_bytes(path, text_of[path].encode("utf-8", "surrogateescape"), stage)
               for path, stage in staged}
     groups = group_files(staged, defines_main=lambda path: defines_main(fronts[path]),
                          resolves=resolver(fronts), on_disk=False)

@@ -31,16 +31,15 @@ def self_check(outputs: list[tuple[str, str, str]], target, options_of=None) -> 
     of each translated source) in ``target`` (a :class:`~.target.Target`),
     read as the input was (``options_of(name)``: the ``-D`` macros, include
     directories and preludes the engine hands the driver with it)."""
-    from ..frontend import run_front_end
-    from ..link import Program, link
+    from ..program import Program
 
     found: list[Diagnostic] = []
-    fronts = []
-    for name, text, stage in outputs:
-        source = SourceFile(f"{name} (translation)", text)
-        options = options_of(name) if options_of is not None else None
-        front = run_front_end(source, stage, options=options)
-        fronts.append(front)
+    input_of = {f"{name} (translation)": name for name, _, _ in outputs}
+    program = Program.from_sources(
+        [(f"{name} (translation)", text, stage) for name, text, stage in outputs],
+        options=(lambda path: options_of(input_of[path])) if options_of is not None else None, align=False)
+    for (name, text, stage), front in zip(outputs, program.shaders):
+        source = front.source
         if front.version != target.version:
             found.append(Diagnostic(
                 "M014", Severity.ERROR, f"the translation of {name} declares GLSL {front.version or 110}, "
@@ -54,7 +53,7 @@ def self_check(outputs: list[tuple[str, str, str]], target, options_of=None) -> 
                 f"{first.code} {first.message}", first.span, first.source or source, help=HELP))
     if found:
         return found
-    for diagnostic in link(Program(fronts)):
+    for diagnostic in program.link_diagnostics:
         if diagnostic.is_error:
             found.append(Diagnostic(
                 "M015", Severity.ERROR, f"the {target.version} translation does not link: "

@@ -86,14 +86,10 @@ def _compile_errors(paths: tuple[str, str], texts: list[str], options_for) -> li
     so a program that does not compile is reported, not a ``ValueError``;
     read with the source options (``-D``, ``-I`` ...) verify renders with."""
     from ..diagnostics import relocate, render_concise
-    from ..frontend import run_front_end
-    from ..source import SourceFile
+    from ..program import Program
 
-    found = []
-    for path, text, stage in zip(paths, texts, ("vertex", "fragment")):
-        front = run_front_end(SourceFile(path, text), stage, options=options_for(path))
-        found += [render_concise(relocate(d)) for d in front.diagnostics if d.is_error]
-    return found
+    program = Program.from_sources(list(zip(paths, texts, ("vertex", "fragment"))), options=options_for, align=False)
+    return [render_concise(relocate(d)) for front in program.shaders for d in front.diagnostics if d.is_error]
 
 
 def run(args, out=None) -> int:

@@ -119,7 +119,7 @@ def torus(inner: float = 0.25, outer: float = 0.75, sides: int = 16, rings: int 
                         _unit(normal.reshape(-1, 3)), tex, _grid_triangles(rings, sides)))
 
 
-def _bernstein(t: np.ndarray):
+def bernstein(t: np.ndarray):
     s = 1 - t
     return np.stack([s ** 3, 3 * t * s ** 2, 3 * t ** 2 * s, t ** 3], -1), \
         np.stack([-3 * s ** 2, 3 * s ** 2 - 6 * t * s, 6 * t * s - 3 * t ** 2, 3 * t ** 2], -1)
@@ -146,11 +146,11 @@ def teapot_patches() -> list[np.ndarray]:
 def teapot(size: float = 1.0, grid: int = 10) -> Mesh:
     """glutSolidTeapot(size), each patch on a ``grid`` x ``grid`` lattice."""
     t = np.linspace(0, 1, grid + 1)
-    b, db = _bernstein(t)
+    b, db = bernstein(t)
     positions, normals, texs, tris = [], [], [], []
     base = 0
     eps = 1e-3
-    bn, dbn = _bernstein(np.clip(t, eps, 1 - eps))
+    bn, dbn = bernstein(np.clip(t, eps, 1 - eps))
     for patch in teapot_patches():
         pos = np.einsum("ui,vj,ijk->uvk", b, b, patch)
         du = np.einsum("ui,vj,ijk->uvk", db, b, patch)

@@ -71,43 +71,25 @@ def _progress(callback, text):
         callback(text)
 
 
-def _interp_program(vertex_text: str, fragment_text: str, names=("program.vert", "program.frag"), options=None):
-    from ..frontend import align_program_dialect, run_front_end
-    from ..interp.pipeline import LinkedProgram
-    from ..source import SourceFile
+def verify_program(vertex_text: str, fragment_text: str, names=("program.vert", "program.frag"), options=None):
+    """The :class:`glslx.program.Program` of a vertex and a fragment shader,
+    built once for both back ends; ``ValueError`` when a shader does not
+    compile."""
+    from ..program import Program
 
-    fronts = []
-    for name, text, stage in ((names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")):
-        fronts.append(run_front_end(SourceFile(name, text), stage, options=options))
-    fronts = align_program_dialect(fronts, lambda front: options)
-    for fe in fronts:
+    program = Program.from_sources([(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")],
+                                   options=options)
+    for fe in program.shaders:
         errors = [d for d in fe.diagnostics if d.is_error]
         if errors or fe.analysis is None:
             raise ValueError(f"{fe.source.path} does not compile: {errors[0].message if errors else 'no analysis'}")
-    return LinkedProgram([fronts[0]], [fronts[1]])
-
-
-def _interp_textures(scene: Scene) -> dict:
-    from ..interp.texture import Texture
-
-    return {t.unit: Texture("2D", [np.asarray(t.image, float)[None]], min_filter=t.filter, mag_filter=t.filter,
-                            wrap=["repeat"] * 3) for t in scene.textures}
-
-
-def _set_interp_uniforms(program, uniforms: dict) -> None:
-    from ..shader_test.commands import uniform_path
-    from ..shader_test.execute import _set_path
-
-    for name, values in uniforms.items():
-        path = uniform_path(name)
-        if path[0] in program.uniforms:
-            t = program.uniform_types[path[0]]
-            program.uniforms[path[0]] = _set_path(program.uniforms[path[0]], t, path[1:], list(values))
+    return program
 
 
 class InterpreterRenderer:
     """A program compiled once for the interpreter; :meth:`render` draws a
-    scene with it (clear + draw + read back) as many times as wanted.
+    scene with it (clear + draw + read back) as many times as wanted, on
+    :class:`glslx.interp.renderer.InterpreterRenderer`.
 
     With ``diagnose`` (what verify uses; timings leave it off), every
     operation checks for NaN and infinities while it runs
@@ -116,49 +98,33 @@ class InterpreterRenderer:
     index of the scene object drawn last on it (-1: background)."""
 
     def __init__(self, vertex_text: str, fragment_text: str, names=("program.vert", "program.frag"),
-                 diagnose: bool = False, options=None):
-        from ..interp.nonfinite import Watch, watching
+                 diagnose: bool = False, options=None, program=None):
+        from ..interp.nonfinite import watching
+        from ..interp.renderer import InterpreterRenderer as Backend
 
-        self.watch = Watch() if diagnose else None
+        self.backend = Backend(levels=True, diagnose=diagnose)
+        self.watch = self.backend.watch
         with watching(self.watch):
-            self.program = _interp_program(vertex_text, fragment_text, names, options)
-        self._framebuffer = None
+            self.source = program or verify_program(vertex_text, fragment_text, names, options)
+        self.backend.build(self.source)
+        self.program = self.backend.program
         self.owner = None
-
-    def _framebuffer_for(self, width: int, height: int):
-        """The framebuffer of this size (holding the RGBA8 levels), kept
-        between frames; every frame clears it."""
-        from ..interp.pipeline import Framebuffer
-
-        fb = self._framebuffer
-        if fb is None or (fb.width, fb.height) != (width, height):
-            fb = self._framebuffer = Framebuffer(width, height, levels=True)
-        return fb
 
     def render(self, scene: Scene, progress=None) -> np.ndarray:
         """(h, w, 4) uint8, row 0 at the bottom."""
-        from ..interp.nonfinite import watching
-        from ..interp.pipeline import draw
-
-        program = self.program
-        _set_interp_uniforms(program, scene.uniforms)
-        textures = _interp_textures(scene)
-        fb = self._framebuffer_for(scene.width, scene.height)
-        fb.clear(scene.background)
+        backend = self.backend
+        backend.prepare(self.source, scene)
         if self.watch is not None:
-            self.watch.reset()
             self.owner = np.full((scene.height, scene.width), -1, np.int32)
-        with watching(self.watch):
-            for i, obj in enumerate(scene.objects):
-                _progress(progress, f"interpreter: {obj.mesh.name} ({i + 1}/{len(scene.objects)}, "
-                                    f"{obj.mesh.triangle_count} triangles)")
-                attrs = obj.mesh.unindexed()
-                before = fb.color.copy() if self.watch is not None else None
-                draw(program, fb, scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES",
-                     textures)
-                if before is not None:
-                    self.owner[np.any(fb.color != before, axis=2)] = i
-        return fb.color.copy()  # the RGBA8 levels, as GL reads them back
+        for i, obj in enumerate(scene.objects):
+            _progress(progress, f"interpreter: {obj.mesh.name} ({i + 1}/{len(scene.objects)}, "
+                                f"{obj.mesh.triangle_count} triangles)")
+            attrs = obj.mesh.unindexed()
+            before = backend.framebuffer.color.copy() if self.watch is not None else None
+            backend.draw(scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES")
+            if before is not None:
+                self.owner[np.any(backend.framebuffer.color != before, axis=2)] = i
+        return backend.read()
 
     def nonfinite(self) -> str | None:
         """Where the last frame first computed NaN or an infinity, or None."""
@@ -182,75 +148,54 @@ class InterpreterRenderer:
 
 
 def prepare_interpreter(vertex_text: str, fragment_text: str,
-                        names=("program.vert", "program.frag"), diagnose: bool = False, options=None) -> InterpreterRenderer:
+                        names=("program.vert", "program.frag"), diagnose: bool = False, options=None,
+                        program=None) -> InterpreterRenderer:
     """The original program compiled once for the interpreter (front end,
-    analysis, closures); ``.render(scene)`` draws a frame."""
-    return InterpreterRenderer(vertex_text, fragment_text, names, diagnose, options)
+    analysis, closures); ``.render(scene)`` draws a frame.  ``program``: the
+    :class:`glslx.program.Program` of the texts, when built already."""
+    return InterpreterRenderer(vertex_text, fragment_text, names, diagnose, options, program)
 
 
 def render_interpreter(vertex_text: str, fragment_text: str, scene: Scene, progress=None,
                        names=("program.vert", "program.frag"), options=None) -> np.ndarray:
     """The original program on the interpreter: (h, w, 4) uint8, row 0 at the bottom."""
-    return prepare_interpreter(vertex_text, fragment_text, names, options).render(scene, progress)
+    return prepare_interpreter(vertex_text, fragment_text, names, options=options).render(scene, progress)
 
 
 class GLRenderer:
     """A program translated and linked once on ``ctx``; :meth:`render`
     draws a scene with it (clear + draw + read back) as many times as
-    wanted.  The render target is kept between frames of the same size;
-    :meth:`release` frees it."""
+    wanted, on :class:`glslx.gl.renderer.GLRenderer`.  The render target is
+    kept between frames of the same size; :meth:`release` frees it."""
 
     def __init__(self, vertex_text: str, fragment_text: str, ctx=None, names=("program.vert", "program.frag"),
-                 options=None):
-        from ..gl.backend import GLProgram
-        from ..gl.context import shared_context
+                 options=None, program=None):
+        from ..gl.renderer import GLRenderer as Backend
+        from ..program import Program
 
-        self.ctx = ctx or shared_context()
-        self.program = GLProgram(self.ctx, [(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")],
-                                 options=options)
-        self._target = None
-        self._target_size = None
-
-    def _target_for(self, width: int, height: int):
-        from ..gl.render import RenderTarget
-
-        if self._target is not None and self._target_size != (width, height):
-            self.release()
-        if self._target is None:
-            self._target = RenderTarget(self.ctx, width, height)
-            self._target_size = (width, height)
-        return self._target
+        self.backend = Backend(ctx)
+        self.ctx = self.backend.ctx
+        # the translator reads the sources itself: no front end runs here
+        self.source = program or Program.from_sources(
+            [(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")], options=options,
+            semantic=False)
+        self.backend.build(self.source)
+        self.program = self.backend.program
 
     def render(self, scene: Scene, progress=None) -> np.ndarray:
         """(h, w, 4) uint8, row 0 at the bottom."""
-        from ..interp.texture import Texture
+        from ..render.renderer import render_scene
 
-        program = self.program
-        program.reset_uniforms()
-        for name, values in scene.uniforms.items():
-            program.set_uniform(name, values)
-        textures = {t.unit: Texture("2D", [np.asarray(t.image, float)[None]], min_filter=t.filter,
-                                    mag_filter=t.filter, wrap=["repeat"] * 3) for t in scene.textures}
-        target = self._target_for(scene.width, scene.height)
-        target.clear(scene.background, 1.0)
-        for i, obj in enumerate(scene.objects):
-            _progress(progress, f"GL: {obj.mesh.name} ({i + 1}/{len(scene.objects)})")
-            attrs = obj.mesh.unindexed()
-            program.draw(target, scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]),
-                         "GL_TRIANGLES", textures)
-        self.ctx.finish()
-        return target.read_bytes().copy()
+        return render_scene(self.backend, self.source, scene, progress, "GL: {name} ({number}/{count})")
 
-    def release(self) -> None:
-        if self._target is not None:
-            self._target.release()
-            self._target = None
+    def release(self):
+        self.backend.close()
 
 
 def prepare_gl(vertex_text: str, fragment_text: str, ctx=None,
-               names=("program.vert", "program.frag"), options=None) -> GLRenderer:
+               names=("program.vert", "program.frag"), options=None, program=None) -> GLRenderer:
     """The translation linked once on ``ctx``; ``.render(scene)`` draws a frame."""
-    return GLRenderer(vertex_text, fragment_text, ctx, names, options)
+    return GLRenderer(vertex_text, fragment_text, ctx, names, options, program)
 
 
 def render_gl(vertex_text: str, fragment_text: str, scene: Scene, ctx=None, progress=None,
@@ -296,7 +241,7 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
     try:
         ctx = ctx or shared_context()
         interp = prepare_interpreter(vertex_text, fragment_text, names, diagnose=True, options=options)
-        gl = prepare_gl(vertex_text, fragment_text, ctx, names, options)
+        gl = prepare_gl(vertex_text, fragment_text, ctx, names, options, program=interp.source)
         chosen = uniform_sets(interp.program.uniform_types, scene, seed, DEFAULT_SETS if sets is None else sets)
         try:
             for uset in chosen or [None]:

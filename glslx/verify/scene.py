@@ -143,7 +143,7 @@ class Scene:
     def fixed_function_state(self, obj: SceneObject):
         """The legacy GL state drawing ``obj``: model-view = view * model,
         projection, light 0 and the front and back materials."""
-        from ..interp.state import FixedFunctionState
+        from ..render.state import FixedFunctionState
 
         state = FixedFunctionState()
         state.modelview = self.camera.view_matrix() @ obj.model
@@ -211,7 +211,7 @@ _MESH_KEYS = {"square": {"size"}, "sphere": {"slices", "stacks", "radius"},
 _OBJECT_KEYS = {"mesh", "translate", "rotate", "scale", "color"}
 
 
-def _load_toml(path: Path) -> dict:
+def load_toml(path: Path) -> dict:
     if sys.version_info >= (3, 11):
         import tomllib
     else:  # pragma: no cover - Python 3.10
@@ -405,4 +405,4 @@ def _as_number(value):
 def load_scene(path) -> Scene:
     """A scene from a TOML file (see the module docstring for the keys)."""
     path = Path(path)
-    return scene_from_dict(_load_toml(path), path.parent, path.name)
+    return scene_from_dict(load_toml(path), path.parent, path.name)

@@ -1,7 +1,7 @@
 """piglit's GLSL 1.10 execution tests on the GL back end.
 
 The same files as ``test_piglit_interp.py`` run through
-:func:`glslx.gl.shader_test_backend.run_shader_test`: each test's program is
+:func:`glslx.shader_test.gl_backend.run_shader_test`: each test's program is
 translated to GLSL 3.30 core and drawn on one headless GL context shared by
 every test (linked programs are reused across tests).  A skip is not a
 pass: a skipped test must be listed in ``expected_failures/gl.txt`` with a
@@ -34,7 +34,7 @@ def gl_context():
 
 @pytest.mark.parametrize("test_id", TEST_IDS)
 def test_piglit_execution_on_gl(test_id, gl_context):
-    from glslx.gl.shader_test_backend import run_shader_test
+    from glslx.shader_test.gl_backend import run_shader_test
 
     expected = load_expected_failures("gl")
     if expected.get(test_id, "").startswith("not run:"):

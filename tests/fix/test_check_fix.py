@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from glslx.cli import main
-from glslx.rules.runner import check_file
+from glslx.checking import check_file
 from glslx.rules.selection import Selection
 from glslx.stages import stage_from_filename
 

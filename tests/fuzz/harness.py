@@ -3,7 +3,7 @@ what happens into outcomes.
 
 An input is *fine* when glslx answers with diagnostics (any exit status) in
 bounded time.  It is a *crash* when an exception escapes the public entry
-points (:func:`glslx.rules.runner.check_files` and the report renderer for
+points (:func:`glslx.checking.check_files` and the report renderer for
 check, :func:`glslx.translate` for translate, the shader_test session for the
 interpreter) or the time limit passes.  A translation is *invalid* when
 translate succeeds (no error diagnostic) on a program that ``glslx check``
@@ -99,7 +99,7 @@ def mutated_program(rng: random.Random, programs: list[Program]) -> Program:
 # -- the three entry points --------------------------------------------------------------------
 def _selection():
     from glslx.rules.selection import Selection
-    from glslx.rules.runner import full_code_table
+    from glslx.checking import full_code_table
 
     return Selection.build(table=full_code_table())
 
@@ -112,7 +112,7 @@ def run_check(program: Program, full: bool = True):
     the diagnostics (never raises for bad input)."""
     global _SELECTION
     from glslx import output
-    from glslx.rules.runner import check_files, full_code_table
+    from glslx.checking import check_files, full_code_table
 
     if _SELECTION is None:
         _SELECTION = _selection()

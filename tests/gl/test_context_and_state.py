@@ -7,7 +7,7 @@ import pytest
 
 from glslx.gl.context import describe, glsl_target, renderer, shared_context
 from glslx.gl.legacy_state import builtin_value, manifest_uniforms
-from glslx.interp.state import FixedFunctionState
+from glslx.render.state import FixedFunctionState
 from glslx.verify.scene import rotation, scaling, translation
 
 

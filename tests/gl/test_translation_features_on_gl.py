@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from glslx.gl.shader_test_backend import run_shader_test
+from glslx.shader_test.gl_backend import run_shader_test
 
 TARGETS = ("330 core", "300 es")
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from glslx.rules.runner import check_file
+from glslx.checking import check_file
 from glslx.rules.selection import Selection
 from glslx.semantic.fixes import closest, edit_distance
 

@@ -6,7 +6,7 @@ import numpy as np
 
 from glslx.frontend import run_front_end
 from glslx.interp.pipeline import Framebuffer, LinkedProgram, draw
-from glslx.interp.state import FixedFunctionState
+from glslx.render.state import FixedFunctionState
 from glslx.source import SourceFile
 from glslx.verify.scene import sphere_scene
 

@@ -1,8 +1,12 @@
 """Checking files: front end, lint rules, linking, selection, suppressions.
 
-1. :func:`front_end` (the same call :func:`glslx.api.check_bytes` makes):
-   preprocessor, parser and, once the front end runs it, the semantic
-   checker (its result is read from ``front.analysis`` when present);
+What ``glslx check`` and :func:`glslx.check` run (one code path, so the
+same answers):
+
+1. :func:`front_end` (:func:`glslx.program.read_shader_bytes`, the same
+   call :func:`glslx.api.check_bytes` makes): preprocessor, parser and,
+   once the front end runs it, the semantic checker (its result is read
+   from ``front.analysis`` when present);
 2. the selected lint rules, only on files with no error (they need a sound
    AST);
 3. (:func:`check_files`) the program linker over the programs the files
@@ -19,14 +23,15 @@ from disk (then only link diagnostics are taken from it).
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable, Sequence
-from ..records import field, record
+from collections.abc import Callable, Sequence
+from .records import field, record
 
-from ..diagnostics import Diagnostic, relocate, sort_key
-from ..suppress import apply_suppressions
-from .context import RuleContext
-from .registry import Rule, all_rules
-from .selection import FileSelection, Selection, code_table
+from .diagnostics import Diagnostic, relocate, sort_key
+from .program import Program, read_shader_bytes
+from .rules.context import run_rules
+from .rules.registry import all_rules
+from .rules.selection import FileSelection, Selection, code_table
+from .suppress import apply_suppressions
 
 
 def full_code_table() -> dict[str, tuple[str, str]]:
@@ -35,29 +40,10 @@ def full_code_table() -> dict[str, tuple[str, str]]:
 
 
 def front_end(path: str, data: bytes, stage: str | None, options=None):
-    """The front end's result for one file (a :class:`glslx.frontend.FrontEnd`);
-    ``options``: its :class:`~glslx.source_options.SourceOptions`."""
-    from ..frontend import front_end_bytes
-
-    return front_end_bytes(path, data, stage, options)
-
-
-def run_rules(rules: Iterable[Rule], front) -> list[Diagnostic]:
-    """Run ``rules`` on the front end's result ``front`` (which must have a unit)."""
-    context = RuleContext(
-        source=front.source,
-        stage=front.stage,
-        version=front.version,
-        unit=front.unit,
-        analysis=getattr(front, "analysis", None),
-    )
-    for rule in rules:
-        context.rule = rule
-        try:
-            rule.check(context)
-        except Exception as error:  # a bug in a rule must name the rule and the file
-            raise RuntimeError(f"rule {rule.code} ({rule.name}) failed on {front.source.path}: {error!r}") from error
-    return context.diagnostics
+    """The front end's result for one file (a :class:`glslx.frontend.FrontEnd`,
+    read by :func:`glslx.program.read_shader_bytes`); ``options``: its
+    :class:`~glslx.source_options.SourceOptions`."""
+    return read_shader_bytes(path, data, stage, options)
 
 
 @record
@@ -128,14 +114,13 @@ CONVENTION_PREFIX = "convention:"
 def _check_single_file(path: str, data: bytes, stage: str, selection: FileSelection, options, table) -> FileReport:
     """A single-file program: each build checked, the builds linked, the
     findings merged (:mod:`glslx.rules.single_file`)."""
-    from ..conventions import named
-    from ..frontend import align_program_dialect
-    from ..link import Program, link as link_program
-    from .single_file import build_fronts, merge_findings
+    from .conventions import named
+    from .rules.single_file import build_fronts, merge_findings
 
     convention = named(stage[len(CONVENTION_PREFIX):])
-    fronts = build_fronts(path, data, convention, options, front_end)
-    fronts = align_program_dialect(fronts, lambda front: options)
+    program = Program.from_shaders(build_fronts(path, data, convention, options, front_end), name=path,
+                                   options=options)
+    fronts = program.shaders
     per_build = []
     rules_ran = True
     for front in fronts:
@@ -143,7 +128,7 @@ def _check_single_file(path: str, data: bytes, stage: str, selection: FileSelect
         rules_ran = rules_ran and ran
         per_build.append(found)
     linked = all(f.analysis is not None and not f.has_errors for f in fronts)
-    link_found = link_program(Program(fronts, name=path))
+    link_found = list(program.link_diagnostics)
     per_build[0] = per_build[0] + link_found
     merged = merge_findings(fronts, convention, per_build)
     return _report(fronts[0], selection, merged, rules_ran=rules_ran, linked=linked, table=table)
@@ -170,12 +155,10 @@ def check_files(
     """Check and link ``inputs`` (``(path, data, stage)``): one report per
     given file, then one per partner file that a reported link diagnostic
     points into."""
-    from ..frontend import align_program_dialect
-    from ..link import Program, link as link_program
-    from ..link.grouping import group_files
+    from .link.grouping import group_files
 
     table = full_code_table()
-    programs: list[list] = []  # the front ends of each program, for the fixes that span its stages
+    programs: list[Program] = []  # for the fixes that span a program's stages
 
     def options(path: str):
         return options_for(path) if options_for is not None else None
@@ -201,17 +184,16 @@ def check_files(
                 if data is not None:
                     partner_fronts.setdefault(path, front_end(path, data, stage, options(path)))
                     shaders.append(partner_fronts[path])
-            aligned = align_program_dialect(shaders, lambda front: options(front.source.path))
-            for before, after in zip(shaders, aligned):
+            program = Program.from_shaders(shaders, name=group.name, options=options)
+            for before, after in zip(shaders, program.shaders):
                 if after is not before:
                     table_of = fronts if fronts.get(before.source.path) is before else partner_fronts
                     table_of[before.source.path] = after
-            shaders = aligned
-            program = Program(shaders, name=group.name)
-            programs.append(shaders)
+            shaders = program.shaders
+            programs.append(program)
             given_sources = {id(fronts[path].source) for path in group.given}
             path_of = {id(s.source): s.source.path for s in shaders}
-            found = link_program(program)
+            found = program.link_diagnostics
             _note_uniforms_read(group.given, shaders, read_elsewhere)
             if program.is_analysed and not any(s.has_errors for s in shaders):
                 linked.update(group.given)
@@ -240,7 +222,7 @@ def check_files(
     for path, data, stage in single:
         reports.append(_check_single_file(path, data, stage, selection_for(path), options(path), table))
 
-    from ..fix.program import attach_program_fixes
+    from .fix.program import attach_program_fixes
 
     attach_program_fixes(programs, reports)
     for path, front in partner_fronts.items():
@@ -255,7 +237,7 @@ def check_files(
 def defines_main(front) -> bool:
     """Whether a shader defines ``main`` (True when it did not parse: then
     it is not taken for a library of functions)."""
-    from ..ast.nodes import FunctionDefinition
+    from .ast.nodes import FunctionDefinition
 
     if front.unit is None:
         return True
@@ -267,14 +249,14 @@ def _shared_warnings_in_every_program(found: list[Diagnostic], programs: int, hi
     b.frag``) writes what any of its partners needs: a link warning on it
     (L004, an output no fragment shader reads) stands only when it came up
     in every program; errors stand when they come up in any."""
-    from ..diagnostics import Severity
+    from .diagnostics import Severity
 
     return [d for d in found if d.severity >= Severity.ERROR or hits.get(id(d), 1) >= programs]
 
 
 def functions_of(front) -> tuple[set[str], set[str]]:
     """Names of the functions a shader defines, and of those it only declares."""
-    from ..ast.nodes import FunctionDefinition, FunctionPrototype
+    from .ast.nodes import FunctionDefinition, FunctionPrototype
 
     if front.unit is None:
         return set(), set()
@@ -299,7 +281,7 @@ def _note_uniforms_read(given: Sequence[str], shaders: Sequence, read_elsewhere:
     """For each given file of a program, the uniforms the program's other
     shaders read, in any of the programs it is linked in (a shared shader
     declares what any of its partners needs)."""
-    from .lecture.unused_uniform import uniforms_read
+    from .rules.lecture.unused_uniform import uniforms_read
 
     reads = [(shader.source.path, uniforms_read(shader)) for shader in shaders]
     for path in given:
@@ -326,10 +308,10 @@ def check_variants(inputs, selection_for, variants, *, options_for=None, report_
     finding of several variants reported once, one of only some variants
     naming them.  ``report_never_active``: a note (P088) on the lines that
     no variant makes active; ``cut``: macros the bound left out (P087)."""
-    from ..diagnostics import Diagnostic, Severity
-    from ..source import Span
-    from ..source_options import SourceOptions
-    from ..variants import intersect
+    from .diagnostics import Diagnostic, Severity
+    from .source import Span
+    from .source_options import SourceOptions
+    from .variants import intersect
 
     per_variant = []
     fronts_per_variant = []

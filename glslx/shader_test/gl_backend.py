@@ -27,14 +27,12 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-
-from ..shader_test import commands as C
-from ..shader_test.execute import Session
-from ..shader_test.runner import (FAIL, FIXED_FUNCTION_FRAGMENT, FIXED_FUNCTION_VERTEX, PASS, PASSTHROUGH_VERTEX,
-                                  SKIP, Outcome, _with_version, load_test, passthrough_vertex,
-                                  shader_runner_verdict)
-from .backend import GLFramebuffer, GLProgram, ProgramError
-from .context import shared_context
+from ..gl.backend import GLFramebuffer, GLProgram, ProgramError
+from ..gl.context import shared_context
+from . import commands as C
+from .execute import Session
+from .runner import (FAIL, FIXED_FUNCTION_FRAGMENT, FIXED_FUNCTION_VERTEX, PASS, PASSTHROUGH_VERTEX, SKIP, Outcome,
+                     load_test, passthrough_vertex, shader_runner_verdict, with_version)
 
 TARGET = "330 core"
 
@@ -47,7 +45,7 @@ def test_sources(test, glsl_version: int) -> list[tuple[str, str, str]]:
         if section.stage not in ("vertex", "fragment"):
             raise ProgramError(f"{section.stage} shaders are not supported")
         ext = "vert" if section.stage == "vertex" else "frag"
-        sources.append((f"{test.path.stem}-{number}.{ext}", _with_version(section.text, glsl_version), section.stage))
+        sources.append((f"{test.path.stem}-{number}.{ext}", with_version(section.text, glsl_version), section.stage))
         stages.add(section.stage)
     if test.passthrough_vertex:
         sources.append(("passthrough.vert", passthrough_vertex(glsl_version), "vertex"))

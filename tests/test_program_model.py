@@ -218,3 +218,16 @@ def test_check_runs_one_orchestration_module(entry, monkeypatch):
     else:
         main(["check", "--isolated", "--no-summary", str(ROOT / "corpus" / "lambert" / "lambert-broken.vert")])
     assert calls == [1]
+
+
+def test_the_language_server_view_is_a_program(tmp_path):
+    from glslx.server.documents import Workspace, path_to_uri
+
+    vert, frag = tmp_path / "a.vert", tmp_path / "a.frag"
+    vert.write_text("varying vec2 uv;\nvoid main() { uv = vec2(0.0); gl_Position = ftransform(); }\n")
+    frag.write_text("varying vec3 uv;\nvoid main() { gl_FragColor = vec4(uv, 1.0); }\n")
+    workspace = Workspace()
+    workspace.open(path_to_uri(str(frag)), frag.read_text(), 1)
+    program = workspace.program(path_to_uri(str(frag))).program
+    assert sorted(program.stages) == ["fragment", "vertex"]
+    assert [d.code for d in program.link_diagnostics] == ["L002"]

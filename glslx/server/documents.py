@@ -48,6 +48,14 @@ class ProgramView:
     texts: dict = field(default_factory=dict)   # path -> text
     lines: dict = field(default_factory=dict)   # path -> positions.Lines, made on first use
 
+    @property
+    def program(self):
+        """The :class:`glslx.program.Program` of these front ends (each
+        document's is read once and kept while its text is unchanged)."""
+        from ..program import Program
+
+        return Program.from_shaders(self.fronts.values(), align=False)
+
 
 def _settings_args() -> argparse.Namespace:
     return argparse.Namespace(select=None, extend_select=[], ignore=[], per_file_ignores=[], isolated=False,

@@ -91,7 +91,7 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
     tgt = Target.named(target) if isinstance(target, str) else target
     program = ProgramContext(tgt, clamp_colors=clamp_colors,
                              textures_1d_as_2d=textures_1d_as_2d or not tgt.HAS_TEXTURE_1D)
-    merge = tgt.is_es if merge_stages is None else merge_stages
+    merge = tgt.ONE_SHADER_PER_STAGE if merge_stages is None else merge_stages
     items = _items(sources)
     options_of = options if callable(options) else (lambda name: options)
     front_end = run_front_end
@@ -131,7 +131,7 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
                                                   Span(0, 0), front.source))
             continue
         program.stages.append(StageContext(name, stage, text, front, program))
-    if tgt.is_es and not merge:
+    if tgt.ONE_SHADER_PER_STAGE and not merge:
         for kind in ("vertex", "fragment"):
             extra = program.of(kind)[1:]
             for stage in extra:

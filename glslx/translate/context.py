@@ -27,7 +27,7 @@ from ..ast.visit import iter_children, walk
 from ..diagnostics import Diagnostic, Edit, Severity
 from ..source import SourceFile, Span
 from .codes import CODES
-from .target import Target
+from .target import SourceLanguage, Target
 
 
 #: Order of the generated header: precision, constants, structs, uniforms,
@@ -79,6 +79,11 @@ class StageContext:
     @property
     def source_version(self):
         return self.front.version
+
+    @property
+    def language(self) -> SourceLanguage:
+        """The flags of the legacy language the shader is written in."""
+        return SourceLanguage.of(self.front.version)
 
     @property
     def target(self) -> Target:
@@ -168,7 +173,7 @@ class StageContext:
 
     def precision(self, word: str = "highp") -> str:
         """``highp `` for ES targets, else nothing."""
-        return f"{word} " if self.target.is_es else ""
+        return f"{word} " if self.target.WRITES_PRECISION else ""
 
     def slice(self, span: Span) -> str:
         return self.text[span.start:span.end]

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from ..diagnostics import Diagnostic, Severity
 from ..source import SourceFile, Span
+from .target import SourceLanguage
 
 HELP = ("nothing was written; a fragment shader's inputs need the program's own vertex shader (give both "
         "stages), and `glslx check` on the input shows what else it lacks")
@@ -66,7 +67,7 @@ def self_check(outputs: list[tuple[str, str, str]], target, options_of=None) -> 
 def already_modern(name: str, version, source: SourceFile) -> Diagnostic | None:
     """A note for an input that already declares a modern version (GLSL
     1.30 or later, ES 3.00 or later): nothing in it is legacy."""
-    if version is None or version.number < (300 if version.is_es else 130):
+    if version is None or not SourceLanguage.of(version).MODERN:
         return None
     return Diagnostic("M016", Severity.NOTE, f"{name} is already GLSL {version}: nothing to translate",
                       Span(0, 0), source, help="a missing stage is still generated; the program is checked as linked")

@@ -1,10 +1,16 @@
 """Translation targets: the modern language a legacy program is moved to.
 
 A target is a class with flags (naga's back-end options, sqlglot dialects):
+every difference between target languages that a rewrite acts on is a named
+flag here, so a rewrite reads ``target.UNIFORM_INITIALIZERS`` and never
+``target.is_es`` or a version number.  The legacy language a shader is
+written in is described the same way, by :class:`SourceLanguage`.
 
 >>> Target.named("330 core").VERSION
 Version(number=330, profile='core')
 >>> Target.named("300 es").NEEDS_DEFAULT_PRECISION
+True
+>>> SourceLanguage.of(Version(120)).IMPLICIT_CONVERSIONS
 True
 """
 
@@ -35,6 +41,36 @@ class Target:
     #: GLSL 1.20 §4.1.10 and 3.30 convert int -> float implicitly; ES 3.00
     #: §4.1.10: "There are no implicit conversions between types."
     IMPLICIT_CONVERSIONS = True
+    #: Generated declarations carry a precision word (``highp vec4``), so
+    #: they do not depend on a stage's default precision (ES only).
+    WRITES_PRECISION = False
+    #: GLSL 1.20 §4.3.5 lets a uniform have an initializer; GLSL ES 3.00
+    #: §4.3.5 does not (uniforms are "initialized ... through the API").
+    UNIFORM_INITIALIZERS = True
+    #: GLSL 1.10/3.30 let a plain global be initialised from a non-constant
+    #: expression; GLSL ES 3.00 §4.3: "any initializer must be a constant
+    #: expression".
+    NONCONSTANT_GLOBAL_INITIALIZERS = True
+    #: GLSL 1.20 §4.1.9 sizes an unsized array from its largest constant
+    #: index; GLSL ES 3.00 §4.1.9 has no implicitly sized arrays.
+    IMPLICIT_ARRAY_SIZES = True
+    #: GLSL ES 3.00 §3.4 defines the macro ``GL_ES`` (to 1); desktop does not.
+    DEFINES_GL_ES = False
+    #: ``#version`` goes on the very first line (GLSL ES 3.00 implementations,
+    #: WebGL 2 and glslang, want it there); desktop ones take it after
+    #: leading comments.
+    VERSION_ON_FIRST_LINE = False
+    #: An ES program links one shader per stage, so the shaders of a stage
+    #: are merged into one source (else M011).
+    ONE_SHADER_PER_STAGE = False
+    #: which column of an "in core since (desktop, ES)" table applies
+    CORE_COLUMN = 0
+
+    def core_since(self, desktop: int | None, es: int | None) -> bool:
+        """Whether a feature that became core in desktop GLSL ``desktop`` and
+        GLSL ES ``es`` (``None``: never) is core in this target."""
+        first = (desktop, es)[self.CORE_COLUMN]
+        return first is not None and self.VERSION.number >= first
 
     @property
     def version(self) -> Version:
@@ -100,6 +136,14 @@ class Essl300(Target):
     HAS_TEXTURE_RECT = False
     HAS_LINE_CONTINUATION = True
     IMPLICIT_CONVERSIONS = False
+    WRITES_PRECISION = True
+    UNIFORM_INITIALIZERS = False
+    NONCONSTANT_GLOBAL_INITIALIZERS = False
+    IMPLICIT_ARRAY_SIZES = False
+    DEFINES_GL_ES = True
+    VERSION_ON_FIRST_LINE = True
+    ONE_SHADER_PER_STAGE = True
+    CORE_COLUMN = 1
     # GLSL ES 3.00 §3.8 "reserved for future use" (beyond the desktop 3.30 list)
     EXTRA_RESERVED = (
         "coherent volatile restrict readonly writeonly resource atomic_uint noperspective patch sample "
@@ -110,6 +154,37 @@ class Essl300(Target):
         "usampler1D usampler1DArray sampler2DRect sampler2DRectShadow isampler2DRect usampler2DRect "
         "samplerBuffer isamplerBuffer usamplerBuffer sampler2DMS isampler2DMS usampler2DMS "
         "sampler2DMSArray isampler2DMSArray usampler2DMSArray")
+
+
+class SourceLanguage:
+    """The legacy language of a shader being translated, as flags (the
+    reading side of a dialect): what of it the rewrites must act on."""
+
+    __slots__ = ("version", "DEFINES_GL_ES", "MODERN", "MODERN_ES", "IMPLICIT_CONVERSIONS", "IMPLICIT_ARRAY_SIZES")
+
+    def __init__(self, version: Version):
+        self.version = version
+        #: GLSL ES 1.00 §3.4: ``GL_ES`` is defined in every ES shader.
+        self.DEFINES_GL_ES = version.is_es
+        #: GLSL 1.30+ / ES 3.00+: already modern (its precision, outputs and
+        #: initializers are its own; nothing in it is legacy).
+        self.MODERN = version.number >= (300 if version.is_es else 130)
+        #: GLSL ES 3.00+: already an ES target language.
+        self.MODERN_ES = self.MODERN and version.is_es
+        #: GLSL 1.20 §4.1.10 converts int -> float implicitly; GLSL 1.10 and
+        #: ES 1.00 §4.1.10 ("There are no implicit conversions") do not.
+        self.IMPLICIT_CONVERSIONS = not version.is_es and version.number >= 120
+        #: desktop GLSL sizes an unsized array implicitly; ES 1.00 does not.
+        self.IMPLICIT_ARRAY_SIZES = not version.is_es
+
+    @staticmethod
+    def of(version: Version | None) -> "SourceLanguage":
+        return _source_language(version or Version(110))
+
+
+@lru_cache(maxsize=16)
+def _source_language(version: Version) -> SourceLanguage:
+    return SourceLanguage(version)
 
 
 TARGETS = (Glsl330Core, Glsl410Core, Glsl450Core, Essl300)

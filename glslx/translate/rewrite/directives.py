@@ -141,8 +141,8 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
     for offset in odd_spaces:
         stage.replace(Span(offset, offset + 1), " ")
     source_number = str(stage.source_version.number)
-    source_es = "1" if stage.source_version.is_es else "0"
-    gl_es_changes = stage.source_version.is_es != program.target.is_es
+    source_es = "1" if stage.language.DEFINES_GL_ES else "0"
+    gl_es_changes = stage.language.DEFINES_GL_ES != program.target.DEFINES_GL_ES
     for start, end in lines:
         toks = _tokens(text, start, end, comments, continuations)
         if len(toks) < 2 or toks[0][1] != "#":

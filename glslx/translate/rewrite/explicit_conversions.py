@@ -41,8 +41,7 @@ def _wants_float(t: Type | None) -> bool:
 def explicit_conversions(stage: StageContext, program: ProgramContext) -> None:
     if program.target.IMPLICIT_CONVERSIONS:
         return
-    source = stage.source_version
-    if source.is_es or source.number < 120:
+    if not stage.language.IMPLICIT_CONVERSIONS:
         return  # 1.10 and ES 1.00 have no implicit conversions either
     analysis = stage.analysis
     type_of = analysis.type_of

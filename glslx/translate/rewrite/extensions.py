@@ -39,8 +39,7 @@ CORE_SINCE: dict[str, tuple[int | None, int | None]] = {
 
 def is_core(name: str, target) -> bool:
     desktop, es = CORE_SINCE.get(name, (None, None))
-    first = es if target.is_es else desktop
-    return first is not None and target.version.number >= first
+    return target.core_since(desktop, es)
 
 
 def drop_core_extensions(stage: StageContext, program: ProgramContext) -> None:

@@ -20,10 +20,10 @@ from ..context import ProgramContext, StageContext
 
 
 def _precision(stage: StageContext) -> str:
-    if not stage.target.is_es:
+    if stage.target.FRAGMENT_OUTPUT_PRECISION is None:
         return ""
-    if stage.source_version.is_es:
-        return (stage.target.FRAGMENT_OUTPUT_PRECISION or "mediump") + " "
+    if stage.language.DEFINES_GL_ES:
+        return stage.target.FRAGMENT_OUTPUT_PRECISION + " "
     return "highp "
 
 

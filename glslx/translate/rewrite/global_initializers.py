@@ -31,10 +31,7 @@ STORAGE = {"const", "attribute", "varying", "uniform", "in", "out", "inout", "bu
 
 
 def global_initializers(stage: StageContext, program: ProgramContext) -> None:
-    if not program.target.is_es:
-        return
-    source = stage.source_version
-    if source.is_es and source.number >= 300:
+    if program.target.NONCONSTANT_GLOBAL_INITIALIZERS or stage.language.MODERN_ES:
         return
     renamed = {e["from"]: e["to"] for e in program.renamed}
     for decl in stage.unit.declarations:

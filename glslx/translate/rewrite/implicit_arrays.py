@@ -64,10 +64,7 @@ def _interface_sizes(program: ProgramContext) -> dict[str, int]:
 
 
 def implicit_array_sizes(stage: StageContext, program: ProgramContext) -> None:
-    if not program.target.is_es:
-        return
-    source = stage.source_version
-    if source.is_es:
+    if program.target.IMPLICIT_ARRAY_SIZES or not stage.language.IMPLICIT_ARRAY_SIZES:
         return  # ES 1.00 has no implicit sizing either
     for symbol in stage.analysis.symbols:
         if symbol.kind != VARIABLE or not isinstance(symbol.type, ArrayType) or symbol.name.startswith("gl_"):

@@ -22,8 +22,7 @@ _NO_DEFAULT = ("sampler3D", "samplerCubeShadow", "sampler2DShadow", "sampler2DAr
 def precision_defaults(stage: StageContext, program: ProgramContext) -> None:
     if not program.target.NEEDS_DEFAULT_PRECISION:
         return
-    source = stage.source_version
-    if source.is_es and source.number >= 300:
+    if stage.language.MODERN_ES:
         return  # already a modern ES shader: its precision is its own
     if stage.stage == "fragment":
         stage.declare("precision highp float;", "precision")

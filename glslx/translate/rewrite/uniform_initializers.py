@@ -23,7 +23,7 @@ from .global_initializers import _EQUALS
 
 
 def uniform_initializers(stage: StageContext, program: ProgramContext) -> None:
-    if not program.target.is_es:
+    if program.target.UNIFORM_INITIALIZERS:
         return
     renamed = {e["from"]: e["to"] for e in program.renamed}
     values = program.facts.setdefault("uniform_values", [])

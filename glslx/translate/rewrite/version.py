@@ -48,7 +48,7 @@ def set_version(stage: StageContext, program: ProgramContext) -> None:
     line = program.target.version_line
     span = stage.pp.version_span
     text = stage.text
-    if span is not None and program.target.is_es and text[:span.start].strip():
+    if span is not None and program.target.VERSION_ON_FIRST_LINE and text[:span.start].strip():
         # GLSL ES 3.00 implementations (WebGL 2, glslang) want it on the first line
         stage.replace(span, "")
         stage.edits.append(insertion(0, line + "\n"))
@@ -63,6 +63,6 @@ def set_version(stage: StageContext, program: ProgramContext) -> None:
         if end < 0:
             stage.prefix = "\n"
         return
-    at = 0 if program.target.is_es else leading_comments_end(text)
+    at = 0 if program.target.VERSION_ON_FIRST_LINE else leading_comments_end(text)
     stage.header_at = at
     stage.prefix = ("" if at == 0 or text[at - 1] == "\n" else "\n") + line + "\n"

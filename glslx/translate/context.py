@@ -27,6 +27,7 @@ from ..ast.visit import iter_children, walk
 from ..diagnostics import Diagnostic, Edit, Severity
 from ..source import SourceFile, Span
 from .codes import CODES
+from .plan import TranslationPlan
 from .target import SourceLanguage, Target
 
 
@@ -187,8 +188,8 @@ class ProgramContext:
     renamed: list[dict] = field(default_factory=list)
     fragment_outputs: list[dict] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
-    #: program-wide facts computed by one rewrite for another
-    facts: dict = field(default_factory=dict)
+    #: what one rewrite computes for the whole program and others read
+    plan: TranslationPlan = field(default_factory=TranslationPlan)
     clamp_colors: bool = True
     #: 1D samplers and lookups become 2D textures of height 1
     textures_1d_as_2d: bool = False
@@ -216,7 +217,7 @@ class ProgramContext:
     def fresh(self, wanted: str) -> str:
         """``wanted`` (a ``glx_`` name), or with a numeric suffix when the
         user's code already spells it; the same answer every time."""
-        cache = self.facts.setdefault("fresh", {})
+        cache = self.plan.fresh
         if wanted in cache:
             return cache[wanted]
         name, n = wanted, 1

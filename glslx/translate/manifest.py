@@ -57,10 +57,10 @@ def build(program) -> dict:
     }
     if program.merged:
         manifest["merged"] = program.merged
-    if program.facts.get("clip_planes"):
-        manifest["clip_planes"] = program.facts["clip_planes"]
-    if program.facts.get("uniform_values"):
-        manifest["uniform_values"] = program.facts["uniform_values"]
+    if program.plan.clip is not None:
+        manifest["clip_planes"] = program.plan.clip.to_json()
+    if program.plan.uniform_values:
+        manifest["uniform_values"] = [value.to_json() for value in program.plan.uniform_values]
     manifest["notes"] = program.notes
     return manifest
 

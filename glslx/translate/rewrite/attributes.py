@@ -43,7 +43,7 @@ def locations(stage: StageContext) -> dict[str, int]:
     are linked together share their inputs (one name, one location) and no
     two inputs share a slot.  Computed once per program."""
     program = stage.program
-    cached = program.facts.get("locations")
+    cached = program.plan.locations
     if cached is not None:
         return cached
     vertex_stages = [s for s in program.of("vertex")] or [stage]
@@ -65,7 +65,7 @@ def locations(stage: StageContext) -> dict[str, int]:
                     slot += 1
                 table[declarator.name] = slot
                 used.update(range(slot, slot + width))
-    program.facts["locations"] = table
+    program.plan.locations = table
     return table
 
 

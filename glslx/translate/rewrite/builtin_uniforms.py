@@ -31,6 +31,7 @@ from ...builtins.variables import STRUCT_FIELD_STATE, STRUCTS, lookup_variable, 
 from ...types import StructType
 from ...version import Version
 from ..context import ProgramContext, StageContext
+from ..plan import StructPlan
 
 KEEP = {"gl_DepthRange"}
 
@@ -62,11 +63,11 @@ def _flat_use(stage: StageContext, use, is_array: bool):
     return None
 
 
-def _struct_plan(program: ProgramContext) -> dict:
+def _struct_plan(program: ProgramContext) -> StructPlan:
     """Per built-in struct uniform: ``flat`` or ``struct``; per struct type:
     the fields read (all of them when the type is named or passed whole)."""
-    if "struct_plan" in program.facts:
-        return program.facts["struct_plan"]
+    if program.plan.structs is not None:
+        return program.plan.structs
     modes: dict[str, str] = {}
     fields: dict[str, set[str]] = {}
     for stage in program.stages:
@@ -96,8 +97,8 @@ def _struct_plan(program: ProgramContext) -> dict:
                     fields.setdefault(elem.name, set()).add(flat[1])
             if elem.name in named:
                 modes[symbol.name] = "struct"
-    plan = {"modes": modes, "fields": fields}
-    program.facts["struct_plan"] = plan
+    plan = StructPlan(modes, fields)
+    program.plan.structs = plan
     return plan
 
 
@@ -133,7 +134,7 @@ def builtin_uniforms(stage: StageContext, program: ProgramContext) -> None:
         elem = row.element_type
         base = program.fresh("glx_" + name[3:])
         if isinstance(elem, StructType):
-            if plan["modes"].get(name) == "flat":
+            if plan.modes.get(name) == "flat":
                 for use in uses:
                     index, field, node = _flat_use(stage, use, row.is_array)
                     new = program.fresh(f"{base}{'' if index is None else index}_{field}")
@@ -145,7 +146,7 @@ def builtin_uniforms(stage: StageContext, program: ProgramContext) -> None:
                                                     "legacy": _state(row, field, index, elem.name)})
                 continue
             tname = program.fresh("glx_" + elem.name[3:])
-            chosen = plan["fields"].get(elem.name) or {f.name for f in elem.fields}
+            chosen = plan.fields.get(elem.name) or {f.name for f in elem.fields}
             members = "".join(f"    {prec}{f.type} {f.name};\n" for f in elem.fields if f.name in chosen)
             stage.declare(f"struct {tname}\n{{\n{members}}};", "struct")
             dims = f"[{_legacy_size(row)}]" if row.is_array else ""
@@ -174,7 +175,7 @@ def builtin_uniforms(stage: StageContext, program: ProgramContext) -> None:
             elem = STRUCTS[spec.name]
             tname = program.fresh("glx_" + spec.name[3:])
             members = "".join(f"    {prec}{f.type} {f.name};\n" for f in elem.fields
-                              if f.name in plan["fields"].get(spec.name, ()))
+                              if f.name in plan.fields.get(spec.name, ()))
             stage.declare(f"struct {tname}\n{{\n{members}}};", "struct")
             text = stage.slice(spec.span)
             stage.replace(spec.span, text.replace(spec.name, tname, 1), token=spec.name)
@@ -189,7 +190,7 @@ def _rename(stage: StageContext, name: str, new: str, uses) -> None:
 
 def _array_size(stage: StageContext, row, uses, program: ProgramContext) -> int:
     """Highest constant index + 1 over every stage (they must agree)."""
-    if row.name == "gl_ClipPlane" and program.facts.get("clip_planes_full"):
+    if row.name == "gl_ClipPlane" and program.plan.clip_planes_full:
         return 8
     top = 0
     for other in program.stages:

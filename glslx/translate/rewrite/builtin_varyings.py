@@ -25,6 +25,7 @@ from ...ast import nodes as ast
 from ...builtins.variables import lookup_variable
 from ...version import GLSL_110
 from ..context import ProgramContext, StageContext
+from ..plan import VaryingPlan
 
 #: vertex name -> (generated suffix, type, is a colour)
 VERTEX_OUT = {
@@ -71,10 +72,10 @@ def _texcoord_size(stage: StageContext) -> tuple[int, bool]:
     return (MAX_TEXTURE_COORDS if dynamic else top), dynamic
 
 
-def plan(program: ProgramContext) -> dict:
+def plan(program: ProgramContext) -> VaryingPlan:
     """The program's built-in varying interface, computed once."""
-    if "varyings" in program.facts:
-        return program.facts["varyings"]
+    if program.plan.varyings is not None:
+        return program.plan.varyings
     vertex = [s for s in program.of("vertex")]
     fragment = [s for s in program.of("fragment")]
     v_used = {n for s in vertex for n in VERTEX_OUT if s.uses(n)}
@@ -98,19 +99,19 @@ def plan(program: ProgramContext) -> dict:
         names.append("gl_TexCoord")
     if "gl_FogFragCoord" in v_used or "gl_FogFragCoord" in f_used:
         names.append("gl_FogFragCoord")
-    result = {
-        "names": names,
-        "texcoords": texcoords,
-        "new": {n: program.fresh("glx_" + VERTEX_OUT[n][0]) for n in names},
-        "clamp": [n for n in names if VERTEX_OUT[n][2] and n in v_written],
-        "two_sided": "gl_BackColor" in v_used,
-        "two_sided_secondary": "gl_BackSecondaryColor" in v_used,
-    }
-    program.facts["varyings"] = result
-    if result["two_sided"] or result["two_sided_secondary"]:
+    result = VaryingPlan(
+        names=names,
+        texcoords=texcoords,
+        new={n: program.fresh("glx_" + VERTEX_OUT[n][0]) for n in names},
+        clamp=[n for n in names if VERTEX_OUT[n][2] and n in v_written],
+        two_sided="gl_BackColor" in v_used,
+        two_sided_secondary="gl_BackSecondaryColor" in v_used,
+    )
+    program.plan.varyings = result
+    if result.two_sided or result.two_sided_secondary:
         program.note("two-sided colour: the fragment stage picks front or back colour by gl_FrontFacing "
                      "(GL_VERTEX_PROGRAM_TWO_SIDE is assumed enabled)")
-    if result["clamp"] and program.clamp_colors:
+    if result.clamp and program.clamp_colors:
         program.note("vertex colour outputs are clamped to [0, 1] as GL_CLAMP_VERTEX_COLOR did by default")
     return result
 
@@ -126,10 +127,10 @@ def builtin_varyings(stage: StageContext, program: ProgramContext) -> None:
         return
     p = plan(program)
     word = "out" if stage.stage == "vertex" else "in"
-    for legacy in p["names"]:
-        new = p["new"][legacy]
-        stage.declare(_declaration(new, legacy, p["texcoords"], word, stage), word)
-        kind = VERTEX_OUT[legacy][1] + (f"[{p['texcoords']}]" if legacy == "gl_TexCoord" else "")
+    for legacy in p.names:
+        new = p.new[legacy]
+        stage.declare(_declaration(new, legacy, p.texcoords, word, stage), word)
+        kind = VERTEX_OUT[legacy][1] + (f"[{p.texcoords}]" if legacy == "gl_TexCoord" else "")
         row = lookup_variable(legacy, GLSL_110, "vertex")
         builtin = legacy if word == "out" else FRAGMENT_NAME.get(legacy, legacy)
         stage.add_interface("output" if word == "out" else "input",
@@ -140,21 +141,21 @@ def builtin_varyings(stage: StageContext, program: ProgramContext) -> None:
             symbol = stage.builtin(legacy)
             if symbol is None:
                 continue
-            new = p["new"][legacy]
+            new = p.new[legacy]
             stage.token(legacy, new)
             for use in symbol.uses:
                 stage.replace(use.span, new, token=legacy)
         if program.clamp_colors and _defines_main(stage):
-            for legacy in p["clamp"]:
-                new = p["new"][legacy]
+            for legacy in p.clamp:
+                new = p.new[legacy]
                 stage.epilogue(f"{new} = clamp({new}, 0.0, 1.0);")
         return
-    new = p["new"]
+    new = p.new
     spelled = {
         "gl_Color": (f"(gl_FrontFacing ? {new['gl_FrontColor']} : {new['gl_BackColor']})"
-                     if p["two_sided"] else new.get("gl_FrontColor")),
+                     if p.two_sided else new.get("gl_FrontColor")),
         "gl_SecondaryColor": (f"(gl_FrontFacing ? {new['gl_FrontSecondaryColor']} : {new['gl_BackSecondaryColor']})"
-                              if p["two_sided_secondary"] else new.get("gl_FrontSecondaryColor")),
+                              if p.two_sided_secondary else new.get("gl_FrontSecondaryColor")),
         "gl_TexCoord": new.get("gl_TexCoord"),
         "gl_FogFragCoord": new.get("gl_FogFragCoord"),
     }

@@ -31,6 +31,7 @@ manifest's ``clip_planes`` says which way the program clips.
 from __future__ import annotations
 
 from ..context import ProgramContext, StageContext
+from ..plan import ClipPlan
 
 CLIP_PLANES = 8
 _COMPONENTS = "xyzw"
@@ -41,23 +42,24 @@ def _defines_main(stage: StageContext) -> bool:
                for d in stage.unit.declarations)
 
 
-def clip_plan(program: ProgramContext) -> dict | None:
+def clip_plan(program: ProgramContext) -> ClipPlan | None:
     """How the program clips (None: no vertex shader writes gl_ClipVertex);
     also the manifest's ``clip_planes``."""
-    if "clip_planes" in program.facts:
-        return program.facts["clip_planes"]
+    if program.plan.clip_planned:
+        return program.plan.clip
     plan = None
     if any(s.builtin("gl_ClipVertex") is not None for s in program.of("vertex")):
         planes = program.fresh("glx_ClipPlane")
         if program.target.HAS_CLIP_DISTANCE:
-            plan = {"uniform": planes, "count": CLIP_PLANES, "method": "gl_ClipDistance",
-                    "enable": "enable GL_CLIP_DISTANCEi for each enabled GL_CLIP_PLANEi"}
+            plan = ClipPlan(planes, CLIP_PLANES, "gl_ClipDistance",
+                            enable="enable GL_CLIP_DISTANCEi for each enabled GL_CLIP_PLANEi")
         else:
-            plan = {"uniform": planes, "count": CLIP_PLANES, "method": "emulated",
-                    "outputs": program.fresh("glx_ClipDistance"),
-                    "enable": "set the plane of a disabled GL_CLIP_PLANEi to (0, 0, 0, 0)",
-                    "discard": "the fragment stage discards where an interpolated distance is < 0"}
-    program.facts["clip_planes"] = plan
+            plan = ClipPlan(planes, CLIP_PLANES, "emulated",
+                            outputs=program.fresh("glx_ClipDistance"),
+                            enable="set the plane of a disabled GL_CLIP_PLANEi to (0, 0, 0, 0)",
+                            discard="the fragment stage discards where an interpolated distance is < 0")
+    program.plan.clip_planned = True
+    program.plan.clip = plan
     return plan
 
 
@@ -66,27 +68,27 @@ def clip_vertex(stage: StageContext, program: ProgramContext) -> None:
     if plan is None:
         return
     if stage.stage == "fragment":
-        if plan["method"] == "emulated":
+        if plan.method == "emulated":
             _discard(stage, plan)
         return
     symbol = stage.builtin("gl_ClipVertex")
     if symbol is None or stage.stage != "vertex":
         return
     new = program.fresh("glx_ClipVertex")
-    planes = plan["uniform"]
+    planes = plan.uniform
     stage.declare(f"vec4 {new};", "global")
     stage.wanted.add("gl_ClipPlane")
-    program.facts["clip_planes_full"] = True
+    program.plan.clip_planes_full = True
     stage.token("gl_ClipVertex", new)
     for use in symbol.uses:
         stage.replace(use.span, new, token="gl_ClipVertex")
-    if plan["method"] == "emulated" and not program.of("fragment"):
+    if plan.method == "emulated" and not program.of("fragment"):
         stage.error("M005", symbol.uses[0].span, f"gl_ClipVertex: {program.target.name} has no gl_ClipDistance, "
                     "and the program has no fragment stage to emulate clipping in",
                     help="translate the fragment shader with it (or let a fragment stage be generated)")
         return
-    if plan["method"] == "emulated":
-        distances = plan["outputs"]
+    if plan.method == "emulated":
+        distances = plan.outputs
         stage.declare(f"out vec4 {distances}[{CLIP_PLANES // 4}];", "out")
         stage.add_interface("output", {"name": distances, "kind": "output", "type": f"vec4[{CLIP_PLANES // 4}]",
                                        "builtin": "gl_ClipVertex",
@@ -106,8 +108,8 @@ def clip_vertex(stage: StageContext, program: ProgramContext) -> None:
                  f"{planes}[i] to the eye-space plane")
 
 
-def _discard(stage: StageContext, plan: dict) -> None:
-    distances = plan["outputs"]
+def _discard(stage: StageContext, plan: ClipPlan) -> None:
+    distances = plan.outputs
     count = CLIP_PLANES // 4
     stage.declare(f"in vec4 {distances}[{count}];", "in")
     stage.add_interface("input", {"name": distances, "kind": "input", "type": f"vec4[{count}]",

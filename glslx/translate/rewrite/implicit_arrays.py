@@ -49,7 +49,7 @@ def implied_size(stage: StageContext, symbol) -> int:
 
 def _interface_sizes(program: ProgramContext) -> dict[str, int]:
     """Per uniform or varying name, the largest size any stage implies."""
-    cached = program.facts.get("implicit_array_sizes")
+    cached = program.plan.implicit_array_sizes
     if cached is not None:
         return cached
     sizes: dict[str, int] = {}
@@ -59,7 +59,7 @@ def _interface_sizes(program: ProgramContext) -> dict[str, int]:
                     and isinstance(symbol.type, ArrayType):
                 size = symbol.type.size or implied_size(stage, symbol)
                 sizes[symbol.name] = max(sizes.get(symbol.name, 0), size)
-    program.facts["implicit_array_sizes"] = sizes
+    program.plan.implicit_array_sizes = sizes
     return sizes
 
 

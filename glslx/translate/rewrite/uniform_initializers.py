@@ -19,6 +19,7 @@ from ...ast import nodes as ast
 from ...source import Span
 from ...types import ArrayType, StructType
 from ..context import ProgramContext, StageContext
+from ..plan import UniformValue
 from .global_initializers import _EQUALS
 
 
@@ -26,7 +27,7 @@ def uniform_initializers(stage: StageContext, program: ProgramContext) -> None:
     if program.target.UNIFORM_INITIALIZERS:
         return
     renamed = {e["from"]: e["to"] for e in program.renamed}
-    values = program.facts.setdefault("uniform_values", [])
+    values = program.plan.uniform_values
     for decl in stage.unit.declarations:
         if not isinstance(decl, ast.VariableDeclaration) or "uniform" not in decl.type.words:
             continue
@@ -46,9 +47,8 @@ def uniform_initializers(stage: StageContext, program: ProgramContext) -> None:
                 continue
             stage.replace(Span(before, init.span.end), "")
             name = renamed.get(declarator.name, declarator.name)
-            if not any(v["name"] == name for v in values):
-                values.append({"stage": stage.stage, "name": name, "type": str(symbol.type),
-                               "value": _flatten(value)})
+            if not any(v.name == name for v in values):
+                values.append(UniformValue(stage.stage, name, str(symbol.type), _flatten(value)))
 
 
 def _has_struct(t) -> bool:

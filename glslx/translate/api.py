@@ -105,7 +105,7 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
         for entry in (entry for m in merges for entry in m.renamed):
             program.renamed.append(entry)
             # a stage that renames the same name later takes the same new name
-            program.plan.fresh["glx_" + entry["from"]] = entry["to"]
+            program.plan.fresh["glx_" + entry.old] = entry.new
     fronts = {}
     for name, text, stage in items:
         if stage is not None:

@@ -27,6 +27,7 @@ from ..ast.visit import iter_children, walk
 from ..diagnostics import Diagnostic, Edit, Severity
 from ..source import SourceFile, Span
 from .codes import CODES
+from .manifest import InterfaceEntry, Merged, Renamed
 from .plan import TranslationPlan
 from .target import SourceLanguage, Target
 
@@ -56,9 +57,9 @@ class StageContext:
     epilogue_lines: list[str] = field(default_factory=list)
     tokens: dict[str, str] = field(default_factory=dict)
     regions: set[tuple[int, int]] = field(default_factory=set)
-    inputs: list[dict] = field(default_factory=list)
-    outputs: list[dict] = field(default_factory=list)
-    uniforms: list[dict] = field(default_factory=list)
+    inputs: list[InterfaceEntry] = field(default_factory=list)
+    outputs: list[InterfaceEntry] = field(default_factory=list)
+    uniforms: list[InterfaceEntry] = field(default_factory=list)
     #: built-in names a rewrite needs declared although the source does not
     #: name them (``ftransform()`` needs gl_Vertex and the MVP matrix).
     wanted: set[str] = field(default_factory=set)
@@ -156,9 +157,9 @@ class StageContext:
         self.program.diagnostics.append(
             Diagnostic(code, Severity.WARNING, message or CODES[code][1], span, self.source, help=help))
 
-    def add_interface(self, kind: str, entry: dict) -> None:
+    def add_interface(self, kind: str, entry: InterfaceEntry) -> None:
         table = {"input": self.inputs, "output": self.outputs, "uniform": self.uniforms}[kind]
-        if all(e.get("name") != entry.get("name") for e in table):
+        if all(e.name != entry.name for e in table):
             table.append(entry)
 
     # -- helpers -----------------------------------------------------------
@@ -185,8 +186,8 @@ class ProgramContext:
     target: Target
     stages: list[StageContext] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
-    renamed: list[dict] = field(default_factory=list)
-    fragment_outputs: list[dict] = field(default_factory=list)
+    renamed: list[Renamed] = field(default_factory=list)
+    fragment_outputs: list[InterfaceEntry] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     #: what one rewrite computes for the whole program and others read
     plan: TranslationPlan = field(default_factory=TranslationPlan)
@@ -194,7 +195,7 @@ class ProgramContext:
     #: 1D samplers and lookups become 2D textures of height 1
     textures_1d_as_2d: bool = False
     #: manifest entries of the stages whose shaders were merged
-    merged: list[dict] = field(default_factory=list)
+    merged: list[Merged] = field(default_factory=list)
     _taken: Optional[set[str]] = None
 
     def of(self, stage: str) -> list[StageContext]:

@@ -34,7 +34,61 @@ from __future__ import annotations
 
 import json
 
+from ..records import record
+
 SCHEMA = "glslx-interface/1"
+
+
+@record(eq=False)
+class InterfaceEntry:
+    """One input, output or uniform of a translated stage (also one of the
+    ``fragment_outputs``); a field left ``None`` is left out of the JSON."""
+
+    name: str
+    #: ``input``, ``output`` or ``uniform``
+    kind: str
+    #: the GLSL type (``None``: unknown)
+    type: str | None = None
+    location: int | None = None
+    #: the legacy built-in it replaces
+    builtin: str | None = None
+    #: the GL state it stands for ("light 0 GL_DIFFUSE")
+    legacy: str | None = None
+    #: a sampler whose texture target changed: the legacy type ...
+    declared: str | None = None
+    #: ... and what to bind
+    texture: str | None = None
+
+    def to_json(self) -> dict:
+        entry = {"name": self.name, "kind": self.kind, "type": self.type, "location": self.location,
+                 "builtin": self.builtin, "legacy": self.legacy, "declared": self.declared, "texture": self.texture}
+        return {key: value for key, value in entry.items() if value is not None}
+
+
+@record(eq=False)
+class Renamed:
+    """A user identifier the translation renames (``renamed``)."""
+
+    old: str
+    new: str
+    #: what the name is (``uniform``, ``function``, ...)
+    kind: str
+    stages: list[str]
+
+    def to_json(self) -> dict:
+        return {"from": self.old, "to": self.new, "kind": self.kind, "stages": self.stages}
+
+
+@record(eq=False)
+class Merged:
+    """The shaders of a stage translated as one source (``merged``)."""
+
+    stage: str
+    output: str
+    inputs: list[str]
+
+    def to_json(self) -> dict:
+        return {"stage": self.stage, "output": self.output, "inputs": list(self.inputs)}
 
 
 def build(program) -> dict:
@@ -46,17 +100,17 @@ def build(program) -> dict:
         entry["generated"] = entry["generated"] or stage.generated
         for key, items in (("inputs", stage.inputs), ("outputs", stage.outputs), ("uniforms", stage.uniforms)):
             for item in items:
-                if all(e.get("name") != item.get("name") for e in entry[key]):
-                    entry[key].append({k: v for k, v in item.items() if v is not None})
+                if all(e["name"] != item.name for e in entry[key]):
+                    entry[key].append(item.to_json())
     manifest = {
         "schema": SCHEMA,
         "target": program.target.name,
         "stages": stages,
-        "renamed": program.renamed,
-        "fragment_outputs": program.fragment_outputs,
+        "renamed": [entry.to_json() for entry in program.renamed],
+        "fragment_outputs": [entry.to_json() for entry in program.fragment_outputs],
     }
     if program.merged:
-        manifest["merged"] = program.merged
+        manifest["merged"] = [entry.to_json() for entry in program.merged]
     if program.plan.clip is not None:
         manifest["clip_planes"] = program.plan.clip.to_json()
     if program.plan.uniform_values:

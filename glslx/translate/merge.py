@@ -41,6 +41,7 @@ from ..ast.visit import walk
 from ..builtins.functions import builtin_function_names
 from ..diagnostics import Diagnostic, Label, Severity
 from ..source import SourceFile, Span
+from .manifest import Merged, Renamed
 from .rewrite.version import leading_comments_end
 
 _TOKENS = re.compile(r"//[^\n]*|/\*.*?(?:\*/|$)|[A-Za-z_][A-Za-z_0-9]*|\d[\w.]*|\S", re.S)
@@ -77,10 +78,10 @@ class MergedStage:
     sources: list[SourceFile]
     segments: list[_Segment] = field(default_factory=list)
     #: ``renamed`` entries for the manifest (built-in overrides)
-    renamed: list[dict] = field(default_factory=list)
+    renamed: list[Renamed] = field(default_factory=list)
 
-    def manifest_entry(self) -> dict:
-        return {"stage": self.stage, "output": self.name, "inputs": list(self.inputs)}
+    def manifest_entry(self) -> Merged:
+        return Merged(self.stage, self.name, list(self.inputs))
 
     def locate(self, offset: int) -> tuple[SourceFile, int]:
         """The input and offset that merged ``offset`` came from."""
@@ -306,7 +307,7 @@ def _rename_overrides(parts: list[_Part], merged: MergedStage, taken: set[str]) 
                     raise MergeError(f"`{name}` overrides a built-in inside a macro: cannot rename it apart "
                                      f"from the built-in {users[0].name} calls", span, part.source)
                 part.replace(span.start, span.end, new)
-        merged.renamed.append({"from": name, "to": new, "kind": "function", "stages": [merged.stage]})
+        merged.renamed.append(Renamed(name, new, "function", [merged.stage]))
 
 
 def _drop_repeats(parts: list[_Part]) -> None:

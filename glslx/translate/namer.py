@@ -21,6 +21,7 @@ from ..semantic.analysis import BUILTIN, FUNCTION, PARAMETER, STRUCT
 from ..source import Span
 from ..types import StructType
 from .context import ProgramContext, StageContext
+from .manifest import Renamed
 
 
 def _name_span(stage: StageContext, span: Span, name: str, *, last: bool = True) -> Span | None:
@@ -39,11 +40,11 @@ def _name_span(stage: StageContext, span: Span, name: str, *, last: bool = True)
 def new_name(program: ProgramContext, name: str, kind: str, stage: str) -> str:
     new = program.fresh(f"glx_{name}")
     for entry in program.renamed:
-        if entry["from"] == name:
-            if stage not in entry["stages"]:
-                entry["stages"].append(stage)
+        if entry.old == name:
+            if stage not in entry.stages:
+                entry.stages.append(stage)
             return new
-    program.renamed.append({"from": name, "to": new, "kind": kind, "stages": [stage]})
+    program.renamed.append(Renamed(name, new, kind, [stage]))
     return new
 
 

@@ -37,3 +37,23 @@ def test_translated_manifest_carries_the_clip_plan_as_json():
     clip = result.manifest["clip_planes"]
     assert clip["method"] == "emulated" and clip["count"] == 8
     assert list(clip) == ["uniform", "count", "method", "outputs", "enable", "discard"]
+
+
+def test_interface_entries_serialise_without_the_fields_left_none_in_the_documented_order():
+    from glslx.translate.manifest import InterfaceEntry, Merged, Renamed
+
+    entry = InterfaceEntry(name="glx_Vertex", kind="input", type="vec4", location=0, builtin="gl_Vertex",
+                           legacy="vertex position")
+    assert list(entry.to_json()) == ["name", "kind", "type", "location", "builtin", "legacy"]
+    assert InterfaceEntry(name="v", kind="output").to_json() == {"name": "v", "kind": "output"}
+    assert Renamed("texture", "glx_texture", "uniform", ["fragment"]).to_json() == {
+        "from": "texture", "to": "glx_texture", "kind": "uniform", "stages": ["fragment"]}
+    assert Merged("fragment", "a.frag", ["a.frag", "b.frag"]).to_json() == {
+        "stage": "fragment", "output": "a.frag", "inputs": ["a.frag", "b.frag"]}
+
+
+def test_manifest_of_a_translation_is_plain_json():
+    import json
+
+    result = glslx.translate({"a.vert": CLIP_VS, "a.frag": FS}, target="330 core")
+    assert json.loads(json.dumps(result.manifest)) == result.manifest

@@ -20,6 +20,7 @@ from ...ast import nodes as ast
 from ...builtins.variables import lookup_variable
 from ...types import MatrixType
 from ..context import ProgramContext, StageContext
+from ..manifest import InterfaceEntry
 
 SLOTS: dict[str, int] = {
     "gl_Vertex": 0, "gl_Normal": 2, "gl_Color": 3, "gl_SecondaryColor": 4, "gl_FogCoord": 5,
@@ -83,23 +84,23 @@ def builtin_attributes(stage: StageContext, program: ProgramContext) -> None:
         symbol = stage.builtin(name)
         for use in symbol.uses if symbol else ():
             stage.replace(use.span, new, token=name)
-        stage.add_interface("input", {"name": new, "kind": "input", "type": str(row.type),
-                                      "location": table[name], "builtin": name, "legacy": row.legacy})
+        stage.add_interface("input", InterfaceEntry(name=new, kind="input", type=str(row.type),
+                                      location=table[name], builtin=name, legacy=row.legacy))
 
 
 def attribute_to_in(stage: StageContext, program: ProgramContext) -> None:
     if stage.stage != "vertex":
         return
     table = locations(stage)
-    renamed = {e["from"]: e["to"] for e in program.renamed}
+    renamed = {e.old: e.new for e in program.renamed}
     for decl in _attribute_declarations(stage):
         qualifier = next(q for q in decl.type.qualifiers if isinstance(q, ast.Qualifier) and q.word == "attribute")
         for declarator in decl.declarators:
             symbol = stage.analysis.symbol_of.get(declarator)
-            stage.add_interface("input", {
-                "name": renamed.get(declarator.name, declarator.name), "kind": "input",
-                "type": str(symbol.type) if symbol else None,
-                "location": None if qualifier.span.expansion else table[declarator.name]})
+            stage.add_interface("input", InterfaceEntry(
+                name=renamed.get(declarator.name, declarator.name), kind="input",
+                type=str(symbol.type) if symbol else None,
+                location=None if qualifier.span.expansion else table[declarator.name]))
         if qualifier.span.expansion is not None:
             stage.replace(qualifier.span, "in", token="attribute")
             stage.token("attribute", "in")

@@ -31,6 +31,7 @@ from ...builtins.variables import STRUCT_FIELD_STATE, STRUCTS, lookup_variable, 
 from ...types import StructType
 from ...version import Version
 from ..context import ProgramContext, StageContext
+from ..manifest import InterfaceEntry
 from ..plan import StructPlan
 
 KEEP = {"gl_DepthRange"}
@@ -141,9 +142,9 @@ def builtin_uniforms(stage: StageContext, program: ProgramContext) -> None:
                     ftype = elem.field_type(field)
                     stage.declare(f"uniform {prec}{ftype} {new};")
                     stage.replace(node.span, new)
-                    stage.add_interface("uniform", {"name": new, "kind": "uniform", "type": str(ftype),
-                                                    "builtin": f"{name}{'' if index is None else f'[{index}]'}.{field}",
-                                                    "legacy": _state(row, field, index, elem.name)})
+                    stage.add_interface("uniform", InterfaceEntry(name=new, kind="uniform", type=str(ftype),
+                                                    builtin=f"{name}{'' if index is None else f'[{index}]'}.{field}",
+                                                    legacy=_state(row, field, index, elem.name)))
                 continue
             tname = program.fresh("glx_" + elem.name[3:])
             chosen = plan.fields.get(elem.name) or {f.name for f in elem.fields}
@@ -153,21 +154,21 @@ def builtin_uniforms(stage: StageContext, program: ProgramContext) -> None:
             stage.declare(f"uniform {tname} {base}{dims};")
             for f in elem.fields:
                 if f.name in chosen:
-                    stage.add_interface("uniform", {
-                        "name": f"{base}{'[i]' if dims else ''}.{f.name}", "kind": "uniform", "type": str(f.type),
-                        "builtin": f"{name}{'[i]' if dims else ''}.{f.name}",
-                        "legacy": _state(row, f.name, None, elem.name)})
+                    stage.add_interface("uniform", InterfaceEntry(
+                        name=f"{base}{'[i]' if dims else ''}.{f.name}", kind="uniform", type=str(f.type),
+                        builtin=f"{name}{'[i]' if dims else ''}.{f.name}",
+                        legacy=_state(row, f.name, None, elem.name)))
             _rename(stage, name, base, uses)
             continue
         if row.is_array:
             size = _array_size(stage, row, uses, program)
             stage.declare(f"uniform {prec}{elem} {base}[{size}];")
-            stage.add_interface("uniform", {"name": base, "kind": "uniform", "type": f"{elem}[{size}]",
-                                            "builtin": name, "legacy": row.legacy})
+            stage.add_interface("uniform", InterfaceEntry(name=base, kind="uniform", type=f"{elem}[{size}]",
+                                            builtin=name, legacy=row.legacy))
         else:
             stage.declare(f"uniform {prec}{elem} {base};")
-            stage.add_interface("uniform", {"name": base, "kind": "uniform", "type": str(elem),
-                                            "builtin": name, "legacy": row.legacy})
+            stage.add_interface("uniform", InterfaceEntry(name=base, kind="uniform", type=str(elem),
+                                            builtin=name, legacy=row.legacy))
         _rename(stage, name, base, uses)
     # struct type names spelled by the user (``gl_LightSourceParameters l``)
     for spec in stage.nodes(ast.TypeSpecifier):

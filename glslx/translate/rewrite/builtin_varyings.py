@@ -25,6 +25,7 @@ from ...ast import nodes as ast
 from ...builtins.variables import lookup_variable
 from ...version import GLSL_110
 from ..context import ProgramContext, StageContext
+from ..manifest import InterfaceEntry
 from ..plan import VaryingPlan
 
 #: vertex name -> (generated suffix, type, is a colour)
@@ -134,8 +135,8 @@ def builtin_varyings(stage: StageContext, program: ProgramContext) -> None:
         row = lookup_variable(legacy, GLSL_110, "vertex")
         builtin = legacy if word == "out" else FRAGMENT_NAME.get(legacy, legacy)
         stage.add_interface("output" if word == "out" else "input",
-                            {"name": new, "kind": "output" if word == "out" else "input", "type": kind,
-                             "builtin": builtin, "legacy": row.legacy if row else legacy})
+                            InterfaceEntry(name=new, kind="output" if word == "out" else "input", type=kind,
+                             builtin=builtin, legacy=row.legacy if row else legacy))
     if stage.stage == "vertex":
         for legacy in VERTEX_OUT:
             symbol = stage.builtin(legacy)

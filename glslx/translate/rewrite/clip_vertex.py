@@ -31,6 +31,7 @@ manifest's ``clip_planes`` says which way the program clips.
 from __future__ import annotations
 
 from ..context import ProgramContext, StageContext
+from ..manifest import InterfaceEntry
 from ..plan import ClipPlan
 
 CLIP_PLANES = 8
@@ -90,10 +91,10 @@ def clip_vertex(stage: StageContext, program: ProgramContext) -> None:
     if plan.method == "emulated":
         distances = plan.outputs
         stage.declare(f"out vec4 {distances}[{CLIP_PLANES // 4}];", "out")
-        stage.add_interface("output", {"name": distances, "kind": "output", "type": f"vec4[{CLIP_PLANES // 4}]",
-                                       "builtin": "gl_ClipVertex",
-                                       "legacy": f"distance to user clip plane i in {distances}[i / 4][i % 4] "
-                                                 "(emulated clipping)"})
+        stage.add_interface("output", InterfaceEntry(name=distances, kind="output", type=f"vec4[{CLIP_PLANES // 4}]",
+                                       builtin="gl_ClipVertex",
+                                       legacy=f"distance to user clip plane i in {distances}[i / 4][i % 4] "
+                                                 "(emulated clipping)"))
         if _defines_main(stage):
             for i in range(CLIP_PLANES):
                 stage.epilogue(f"{distances}[{i // 4}].{_COMPONENTS[i % 4]} = dot({planes}[{i}], {new});")
@@ -112,8 +113,8 @@ def _discard(stage: StageContext, plan: ClipPlan) -> None:
     distances = plan.outputs
     count = CLIP_PLANES // 4
     stage.declare(f"in vec4 {distances}[{count}];", "in")
-    stage.add_interface("input", {"name": distances, "kind": "input", "type": f"vec4[{count}]",
-                                  "builtin": "gl_ClipVertex",
-                                  "legacy": "interpolated user clip plane distances (emulated clipping)"})
+    stage.add_interface("input", InterfaceEntry(name=distances, kind="input", type=f"vec4[{count}]",
+                                  builtin="gl_ClipVertex",
+                                  legacy="interpolated user clip plane distances (emulated clipping)"))
     tests = " || ".join(f"any(lessThan({distances}[{i}], vec4(0.0)))" for i in range(count))
     stage.prologue(f"if ({tests}) discard;")

@@ -17,6 +17,7 @@ from __future__ import annotations
 from ...ast import nodes as ast
 from ...builtins.constants import constant_value
 from ..context import ProgramContext, StageContext
+from ..manifest import InterfaceEntry
 
 
 def _precision(stage: StageContext) -> str:
@@ -41,8 +42,8 @@ def frag_outputs(stage: StageContext, program: ProgramContext) -> None:
         stage.token("gl_FragColor", new)
         for use in color.uses:
             stage.replace(use.span, new, token="gl_FragColor")
-        entry = {"name": new, "kind": "output", "type": "vec4", "location": 0, "builtin": "gl_FragColor",
-                 "legacy": "color written to every draw buffer (now draw buffer 0)"}
+        entry = InterfaceEntry(name=new, kind="output", type="vec4", location=0, builtin="gl_FragColor",
+                 legacy="color written to every draw buffer (now draw buffer 0)")
         stage.add_interface("output", entry)
         _add_output(program, entry)
     if data is not None:
@@ -54,8 +55,8 @@ def frag_outputs(stage: StageContext, program: ProgramContext) -> None:
         stage.token("gl_FragDepthEXT", "gl_FragDepth")
 
 
-def _add_output(program: ProgramContext, entry: dict) -> None:
-    if all(e["name"] != entry["name"] for e in program.fragment_outputs):
+def _add_output(program: ProgramContext, entry: InterfaceEntry) -> None:
+    if all(e.name != entry.name for e in program.fragment_outputs):
         program.fragment_outputs.append(entry)
 
 
@@ -72,8 +73,8 @@ def _frag_data(stage: StageContext, program: ProgramContext, data, prec: str) ->
             new = program.fresh(f"glx_FragData{index}")
             stage.declare(f"layout(location = {index}) out {prec}vec4 {new};", "out")
             stage.replace(parent.span, new)
-            entry = {"name": new, "kind": "output", "type": "vec4", "location": index,
-                     "builtin": f"gl_FragData[{index}]", "legacy": f"color of draw buffer {index}"}
+            entry = InterfaceEntry(name=new, kind="output", type="vec4", location=index,
+                     builtin=f"gl_FragData[{index}]", legacy=f"color of draw buffer {index}")
             stage.add_interface("output", entry)
             _add_output(program, entry)
         return
@@ -83,7 +84,7 @@ def _frag_data(stage: StageContext, program: ProgramContext, data, prec: str) ->
     stage.token("gl_FragData", new)
     for use in data.uses:
         stage.replace(use.span, new, token="gl_FragData")
-    entry = {"name": new, "kind": "output", "type": f"vec4[{size}]", "location": 0, "builtin": "gl_FragData",
-             "legacy": "color of draw buffer i at location i"}
+    entry = InterfaceEntry(name=new, kind="output", type=f"vec4[{size}]", location=0, builtin="gl_FragData",
+             legacy="color of draw buffer i at location i")
     stage.add_interface("output", entry)
     _add_output(program, entry)

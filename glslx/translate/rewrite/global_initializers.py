@@ -33,7 +33,7 @@ STORAGE = {"const", "attribute", "varying", "uniform", "in", "out", "inout", "bu
 def global_initializers(stage: StageContext, program: ProgramContext) -> None:
     if program.target.NONCONSTANT_GLOBAL_INITIALIZERS or stage.language.MODERN_ES:
         return
-    renamed = {e["from"]: e["to"] for e in program.renamed}
+    renamed = {e.old: e.new for e in program.renamed}
     for decl in stage.unit.declarations:
         if not isinstance(decl, ast.VariableDeclaration) or STORAGE & set(decl.type.words):
             continue

@@ -35,6 +35,7 @@ from ...builtins.functions import lookup_functions
 from ...builtins.signatures import FunctionSignature
 from ...types import ArrayType, StructType
 from ..context import ProgramContext, StageContext
+from ..manifest import InterfaceEntry
 from .texture_calls import LEGACY, modern_name
 
 SAMPLERS = {"sampler1D": "sampler2D", "sampler1DShadow": "sampler2DShadow"}
@@ -139,10 +140,10 @@ def _sampler_paths(t, path: str):
 
 
 def _record_samplers(stage: StageContext, program: ProgramContext) -> None:
-    renamed = {e["from"]: e["to"] for e in program.renamed}
+    renamed = {e.old: e.new for e in program.renamed}
     for symbol in stage.analysis.user_globals("uniform"):
         for path, t in _sampler_paths(symbol.type, renamed.get(symbol.name, symbol.name)):
             declared = str(t)
             new = declared.replace("sampler1D", "sampler2D", 1)
-            stage.add_interface("uniform", {"name": path, "kind": "uniform", "type": new, "declared": declared,
-                                            "texture": TEXTURE_NOTE})
+            stage.add_interface("uniform", InterfaceEntry(name=path, kind="uniform", type=new, declared=declared,
+                                            texture=TEXTURE_NOTE))

@@ -26,7 +26,7 @@ from .global_initializers import _EQUALS
 def uniform_initializers(stage: StageContext, program: ProgramContext) -> None:
     if program.target.UNIFORM_INITIALIZERS:
         return
-    renamed = {e["from"]: e["to"] for e in program.renamed}
+    renamed = {e.old: e.new for e in program.renamed}
     values = program.plan.uniform_values
     for decl in stage.unit.declarations:
         if not isinstance(decl, ast.VariableDeclaration) or "uniform" not in decl.type.words:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from ...ast import nodes as ast
 from ..context import ProgramContext, StageContext
+from ..manifest import InterfaceEntry
 
 
 def varying_to_in_out(stage: StageContext, program: ProgramContext) -> None:
@@ -19,7 +20,7 @@ def varying_to_in_out(stage: StageContext, program: ProgramContext) -> None:
     word = "out" if stage.stage == "vertex" else "in"
     kind = "output" if stage.stage == "vertex" else "input"
     stage.token("varying", word)
-    renamed = {e["from"]: e["to"] for e in program.renamed}
+    renamed = {e.old: e.new for e in program.renamed}
     for decl in stage.unit.declarations:
         if not isinstance(decl, ast.VariableDeclaration) or "varying" not in decl.type.words:
             continue
@@ -30,5 +31,5 @@ def varying_to_in_out(stage: StageContext, program: ProgramContext) -> None:
                 stage.replace(q.span, word, token="varying")
         for declarator in decl.declarators:
             symbol = stage.analysis.symbol_of.get(declarator)
-            stage.add_interface(kind, {"name": renamed.get(declarator.name, declarator.name), "kind": kind,
-                                       "type": str(symbol.type) if symbol else None})
+            stage.add_interface(kind, InterfaceEntry(name=renamed.get(declarator.name, declarator.name), kind=kind,
+                                       type=str(symbol.type) if symbol else None))

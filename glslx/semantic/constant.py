@@ -608,13 +608,6 @@ def fold_field(value: ConstValue, name: str) -> ConstValue:
     raise ConstantError(f"a {t} has no field '{name}'")
 
 
-def fold_builtin(name: str, args: list[ConstValue], result_type: Type) -> Optional[ConstValue]:
-    """Fold a built-in function call; see :mod:`.constant_builtins`."""
-    from .constant_builtins import fold_builtin as fold
-
-    return fold(name, args, result_type)
-
-
 # ---------------------------------------------------------------------------
 # GLSL spelling
 

@@ -17,9 +17,10 @@ from ..types import (BOOL, ERROR_TYPE, FLOAT, INT, UINT, ArrayType, ScalarKind, 
 
 try:  # the folder is optional: without it constants are simply unknown
     from . import constant as _constant
+    from . import constant_builtins as _constant_builtins
     from .constant import ConstantError
 except ImportError:  # pragma: no cover
-    _constant = None
+    _constant = _constant_builtins = None
 
     class ConstantError(Exception):
         pass
@@ -65,7 +66,9 @@ class ExpressionChecks:
         if _constant is None:
             return
         try:
-            value = getattr(_constant, function)(*args)
+            # fold_builtin lives in constant_builtins (which builds on constant)
+            folder = getattr(_constant, function, None) or getattr(_constant_builtins, function)
+            value = folder(*args)
         except ConstantError as exc:
             self.warning("E200", node.span, f"constant expression cannot be evaluated: {exc}",
                          help="change the operands so the expression has a defined value")

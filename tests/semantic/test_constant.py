@@ -12,7 +12,6 @@ from glslx.semantic.constant import (
     ConstantError,
     ConstValue,
     fold_binary,
-    fold_builtin,
     fold_conditional,
     fold_constructor,
     fold_field,
@@ -23,7 +22,7 @@ from glslx.semantic.constant import (
     to_glsl,
     truthy,
 )
-from glslx.semantic.constant_builtins import foldable_builtins
+from glslx.semantic.constant_builtins import fold_builtin, foldable_builtins
 from glslx.types import (
     BOOL,
     DOUBLE,

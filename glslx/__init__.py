@@ -5,7 +5,7 @@
 False
 """
 
-__version__ = "0.1.0"
+from .about import __version__
 
 __all__ = ["parse", "check", "translate", "__version__"]
 

@@ -22,15 +22,11 @@ import os
 import sys
 from collections.abc import Sequence
 
-from . import __version__
+from .about import __version__
 from .config import OUTPUT_FORMATS
 from .stages import ALIASES, stage_from_filename
 
-EXIT_CLEAN, EXIT_FINDINGS, EXIT_USAGE = 0, 1, 2
-
-
-class UsageError(Exception):
-    """A problem with the command line, the configuration or the files named (exit 2)."""
+from .usage import EXIT_CLEAN, EXIT_FINDINGS, EXIT_USAGE, UsageError  # noqa: F401 - re-exported
 
 
 def _stage_arg(value: str) -> str:
@@ -552,7 +548,7 @@ def _main(argv: Sequence[str] | None, command: str | None) -> int:
         if args.command == "check" and args.watch:
             from .watch import watch
 
-            return watch(args, run_check)
+            return watch(args, run_check, _Settings)
         if args.command == "check":
             return run_check(args)
         if args.command == "rule":

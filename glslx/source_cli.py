@@ -34,7 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _usage(message: str):
-    from .cli import UsageError
+    from .usage import UsageError
 
     return UsageError(message)
 

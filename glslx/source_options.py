@@ -28,12 +28,13 @@ from __future__ import annotations
 
 import re
 
+from .codes import declare
 from .records import record
 from .version import DESKTOP_VERSIONS, ES_VERSIONS, Version
 
-CODES: dict[str, tuple[str, str]] = {
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "P080": ("es-dialect-detected", "a file without #version uses precision qualifiers: read as GLSL ES 1.00"),
-}
+})
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 

@@ -27,17 +27,18 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
+from .codes import declare
 from .records import field, record
 
 from .diagnostics import Diagnostic, Severity
 from .source import SourceFile, Span
 
-CODES: dict[str, tuple[str, str]] = {
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "W090": ("unused-suppression", "a suppression comment that silences nothing"),
     "W091": ("unknown-suppression-code", "a suppression comment names a code glslx does not have"),
     "W092": ("malformed-suppression", "a `glslx:` or `noqa` comment that cannot be parsed"),
     "W093": ("unmatched-enable", "`glslx: enable[...]` for a code that no `disable` turned off"),
-}
+})
 
 KINDS = ("ignore", "ignore-next-line", "disable", "enable", "file-ignore")
 

@@ -28,13 +28,14 @@ from __future__ import annotations
 import itertools
 import re
 
+from .codes import declare
 from .records import record
 from .source_options import OptionError, parse_define
 
-CODES: dict[str, tuple[str, str]] = {
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "P087": ("configurations-cut", "more macros select code than configurations are built for; the rest stay undefined"),
     "P088": ("never-active-lines", "lines that no configuration makes active"),
-}
+})
 
 MAX_CONFIGURATIONS = 64
 

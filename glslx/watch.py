@@ -24,15 +24,15 @@ def _stamp(path: str):
     return status.st_mtime_ns, status.st_size
 
 
-def watched_paths(args) -> list[str]:
-    """The given files, their programs' partners on disk and their configuration files."""
-    from .cli import _Settings
+def watched_paths(args, make_settings) -> list[str]:
+    """The given files, their programs' partners on disk and their configuration
+    files; ``make_settings(args)`` gives the check's configuration lookup."""
     from .link.grouping import group_files
     from .stages import stage_from_filename
 
     files = [(path, (args.stage or [None])[0] or stage_from_filename(path)) for path in args.files]
     paths = list(args.files)
-    settings = _Settings(args)
+    settings = make_settings(args)
     try:
         config_for = None if args.isolated else settings.config_for
         for group in group_files([(p, s) for p, s in files if s], one_program=args.program, config_for=config_for):
@@ -49,8 +49,8 @@ def watched_paths(args) -> list[str]:
     return list(dict.fromkeys(paths))
 
 
-def watch(args, run_check, *, poll: float = POLL_S, out=None) -> int:
-    from .cli import EXIT_CLEAN, EXIT_USAGE, UsageError
+def watch(args, run_check, make_settings, *, poll: float = POLL_S, out=None) -> int:
+    from .usage import EXIT_CLEAN, EXIT_USAGE, UsageError
 
     err = sys.stderr
     if "-" in (args.files or []):
@@ -65,7 +65,7 @@ def watch(args, run_check, *, poll: float = POLL_S, out=None) -> int:
                 run_check(args, out)
             except UsageError as error:
                 print(f"glslx: error: {error}", file=err)
-            paths = watched_paths(args)
+            paths = watched_paths(args, make_settings)
             stamps = {path: _stamp(path) for path in paths}
             print(f"[{time.strftime('%H:%M:%S')}] watching {len(paths)} file{'s' if len(paths) != 1 else ''} "
                   f"for changes (Ctrl-C to stop)", file=err, flush=True)

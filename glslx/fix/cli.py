@@ -32,7 +32,7 @@ def apply_and_write(args, inputs, check, out):
     """Run the passes and write (or show) the result.  Returns the outcome,
     an exit status when nothing more is to be printed (else None), and the
     stream the remaining report goes to."""
-    from ..cli import EXIT_CLEAN, EXIT_FINDINGS, UsageError
+    from ..usage import EXIT_CLEAN, EXIT_FINDINGS, UsageError
 
     outcome = fix_inputs(inputs, check, unsafe=args.unsafe_fixes)
     err = sys.stderr

@@ -7,7 +7,9 @@ summary, like the other phases' tables.
 
 from __future__ import annotations
 
-CODES: dict[str, tuple[str, str]] = {
+from ..codes import declare
+
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     # -- the vertex -> fragment interface (varyings) -----------------------
     "L001": ("varying-not-declared-in-vertex", "the fragment stage reads a varying the vertex stage does not declare"),
     "L002": ("varying-type-mismatch", "a varying has different types or array sizes in the two stages"),
@@ -41,4 +43,4 @@ CODES: dict[str, tuple[str, str]] = {
     "L051": ("varying-limit", "more varying floats/vectors than gl_MaxVaryingFloats/Vectors guarantees"),
     "L052": ("uniform-limit", "more uniform components/vectors than a stage's minimum guarantees"),
     "L053": ("sampler-limit", "more samplers than gl_Max(Vertex|Combined)TextureImageUnits guarantees"),
-}
+})

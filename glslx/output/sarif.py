@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import json
 
-from .. import __version__, code_pages
+from .. import code_pages
+from ..about import __version__
 from ..diagnostics import Diagnostic
 from .base import LEVELS, OutputContext, relative_uri, start_end
 

@@ -37,6 +37,7 @@ from ..records import record
 from functools import cache
 from types import ModuleType
 
+from ..codes import declare
 from ..diagnostics import Severity
 
 SECTIONS = ("What it does", "Why is this bad?", "Example", "Use instead", "Fix safety")
@@ -176,8 +177,16 @@ def _check_unique(rules: list[Rule]) -> None:
 
 @cache
 def all_rules() -> tuple[Rule, ...]:
-    """Every rule glslx has, sorted by code (discovered once per process)."""
-    return discover()
+    """Every rule glslx has, sorted by code (discovered once per process);
+    their codes are declared into :mod:`glslx.codes` on discovery."""
+    rules = discover()
+    declare(__name__, {rule.code: (rule.name, rule.summary) for rule in rules})
+    return rules
+
+
+def declare_codes() -> None:
+    """Declare the rules' codes (:func:`glslx.codes.all_codes` calls it)."""
+    all_rules()
 
 
 def rule_for(code_or_name: str) -> Rule | None:

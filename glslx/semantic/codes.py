@@ -7,7 +7,9 @@ summary; :func:`glslx.codes.all_codes` gathers it with the other phases.
 
 from __future__ import annotations
 
-CODES: dict[str, tuple[str, str]] = {
+from ..codes import declare
+
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     # -- names and scopes ------------------------------------------------
     "E001": ("undeclared-identifier", "a name is used but never declared"),
     "E002": ("redeclaration", "a name is declared twice in the same scope"),
@@ -101,4 +103,4 @@ CODES: dict[str, tuple[str, str]] = {
     "E200": ("constant-expression-error", "a constant expression cannot be evaluated (e.g. division by zero)"),
     # -- internal --------------------------------------------------------
     "E299": ("analysis-limit", "the checker gave up on a construct it cannot analyse (nesting too deep)"),
-}
+})

@@ -13,7 +13,7 @@ import asyncio
 from lsprotocol import types as lsp
 from pygls.lsp.server import LanguageServer
 
-from .. import __version__
+from ..about import __version__
 from . import features
 from .documents import Workspace, path_to_uri
 from .positions import Lines

@@ -29,6 +29,7 @@ from __future__ import annotations
 import os
 import re
 import _thread  # the lock alone; `threading` costs the hook start-up time
+from ..codes import declare
 from ..records import field, record
 
 from ..diagnostics import Diagnostic, DiagnosticSink
@@ -44,7 +45,7 @@ MAX_NESTING = 256
 MAX_TOKENS = 2_000_000
 MAX_SYNTAX_ERRORS = 50
 
-CODES: dict[str, tuple[str, str]] = {
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "S001": ("syntax-error", "a token that the grammar does not allow here"),
     "S002": ("invalid-token", "characters that do not form a GLSL token"),
     "S003": ("reserved-word", "a word the language version reserves for future use"),
@@ -52,7 +53,7 @@ CODES: dict[str, tuple[str, str]] = {
     "S005": ("invalid-octal-literal", "an octal integer literal with the digit 8 or 9"),
     "S006": ("too-many-syntax-errors", "parsing stopped after too many syntax errors"),
     "S007": ("integer-literal-out-of-range", "an integer literal that needs more than 32 bits"),
-}
+})
 
 _OPEN = frozenset(("LPAREN", "LSQB", "LBRACE"))
 _CLOSE = frozenset(("RPAREN", "RSQB", "RBRACE"))

@@ -28,17 +28,18 @@ from __future__ import annotations
 import os
 import re
 
+from ..codes import declare
 from ..source import Region, SourceFile, Span
 from .pp_lexer import Splicer
 
-CODES: dict[str, tuple[str, str]] = {
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "P081": ("include-not-found", "an `#include`d file is not found in the including file's directory or the include directories"),
     "P082": ("include-cycle", "a file includes itself, directly or through other files"),
     "P083": ("include-extension-not-enabled", "`#include` without `#extension GL_GOOGLE_include_directive` (or GL_ARB_shading_language_include)"),
     "P084": ("include-too-deep", "includes nest deeper, or read more text, than the limit"),
     "P085": ("invalid-include-directive", "a malformed `#include` directive"),
     "P086": ("include-not-text", "an `#include`d file or prelude is not GLSL text (binary, or too large)"),
-}
+})
 
 INCLUDE_EXTENSIONS = ("GL_GOOGLE_include_directive", "GL_ARB_shading_language_include")
 MAX_INCLUDE_DEPTH = 64

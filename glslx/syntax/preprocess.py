@@ -18,6 +18,7 @@ tokenized.  Errors are collected as diagnostics; nothing raises.
 from __future__ import annotations
 
 import re
+from ..codes import declare
 from ..records import record
 
 from ..diagnostics import DiagnosticSink
@@ -31,7 +32,7 @@ from .pp_lexer import TOKEN, Splicer, Tok, find_identifiers, tokenize_text
 from .pp_macros import Expander, LimitExceeded, Macro
 from .preprocessed import ExtensionDirective, Piece, Pragma, Preprocessed
 
-CODES: dict[str, tuple[str, str]] = {
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "P001": ("invalid-character", "a character outside the GLSL character set in active code"),
     "P002": ("unterminated-comment", "a `/*` comment is not closed before the end of the file"),
     "P003": ("misplaced-hash", "`#` or `##` outside a directive or macro body"),
@@ -72,7 +73,7 @@ CODES: dict[str, tuple[str, str]] = {
     "P072": ("conditional-too-deep", "`#if` groups nest deeper than the limit"),
     "P073": ("expression-too-deep", "a preprocessor expression nests deeper than the limit"),
     "P074": ("too-many-macro-parameters", "a macro has more parameters than the limit"),
-}
+})
 CODES.update(pp_include.CODES)
 
 

@@ -6,7 +6,9 @@ one of these and makes ``glslx translate`` exit 1.
 
 from __future__ import annotations
 
-CODES: dict[str, tuple[str, str]] = {
+from ..codes import declare
+
+CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "M001": ("untranslatable-shader", "the shader does not compile; it cannot be translated"),
     "M002": ("inactive-branch-not-translated", "not translated: legacy code in an inactive #if branch"),
     "M003": ("unexpanded-macro-not-translated", "not translated: legacy built-in in a macro that is never expanded"),
@@ -30,4 +32,4 @@ CODES: dict[str, tuple[str, str]] = {
     "M018": ("implicit-conversion-not-expressible", "a 1.20 implicit conversion the ES target cannot spell (an out argument, a macro)"),
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "
                                       "which the translation of this file cannot change"),
-}
+})

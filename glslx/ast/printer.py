@@ -18,6 +18,7 @@ from __future__ import annotations
 from types import GeneratorType
 
 from . import nodes as n
+from .visit import method_for
 
 # Binding strength: higher binds tighter.  Matches the expression chain of
 # grammar/glsl.lark (GLSL 1.10 §5.1 operator table).
@@ -136,7 +137,6 @@ class Printer:
     def __init__(self, indent: str = "    "):
         self.indent_unit = indent
         self.level = 0
-        self._methods: dict[type, object] = {}
 
     # -- driver
     def print(self, node: n.Node) -> str:
@@ -164,12 +164,10 @@ class Printer:
         return sent
 
     def _start(self, node: n.Node):
-        cls = type(node)
-        method = self._methods.get(cls)
+        method = method_for(type(self), type(node), "visit_")
         if method is None:
-            method = getattr(self, "visit_" + cls.__name__)
-            self._methods[cls] = method
-        return method(node)
+            raise AttributeError(f"{type(self).__name__} has no visit_{type(node).__name__}")
+        return method(self, node)
 
     @property
     def indent(self) -> str:

@@ -6,6 +6,11 @@
 operator).  :class:`NodeVisitor` dispatches to ``visit_<ClassName>`` like
 pycparser's ``NodeVisitor``; its :meth:`~NodeVisitor.generic_visit` recurses,
 so prefer :func:`walk` for whole-tree scans of untrusted input.
+
+:func:`method_for` is the one dispatch of glslx's tree walks: the method
+``<prefix><ClassName>`` of a walker class for a node class, looked up once.
+The visitor uses it with ``visit_``, the semantic checker with ``expr_`` and
+``stmt_``, the printer with ``visit_``.
 """
 
 from __future__ import annotations
@@ -15,6 +20,20 @@ from typing import Callable, Iterator
 from .nodes import Node
 
 _CHILD_FIELDS: dict[type, tuple[str, ...]] = {}
+
+#: (walker class, node class, prefix) -> the unbound method, or None
+_METHODS: dict[tuple[type, type, str], Callable | None] = {}
+
+
+def method_for(walker: type, node_class: type, prefix: str) -> Callable | None:
+    """The unbound method ``<prefix><node class name>`` of ``walker`` (None
+    when it has none), looked up once per (walker, node class, prefix)."""
+    key = (walker, node_class, prefix)
+    try:
+        return _METHODS[key]
+    except KeyError:
+        method = _METHODS[key] = getattr(walker, prefix + node_class.__name__, None)
+        return method
 
 
 def child_fields(cls: type) -> tuple[str, ...]:
@@ -53,17 +72,11 @@ class NodeVisitor:
     """Calls ``visit_<ClassName>(node)``, or :meth:`generic_visit` when the
     subclass has no such method."""
 
-    def __init__(self) -> None:
-        self._methods: dict[type, Callable[[Node], object]] = {}
-
     def visit(self, node: Node):
-        cls = type(node)
-        method = self._methods.get(cls) if hasattr(self, "_methods") else None
+        method = method_for(type(self), type(node), "visit_")
         if method is None:
-            method = getattr(self, "visit_" + cls.__name__, self.generic_visit)
-            if hasattr(self, "_methods"):
-                self._methods[cls] = method
-        return method(node)
+            return self.generic_visit(node)
+        return method(self, node)
 
     def generic_visit(self, node: Node) -> None:
         for child in iter_children(node):

@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import Optional
 
 from ..ast import nodes as ast
+from ..ast.visit import method_for
 from ..source import Span
 from ..types import (BOOL, ERROR_TYPE, FLOAT, INT, UINT, ArrayType, ScalarKind, StructType, Type,
                      can_implicitly_convert, matrix_of, vector_of)
@@ -31,9 +32,6 @@ _RESERVED_BEFORE_130 = ("%", "<<", ">>", "&", "|", "^")
 _ARITHMETIC = ("+", "-", "*", "/")
 
 
-#: ``expr`` dispatch: (checker class, node class) -> the unbound ``expr_*`` method or None.
-_DISPATCH: dict[tuple[type, type], object] = {}
-
 
 def _describe(t: Type) -> str:
     return "void" if t.is_void else f"`{t}`"
@@ -46,12 +44,7 @@ class ExpressionChecks:
     # Dispatch and constants
 
     def expr(self, node: ast.Expr) -> Type:
-        # The ``expr_<class name>`` method, looked up once per (checker class, node class).
-        key = (self.__class__, node.__class__)
-        try:
-            method = _DISPATCH[key]
-        except KeyError:
-            method = _DISPATCH[key] = getattr(self.__class__, "expr_" + node.__class__.__name__, None)
+        method = method_for(self.__class__, node.__class__, "expr_")
         if method is None:
             self.error("E101", node.span, f"`{type(node).__name__}` expressions are not supported here",
                        help="rewrite the expression with GLSL 1.x operators")

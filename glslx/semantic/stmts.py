@@ -9,14 +9,12 @@ from __future__ import annotations
 from typing import Optional
 
 from ..ast import nodes as ast
+from ..ast.visit import method_for
 from ..diagnostics import Label
 from ..types import BOOL, Type
 from . import returns
 from .analysis import FunctionInfo
 
-
-#: ``statement`` dispatch: (checker class, node class) -> the unbound ``stmt_*`` method or None.
-_DISPATCH: dict[tuple[type, type], object] = {}
 
 class StatementChecks:
     """Mixin of :class:`~glslx.semantic.checker.Checker`."""
@@ -87,12 +85,7 @@ class StatementChecks:
             self.statement(statement)
 
     def statement(self, node: ast.Stmt) -> None:
-        # The ``stmt_<class name>`` method, looked up once per (checker class, node class).
-        key = (self.__class__, node.__class__)
-        try:
-            method = _DISPATCH[key]
-        except KeyError:
-            method = _DISPATCH[key] = getattr(self.__class__, "stmt_" + node.__class__.__name__, None)
+        method = method_for(self.__class__, node.__class__, "stmt_")
         if method is not None:
             method(self, node)
 

@@ -11,15 +11,17 @@ from __future__ import annotations
 from typing import Optional
 
 from ..ast import nodes as ast
+from ..ast.visit import method_for
 from ..source import Span
 from ..types import (BOOL, ERROR_TYPE, FLOAT, INT, UINT, ArrayType, ScalarKind, StructType, Type,
                      can_implicitly_convert, matrix_of, vector_of)
 
 try:  # the folder is optional: without it constants are simply unknown
     from . import constant as _constant
+    from . import constant_builtins as _constant_builtins
     from .constant import ConstantError
 except ImportError:  # pragma: no cover
-    _constant = None
+    _constant = _constant_builtins = None
 
     class ConstantError(Exception):
         pass
@@ -29,9 +31,6 @@ _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
 _RESERVED_BEFORE_130 = ("%", "<<", ">>", "&", "|", "^")
 _ARITHMETIC = ("+", "-", "*", "/")
 
-
-#: ``expr`` dispatch: (checker class, node class) -> the unbound ``expr_*`` method or None.
-_DISPATCH: dict[tuple[type, type], object] = {}
 
 
 def _describe(t: Type) -> str:
@@ -45,12 +44,7 @@ class ExpressionChecks:
     # Dispatch and constants
 
     def expr(self, node: ast.Expr) -> Type:
-        # The ``expr_<class name>`` method, looked up once per (checker class, node class).
-        key = (self.__class__, node.__class__)
-        try:
-            method = _DISPATCH[key]
-        except KeyError:
-            method = _DISPATCH[key] = getattr(self.__class__, "expr_" + node.__class__.__name__, None)
+        method = method_for(self.__class__, node.__class__, "expr_")
         if method is None:
             self.error("E101", node.span, f"`{type(node).__name__}` expressions are not supported here",
                        help="rewrite the expression with GLSL 1.x operators")
@@ -65,7 +59,9 @@ class ExpressionChecks:
         if _constant is None:
             return
         try:
-            value = getattr(_constant, function)(*args)
+            # fold_builtin lives in constant_builtins (which builds on constant)
+            folder = getattr(_constant, function, None) or getattr(_constant_builtins, function)
+            value = folder(*args)
         except ConstantError as exc:
             self.warning("E200", node.span, f"constant expression cannot be evaluated: {exc}",
                          help="change the operands so the expression has a defined value")

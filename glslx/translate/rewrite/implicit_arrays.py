@@ -49,7 +49,7 @@ def implied_size(stage: StageContext, symbol) -> int:
 
 def _interface_sizes(program: ProgramContext) -> dict[str, int]:
     """Per uniform or varying name, the largest size any stage implies."""
-    cached = program.facts.get("implicit_array_sizes")
+    cached = program.plan.implicit_array_sizes
     if cached is not None:
         return cached
     sizes: dict[str, int] = {}
@@ -59,15 +59,12 @@ def _interface_sizes(program: ProgramContext) -> dict[str, int]:
                     and isinstance(symbol.type, ArrayType):
                 size = symbol.type.size or implied_size(stage, symbol)
                 sizes[symbol.name] = max(sizes.get(symbol.name, 0), size)
-    program.facts["implicit_array_sizes"] = sizes
+    program.plan.implicit_array_sizes = sizes
     return sizes
 
 
 def implicit_array_sizes(stage: StageContext, program: ProgramContext) -> None:
-    if not program.target.is_es:
-        return
-    source = stage.source_version
-    if source.is_es:
+    if program.target.IMPLICIT_ARRAY_SIZES or not stage.language.IMPLICIT_ARRAY_SIZES:
         return  # ES 1.00 has no implicit sizing either
     for symbol in stage.analysis.symbols:
         if symbol.kind != VARIABLE or not isinstance(symbol.type, ArrayType) or symbol.name.startswith("gl_"):

@@ -151,8 +151,29 @@ def pragma_directive(pp, tokens: list[Tok], span: Span, hash_pos: int, line_end:
     """GLSL 1.10 §3.3: "#pragma allows implementation dependent compiler
     control.  Tokens following #pragma are not subject to preprocessor macro
     expansion.  If an implementation does not recognize the tokens following
-    #pragma, then it will ignore that pragma."  All pragmas are recorded."""
+    #pragma, then it will ignore that pragma."  All pragmas are recorded.
+
+    The language defines "#pragma optimize(on)", "#pragma optimize(off)",
+    "#pragma debug(on)" and "#pragma debug(off)" (§3.3).  Any other form of
+    those two is one the implementation does not recognise: Mesa ignores it,
+    as the spec says, but glslang rejects it ("optimize pragma syntax is
+    incorrect"), so glslx warns (P090)."""
     pp.pragmas.append(Pragma(_rest_text(pp, tokens, line_end), span))
+    if len(tokens) >= 2 and tokens[1].text in ("optimize", "debug") and not _pragma_well_formed(tokens):
+        pp.warning(
+            "P090",
+            span,
+            f"malformed `#pragma {tokens[1].text}`: the language defines only `{tokens[1].text}(on)` and "
+            f"`{tokens[1].text}(off)`",
+            help=f"write `#pragma {tokens[1].text}(on)` or `#pragma {tokens[1].text}(off)`, or remove the line "
+                 "(some compilers reject this form, others ignore it)",
+        )
+
+
+def _pragma_well_formed(tokens: list[Tok]) -> bool:
+    """``NAME ( WORD )`` after ``pragma``, with nothing after it (the form
+    glslang accepts)."""
+    return len(tokens) == 5 and tokens[2].text == "(" and tokens[3].kind == "id" and tokens[4].text == ")"
 
 
 def extension_directive(pp, tokens: list[Tok], span: Span, hash_pos: int, line_end: int) -> None:

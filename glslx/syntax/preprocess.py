@@ -72,6 +72,7 @@ CODES: dict[str, tuple[str, str]] = {
     "P072": ("conditional-too-deep", "`#if` groups nest deeper than the limit"),
     "P073": ("expression-too-deep", "a preprocessor expression nests deeper than the limit"),
     "P074": ("too-many-macro-parameters", "a macro has more parameters than the limit"),
+    "P090": ("malformed-pragma", "`#pragma optimize` or `#pragma debug` not in the form `(on)` / `(off)`"),
 }
 CODES.update(pp_include.CODES)
 

@@ -263,3 +263,45 @@ def test_a_run_of_backslashes_ending_a_comment_line_translates(target):
            "/* gl_Vertex \\\\\n */\n")
     assert _codes(src) == []
     _linked({"a.frag": src}, target)
+
+
+# -- malformed #pragma optimize / debug (GLSL 1.10 §3.3; Mesa ignores it, glslang rejects it) ----------
+@pytest.mark.parametrize("pragma", ["optimize(off", "optimize(", "optimize", "debug(on", "optimize(on) extra"])
+def test_malformed_optimize_or_debug_pragma_is_a_warning(pragma):
+    assert _codes(f"#pragma {pragma}\nvoid main() {{ gl_FragColor = vec4(1.0); }}\n") == ["P090"]
+
+
+@pytest.mark.parametrize("pragma", ["optimize(off)", "debug ( on )", "STDGL invariant(all)", "STDGL invariant(all",
+                                    "once", "vendor_specific(("])
+def test_well_formed_or_unknown_pragma_is_accepted(pragma):
+    # "If an implementation does not recognize the tokens following #pragma,
+    # then it will ignore that pragma" (GLSL 1.10 §3.3)
+    assert _codes(f"#pragma {pragma}\nvoid main() {{ gl_FragColor = vec4(1.0); }}\n") == []
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_malformed_pragma_becomes_a_comment_in_the_translation(target):
+    src = "#pragma optimize(off\n#pragma optimize(off)\nvoid main() { gl_FragColor = vec4(1.0); }\n"
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert "// #pragma optimize(off\n" in out and "\n#pragma optimize(off)\n" in out
+
+
+# -- backslash-newline before #version (glslang does not splice there, even in 4.50) ---------------------
+@pytest.mark.parametrize("target", TARGETS)
+@pytest.mark.parametrize("src", [
+    "\ufeff\\\n#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+    "\\\n#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+    "\ufeff// c\n\\\n\\\r\n#version 120\r\nvoid main() { gl_FragColor = vec4(1.0); }\r\n",
+], ids=["after-a-byte-order-mark", "first-line", "after-a-comment-crlf"])
+def test_lone_backslash_line_before_version_translates(src, target):
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert "\\" not in out.split("#version")[0]
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_backslash_newline_inside_version_translates(target):
+    # the version rewrite and the splice of `#\` + newline used to overlap
+    # (an internal error, M006, in 3.30 and 4.10)
+    src = "\ufeff#\\\nversion 120\nvoid main()\n{ gl_FragColor = vec4(1.0); }\n"
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert out.startswith(f"#version {target}\n") and "\\" not in out

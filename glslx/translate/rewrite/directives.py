@@ -18,13 +18,22 @@
 * Extra tokens after ``#endif``, ``#else``, ``#ifdef NAME``, ``#ifndef
   NAME`` and ``#undef NAME``: glslx warns (P021) as C compilers do, but
   glslang rejects them in 3.30 and later, so they become a comment.
+* ``#pragma optimize`` and ``#pragma debug`` in a form other than
+  ``(on)``/``(off)``: GLSL 1.10 §3.3 "If an implementation does not
+  recognize the tokens following #pragma, then it will ignore that pragma",
+  and Mesa does; glslang rejects it, so glslx warns (P090) and the
+  translation makes the line a comment, which every compiler ignores.
 * Backslash-newline: "line continuation" is in GLSL 4.20 §3.2 and ES 3.00
   §3.1, not in 3.30 or 4.10 (glslang rejects it there).  glslx splices it
   in every version, as C does, so the translation writes the spliced
   meaning out: a continued ``//`` comment goes on as ``//`` on the next
   line, a continued directive is joined into one line (the newlines it
   spanned follow it, so later lines keep their numbers), and elsewhere the
-  backslash goes.
+  backslash goes.  Before ``#version`` and inside it this is done for every
+  target: "The #version directive must occur in a shader before anything
+  else, except for comments and white space" (GLSL 1.10 §3.3), and glslang
+  does not splice there (a lone backslash line before ``#version`` is
+  "#version must occur first in shader" even in 4.50).
 * A UTF-8 byte-order mark opening the file (skipped by the front end with
   note X007) is not written: glslang and drivers reject it.
 * Vertical tab and form feed: white space in GLSL 1.10 §3.1 ("the space
@@ -39,6 +48,7 @@ import re
 
 from ..context import ProgramContext, StageContext
 from ..edits import insertion
+from .version import leading_comments_end
 from ...source import Span
 
 _EOL = re.compile(r"\r?\n")
@@ -170,14 +180,28 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
             defined = source_es == "1"
             active = defined if keyword == "ifdef" else not defined
             stage.replace(Span(toks[1][0], toks[2][0] + len("GL_ES")), f"if {int(active)}")
+        if keyword == "pragma" and len(toks) > 2 and toks[2][1] in ("optimize", "debug") and not (
+                len(toks) == 6 and toks[3][1] == "(" and toks[5][1] == ")" and (toks[4][1][0].isalpha() or toks[4][1][0] == "_")):
+            stage.edits.append(insertion(toks[0][0], "// "))
         if keyword in _EXTRA_AFTER:
             rest = toks[2 + _EXTRA_AFTER[keyword]:]
             if rest:
                 stage.edits.append(insertion(rest[0][0], "// "))
+    version = stage.pp.version_span
     if program.target.HAS_LINE_CONTINUATION:
-        return
+        # glslang does not splice before `#version` ("#version must occur
+        # first in shader" after a lone `\` line), so what comes before it,
+        # and the directive itself, is written out in every target
+        limit = version.end if version is not None else leading_comments_end(text)
+        continuations = [c for c in continuations if c[0] < limit]
     ends = {}
     for offset, eol, context in continuations:
+        if version is not None and version.start <= offset < version.end:
+            # the version rewrite replaces the directive whole; the newlines
+            # it spanned follow it, so later lines keep their numbers
+            end = next((e for s, e in lines if s <= offset < e), version.end)
+            ends[end] = ends.get(end, "") + text[offset + 1:offset + 1 + eol]
+            continue
         if context in ("line-comment", "block-comment"):
             # a run of backslashes (`\\\\` + newline) goes whole: one left at the
             # end of the line would continue it again

@@ -305,3 +305,23 @@ def test_backslash_newline_inside_version_translates(target):
     src = "\ufeff#\\\nversion 120\nvoid main()\n{ gl_FragColor = vec4(1.0); }\n"
     out = _linked({"a.frag": src}, target)["a.frag"]
     assert out.startswith(f"#version {target}\n") and "\\" not in out
+
+
+# -- numbers glslang's scanner rejects outside active code (a macro body, a skipped group) -------------
+@pytest.mark.parametrize("target", TARGETS)
+@pytest.mark.parametrize("number", ["0x", "1e", "0xg", "08", "1.0e+", ".5e", "4294967296", "040000000000"])
+def test_malformed_number_in_an_unused_macro_or_a_skipped_group_is_neutralised(number, target):
+    src = (f"#define UNUSED {number} \\\n + 2\n#if 0\nint i = {number};\n#endif\n"
+           "void main() { gl_FragColor = vec4(1.0); }\n")
+    assert _codes(src) == []
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert number not in out.replace("#version 300 es", "")
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_valid_numbers_in_skipped_groups_and_macros_are_kept(target):
+    src = ("#define A 0x1p\n#define B 09.5\n#if 0\nfloat f = 1.0e400 + 1.5f + 08e1; int i = 0xFFFFFFFF + 037777777777;\n#endif\n"
+           "void main() { gl_FragColor = vec4(1.0); }\n")
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    for number in ("0x1p", "09.5", "1.0e400", "1.5f", "08e1", "0xFFFFFFFF", "037777777777"):
+        assert number in out, number

@@ -11,10 +11,14 @@
   GLSL, so a translation between them would switch ``#ifdef GL_ES``
   branches; the test is written as the source evaluated it (``#ifdef
   GL_ES`` -> ``#if 0`` for a desktop source, ``defined(GL_ES)`` -> ``0``).
-* An integer literal beyond 32 bits in a directive: in active text glslx
-  reports it (S007, P037, P060); in a skipped group it has no meaning, but
-  glslang rejects it there too ("numeric literal too big"), so it becomes
-  ``0``.
+* A number glslang's scanner rejects in a directive or a skipped group:
+  an integer literal beyond 32 bits ("numeric literal too big"), ``0x``
+  without a digit, an octal literal with an 8 or 9, an exponent without a
+  digit (``1e``, ``1.0e+``).  GLSL 1.10 §3.3 has the preprocessor work on
+  tokens, and a group a conditional excludes, or a macro body never
+  expanded, has no meaning; glslx reports such a number only where it
+  reaches the compiler (S001, S007, P033, P037, P060), but glslang rejects
+  it anywhere outside a comment, so it becomes ``0``.
 * Extra tokens after ``#endif``, ``#else``, ``#ifdef NAME``, ``#ifndef
   NAME`` and ``#undef NAME``: glslx warns (P021) as C compilers do, but
   glslang rejects them in 3.30 and later, so they become a comment.
@@ -122,14 +126,44 @@ def scan(text: str):
     return continuations, comments, directives, odd_spaces
 
 
-_INTEGER = re.compile(r"(?:0[xX]([0-9a-fA-F]+)|(0[0-7]*)|([1-9][0-9]*))[uU]?\Z")
+# a preprocessing number (as in C): what glslx's preprocessor reads as one token
+_PP_NUMBER = re.compile(r"(?<![A-Za-z0-9_.])\.?[0-9](?:[eE][+-]|[A-Za-z0-9_.])*")
+_DIGITS = re.compile(r"([0-9]*)(\.[0-9]*)?")
+_EXPONENT = re.compile(r"[eE][+-]?([0-9]*)")
+_HEX = re.compile(r"[0-9a-fA-F]*")
 
 
-def _integer(word: str) -> int | None:
-    m = _INTEGER.match(word)
-    if m is None:
-        return None
-    return int(m.group(1), 16) if m.group(1) else int(m.group(2), 8) if m.group(2) else int(m.group(3))
+def glslang_rejects_number(word: str) -> bool:
+    """Whether glslang's scanner rejects the number that ``word`` (a
+    preprocessing number) starts with, wherever it stands outside a
+    comment (a skipped group and a macro body included): ``0x`` without a
+    digit, a hexadecimal, octal or decimal integer beyond 32 bits, an octal
+    literal with an 8 or 9, an exponent without a digit."""
+    if word[:2] in ("0x", "0X"):
+        digits = _HEX.match(word, 2).group()
+        return not digits or int(digits, 16) > 0xFFFFFFFF
+    m = _DIGITS.match(word)
+    whole, fraction = m.group(1), m.group(2)
+    if word[m.end():m.end() + 1] in ("e", "E"):
+        return not _EXPONENT.match(word, m.end()).group(1)
+    if fraction is not None or not whole:
+        return False
+    if whole.startswith("0"):
+        return any(c in "89" for c in whole) or int(whole, 8) > 0xFFFFFFFF
+    return int(whole) > 0xFFFFFFFF
+
+
+def _neutralise_numbers(stage: StageContext, text: str, regions, comments) -> None:
+    """Write ``0`` for each number glslang rejects in ``regions`` (directive
+    lines and skipped groups, as ``(start, end)`` offsets) outside comments."""
+    done = set()
+    for start, end in regions:
+        for m in _PP_NUMBER.finditer(text, start, end):
+            if m.start() in done or any(a <= m.start() < b for a, b in comments):
+                continue
+            done.add(m.start())
+            if glslang_rejects_number(m.group()):
+                stage.replace(Span(m.start(), m.end()), "0")
 
 
 def _tokens(text: str, start: int, end: int, comments, continuations):
@@ -153,15 +187,12 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
     source_number = str(stage.source_version.number)
     source_es = "1" if stage.source_version.is_es else "0"
     gl_es_changes = stage.source_version.is_es != program.target.is_es
+    _neutralise_numbers(stage, text, sorted(lines + list(stage.pp.skipped)), comments)
     for start, end in lines:
         toks = _tokens(text, start, end, comments, continuations)
         if len(toks) < 2 or toks[0][1] != "#":
             continue
         keyword = toks[1][1]
-        for offset, word in toks[1:]:
-            value = _integer(word)
-            if value is not None and value > 0xFFFFFFFF:
-                stage.replace(Span(offset, offset + len(word)), "0")
         if keyword in ("if", "elif"):
             rest = toks[2:]
             for k, (offset, word) in enumerate(rest):

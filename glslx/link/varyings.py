@@ -108,11 +108,19 @@ def _qualifier_mismatches(program, name, vert, frag) -> list[Diagnostic]:
     another shader, the invariant keyword has to be used in both shaders, or
     a link error will result." (ES 1.00 §4.6.1 says the same.)  ``centroid``
     (GLSL 1.20 §4.3.6) must match as well: a varying is sampled either at
-    the pixel centre or inside the primitive, not both."""
+    the pixel centre or inside the primitive, not both.
+
+    From GLSL ES 3.00 and GLSL 4.30 on "only outputs can be declared as
+    invariant, an invariant output from one shader stage will still match an
+    input of a subsequent stage without the input being declared as
+    invariant" (ES 3.00 §4.6.1, 4.30 §4.6.1): ``invariant`` need not match."""
     found = []
+    version = program.version
+    outputs_only = version is not None and (version.is_es and version.number >= 300
+                                            or version.is_desktop and version.number >= 430)
     for word, code in (("invariant", "L005"), ("centroid", "L006")):
         in_vert, in_frag = word in vert.qualifiers, word in frag.qualifiers
-        if in_vert == in_frag:
+        if in_vert == in_frag or (word == "invariant" and outputs_only):
             continue
         where, missing = ("vertex", "fragment") if in_vert else ("fragment", "vertex")
         found.append(error(

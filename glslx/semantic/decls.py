@@ -597,7 +597,10 @@ class DeclarationChecks:
                         self.error("E038", ident.span, f"`{ident.name}` is used before it is declared invariant",
                                    help="put the invariant declaration before the first use",
                                    labels=[Label(symbol.uses[0].span, "first used here")])
-                elif symbol.storage not in ("varying", "out"):
+                elif symbol.storage not in ("varying", "out") and not (
+                        symbol.storage == "in" and self.stage == "fragment"):
+                    # as for the declaration form: a fragment input (the
+                    # varying's other end, GLSL 1.30 §4.3.4) may be invariant
                     self.error("E038", ident.span, f"`{ident.name}` is not a varying or output",
                                help="only varyings and shader outputs can be invariant")
                 elif any(u for u in symbol.uses):

@@ -35,6 +35,11 @@ class Target:
     #: GLSL 1.20 §4.1.10 and 3.30 convert int -> float implicitly; ES 3.00
     #: §4.1.10: "There are no implicit conversions between types."
     IMPLICIT_CONVERSIONS = True
+    #: ``invariant`` on a fragment input: GLSL 1.20 §4.6.1 requires it to
+    #: match the vertex output's; ES 3.00 §4.6.1 and GLSL 4.30 §4.6.1 "Only
+    #: variables output from a shader can be candidates for invariance"
+    #: (glslang rejects an invariant input in 4.50 and ES 3.00).
+    INVARIANT_INPUTS = True
 
     @property
     def version(self) -> Version:
@@ -89,6 +94,7 @@ class Glsl410Core(Target):
 class Glsl450Core(Target):
     VERSION = Version(450, "core")
     HAS_LINE_CONTINUATION = True
+    INVARIANT_INPUTS = False
 
 
 class Essl300(Target):
@@ -100,6 +106,7 @@ class Essl300(Target):
     HAS_TEXTURE_RECT = False
     HAS_LINE_CONTINUATION = True
     IMPLICIT_CONVERSIONS = False
+    INVARIANT_INPUTS = False
     # GLSL ES 3.00 §3.8 "reserved for future use" (beyond the desktop 3.30 list)
     EXTRA_RESERVED = (
         "coherent volatile restrict readonly writeonly resource atomic_uint noperspective patch sample "

@@ -325,3 +325,33 @@ def test_valid_numbers_in_skipped_groups_and_macros_are_kept(target):
     out = _linked({"a.frag": src}, target)["a.frag"]
     for number in ("0x1p", "09.5", "1.0e400", "1.5f", "08e1", "0xFFFFFFFF", "037777777777"):
         assert number in out, number
+
+
+# -- invariant fragment inputs (ES 3.00 §4.6.1, GLSL 4.30 §4.6.1: only outputs can be invariant) -----
+INVARIANT_VERT = ("#version 120\ninvariant varying vec3 normal;\nvarying vec2 uv;\ninvariant uv;\n"
+                  "void main() { normal = gl_Normal; uv = gl_MultiTexCoord0.xy; gl_Position = ftransform(); }\n")
+INVARIANT_FRAG = ("#version 120\ninvariant varying vec3 normal;\nvarying vec2 uv;\ninvariant uv;\n"
+                  "void main() { gl_FragColor = vec4(normal, uv.x); }\n")
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_invariant_fragment_inputs_translate(target):
+    assert _codes(INVARIANT_VERT, "vertex") == [] and _codes(INVARIANT_FRAG) == []
+    out = _linked({"a.vert": INVARIANT_VERT, "a.frag": INVARIANT_FRAG}, target)
+    assert "invariant out vec3 normal;" in out["a.vert"] and "invariant uv;" in out["a.vert"]
+    keeps = target in ("330 core", "410 core")
+    assert ("invariant in vec3 normal;" in out["a.frag"]) == keeps
+    assert ("invariant uv;" in out["a.frag"]) == keeps
+    assert ("invariant" in out["a.frag"]) == keeps
+
+
+def test_invariant_still_has_to_match_in_120():
+    frag = INVARIANT_FRAG.replace("invariant varying", "varying")
+    assert [d.code for d in check({"a.vert": INVARIANT_VERT, "a.frag": frag})] == ["L005"]
+
+
+def test_invariant_statement_on_a_fragment_input_is_accepted_in_330():
+    # the translation of `invariant uv;` (1.20) in a fragment shader; glslang
+    # accepts it in 3.30 and 4.10, as the declaration form `invariant in`
+    src = "#version 330\nin vec4 x;\ninvariant x;\nout vec4 c;\nvoid main() { c = x; }\n"
+    assert _codes(src) == []

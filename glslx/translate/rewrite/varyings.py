@@ -4,7 +4,14 @@ GLSL 1.30 §4.3.4-4.3.6: "The varying keyword is deprecated"; a vertex
 output is declared ``out``, the matching fragment input ``in``, and "the
 names must match" as before (GLSL 1.50 §4.3.4), so declarations keep their
 names and the stages stay matched.  ``centroid`` and ``invariant`` stay
-where they were (``centroid varying`` -> ``centroid out``).
+where they were (``centroid varying`` -> ``centroid out``), except
+``invariant`` on a fragment input in a target where "Only variables output
+from a shader can be candidates for invariance.  ...  As only outputs can
+be declared as invariant, an invariant output from one shader stage will
+still match an input of a subsequent stage without the input being declared
+as invariant" (GLSL ES 3.00 §4.6.1; GLSL 4.30 §4.6.1 says the same): there
+it goes, from the declaration (``invariant varying vec3 n;`` -> ``in vec3
+n;``) and as a statement (``invariant n;``), and the vertex output keeps it.
 """
 
 from __future__ import annotations
@@ -19,6 +26,9 @@ def varying_to_in_out(stage: StageContext, program: ProgramContext) -> None:
     word = "out" if stage.stage == "vertex" else "in"
     kind = "output" if stage.stage == "vertex" else "input"
     stage.token("varying", word)
+    drop_invariant = stage.stage == "fragment" and not program.target.INVARIANT_INPUTS
+    if drop_invariant:
+        _drop_invariant_inputs(stage)
     renamed = {e["from"]: e["to"] for e in program.renamed}
     for decl in stage.unit.declarations:
         if not isinstance(decl, ast.VariableDeclaration) or "varying" not in decl.type.words:
@@ -28,7 +38,37 @@ def varying_to_in_out(stage: StageContext, program: ProgramContext) -> None:
         for q in decl.type.qualifiers:
             if isinstance(q, ast.Qualifier) and q.word == "varying":
                 stage.replace(q.span, word, token="varying")
+            elif isinstance(q, ast.Qualifier) and q.word == "invariant" and drop_invariant:
+                _remove_word(stage, q.span)
         for declarator in decl.declarators:
             symbol = stage.analysis.symbol_of.get(declarator)
             stage.add_interface(kind, {"name": renamed.get(declarator.name, declarator.name), "kind": kind,
                                        "type": str(symbol.type) if symbol else None})
+
+
+_FRAGMENT_OUTPUTS = ("gl_FragColor", "gl_FragData", "gl_FragDepth")
+
+
+def _drop_invariant_inputs(stage: StageContext) -> None:
+    """``invariant NAME, ...;`` statements naming fragment inputs go (an
+    ``invariant`` spelled by a macro too)."""
+    stage.token("invariant", "")
+    for decl in stage.unit.declarations:
+        if not isinstance(decl, ast.QualifierDeclaration) or not decl.names:
+            continue
+        words = [q.word for q in decl.qualifiers if isinstance(q, ast.Qualifier)]
+        if words != ["invariant"] or len(words) != len(decl.qualifiers):
+            continue
+        if any(n.name in _FRAGMENT_OUTPUTS for n in decl.names):
+            continue
+        stage.replace(decl.span, "")
+
+
+def _remove_word(stage: StageContext, span) -> None:
+    """Remove the qualifier at ``span`` and the blanks after it."""
+    end = span.end
+    text = stage.text
+    if span.expansion is None:
+        while end < len(text) and text[end] in " \t":
+            end += 1
+    stage.replace(type(span)(span.start, end) if span.expansion is None else span, "")

@@ -292,10 +292,11 @@ def test_malformed_pragma_becomes_a_comment_in_the_translation(target):
     "\ufeff\\\n#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n",
     "\\\n#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n",
     "\ufeff// c\n\\\n\\\r\n#version 120\r\nvoid main() { gl_FragColor = vec4(1.0); }\r\n",
-], ids=["after-a-byte-order-mark", "first-line", "after-a-comment-crlf"])
-def test_lone_backslash_line_before_version_translates(src, target):
+    "#version 110\\\n\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+], ids=["after-a-byte-order-mark", "first-line", "after-a-comment-crlf", "ending-the-version-line"])
+def test_backslash_newline_before_or_ending_version_is_written_out(src, target):
     out = _linked({"a.frag": src}, target)["a.frag"]
-    assert "\\" not in out.split("#version")[0]
+    assert "\\" not in out
 
 
 @pytest.mark.parametrize("target", TARGETS)

@@ -223,7 +223,10 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
         # glslang does not splice before `#version` ("#version must occur
         # first in shader" after a lone `\` line), so what comes before it,
         # and the directive itself, is written out in every target
-        limit = version.end if version is not None else leading_comments_end(text)
+        limit = leading_comments_end(text)
+        if version is not None:
+            end = next((e for s, e in lines if s <= version.start < e), version.end)
+            limit = max(version.end, end)
         continuations = [c for c in continuations if c[0] < limit]
     ends = {}
     for offset, eol, context in continuations:

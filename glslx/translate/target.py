@@ -71,6 +71,11 @@ class Target:
         GLSL ES ``es`` (``None``: never) is core in this target."""
         first = (desktop, es)[self.CORE_COLUMN]
         return first is not None and self.VERSION.number >= first
+    #: ``invariant`` on a fragment input: GLSL 1.20 §4.6.1 requires it to
+    #: match the vertex output's; ES 3.00 §4.6.1 and GLSL 4.30 §4.6.1 "Only
+    #: variables output from a shader can be candidates for invariance"
+    #: (glslang rejects an invariant input in 4.50 and ES 3.00).
+    INVARIANT_INPUTS = True
 
     @property
     def version(self) -> Version:
@@ -125,6 +130,7 @@ class Glsl410Core(Target):
 class Glsl450Core(Target):
     VERSION = Version(450, "core")
     HAS_LINE_CONTINUATION = True
+    INVARIANT_INPUTS = False
 
 
 class Essl300(Target):
@@ -144,6 +150,7 @@ class Essl300(Target):
     VERSION_ON_FIRST_LINE = True
     ONE_SHADER_PER_STAGE = True
     CORE_COLUMN = 1
+    INVARIANT_INPUTS = False
     # GLSL ES 3.00 §3.8 "reserved for future use" (beyond the desktop 3.30 list)
     EXTRA_RESERVED = (
         "coherent volatile restrict readonly writeonly resource atomic_uint noperspective patch sample "

@@ -263,3 +263,96 @@ def test_a_run_of_backslashes_ending_a_comment_line_translates(target):
            "/* gl_Vertex \\\\\n */\n")
     assert _codes(src) == []
     _linked({"a.frag": src}, target)
+
+
+# -- malformed #pragma optimize / debug (GLSL 1.10 §3.3; Mesa ignores it, glslang rejects it) ----------
+@pytest.mark.parametrize("pragma", ["optimize(off", "optimize(", "optimize", "debug(on", "optimize(on) extra"])
+def test_malformed_optimize_or_debug_pragma_is_a_warning(pragma):
+    assert _codes(f"#pragma {pragma}\nvoid main() {{ gl_FragColor = vec4(1.0); }}\n") == ["P090"]
+
+
+@pytest.mark.parametrize("pragma", ["optimize(off)", "debug ( on )", "STDGL invariant(all)", "STDGL invariant(all",
+                                    "once", "vendor_specific(("])
+def test_well_formed_or_unknown_pragma_is_accepted(pragma):
+    # "If an implementation does not recognize the tokens following #pragma,
+    # then it will ignore that pragma" (GLSL 1.10 §3.3)
+    assert _codes(f"#pragma {pragma}\nvoid main() {{ gl_FragColor = vec4(1.0); }}\n") == []
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_malformed_pragma_becomes_a_comment_in_the_translation(target):
+    src = "#pragma optimize(off\n#pragma optimize(off)\nvoid main() { gl_FragColor = vec4(1.0); }\n"
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert "// #pragma optimize(off\n" in out and "\n#pragma optimize(off)\n" in out
+
+
+# -- backslash-newline before #version (glslang does not splice there, even in 4.50) ---------------------
+@pytest.mark.parametrize("target", TARGETS)
+@pytest.mark.parametrize("src", [
+    "\ufeff\\\n#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+    "\\\n#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+    "\ufeff// c\n\\\n\\\r\n#version 120\r\nvoid main() { gl_FragColor = vec4(1.0); }\r\n",
+    "#version 110\\\n\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+], ids=["after-a-byte-order-mark", "first-line", "after-a-comment-crlf", "ending-the-version-line"])
+def test_backslash_newline_before_or_ending_version_is_written_out(src, target):
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert "\\" not in out
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_backslash_newline_inside_version_translates(target):
+    # the version rewrite and the splice of `#\` + newline used to overlap
+    # (an internal error, M006, in 3.30 and 4.10)
+    src = "\ufeff#\\\nversion 120\nvoid main()\n{ gl_FragColor = vec4(1.0); }\n"
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert out.startswith(f"#version {target}\n") and "\\" not in out
+
+
+# -- numbers glslang's scanner rejects outside active code (a macro body, a skipped group) -------------
+@pytest.mark.parametrize("target", TARGETS)
+@pytest.mark.parametrize("number", ["0x", "1e", "0xg", "08", "1.0e+", ".5e", "4294967296", "040000000000"])
+def test_malformed_number_in_an_unused_macro_or_a_skipped_group_is_neutralised(number, target):
+    src = (f"#define UNUSED {number} \\\n + 2\n#if 0\nint i = {number};\n#endif\n"
+           "void main() { gl_FragColor = vec4(1.0); }\n")
+    assert _codes(src) == []
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert number not in out.replace("#version 300 es", "")
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_valid_numbers_in_skipped_groups_and_macros_are_kept(target):
+    src = ("#define A 0x1p\n#define B 09.5\n#if 0\nfloat f = 1.0e400 + 1.5f + 08e1; int i = 0xFFFFFFFF + 037777777777;\n#endif\n"
+           "void main() { gl_FragColor = vec4(1.0); }\n")
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    for number in ("0x1p", "09.5", "1.0e400", "1.5f", "08e1", "0xFFFFFFFF", "037777777777"):
+        assert number in out, number
+
+
+# -- invariant fragment inputs (ES 3.00 §4.6.1, GLSL 4.30 §4.6.1: only outputs can be invariant) -----
+INVARIANT_VERT = ("#version 120\ninvariant varying vec3 normal;\nvarying vec2 uv;\ninvariant uv;\n"
+                  "void main() { normal = gl_Normal; uv = gl_MultiTexCoord0.xy; gl_Position = ftransform(); }\n")
+INVARIANT_FRAG = ("#version 120\ninvariant varying vec3 normal;\nvarying vec2 uv;\ninvariant uv;\n"
+                  "void main() { gl_FragColor = vec4(normal, uv.x); }\n")
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_invariant_fragment_inputs_translate(target):
+    assert _codes(INVARIANT_VERT, "vertex") == [] and _codes(INVARIANT_FRAG) == []
+    out = _linked({"a.vert": INVARIANT_VERT, "a.frag": INVARIANT_FRAG}, target)
+    assert "invariant out vec3 normal;" in out["a.vert"] and "invariant uv;" in out["a.vert"]
+    keeps = target in ("330 core", "410 core")
+    assert ("invariant in vec3 normal;" in out["a.frag"]) == keeps
+    assert ("invariant uv;" in out["a.frag"]) == keeps
+    assert ("invariant" in out["a.frag"]) == keeps
+
+
+def test_invariant_still_has_to_match_in_120():
+    frag = INVARIANT_FRAG.replace("invariant varying", "varying")
+    assert [d.code for d in check({"a.vert": INVARIANT_VERT, "a.frag": frag})] == ["L005"]
+
+
+def test_invariant_statement_on_a_fragment_input_is_accepted_in_330():
+    # the translation of `invariant uv;` (1.20) in a fragment shader; glslang
+    # accepts it in 3.30 and 4.10, as the declaration form `invariant in`
+    src = "#version 330\nin vec4 x;\ninvariant x;\nout vec4 c;\nvoid main() { c = x; }\n"
+    assert _codes(src) == []

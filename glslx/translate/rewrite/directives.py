@@ -11,20 +11,33 @@
   GLSL, so a translation between them would switch ``#ifdef GL_ES``
   branches; the test is written as the source evaluated it (``#ifdef
   GL_ES`` -> ``#if 0`` for a desktop source, ``defined(GL_ES)`` -> ``0``).
-* An integer literal beyond 32 bits in a directive: in active text glslx
-  reports it (S007, P037, P060); in a skipped group it has no meaning, but
-  glslang rejects it there too ("numeric literal too big"), so it becomes
-  ``0``.
+* A number glslang's scanner rejects in a directive or a skipped group:
+  an integer literal beyond 32 bits ("numeric literal too big"), ``0x``
+  without a digit, an octal literal with an 8 or 9, an exponent without a
+  digit (``1e``, ``1.0e+``).  GLSL 1.10 §3.3 has the preprocessor work on
+  tokens, and a group a conditional excludes, or a macro body never
+  expanded, has no meaning; glslx reports such a number only where it
+  reaches the compiler (S001, S007, P033, P037, P060), but glslang rejects
+  it anywhere outside a comment, so it becomes ``0``.
 * Extra tokens after ``#endif``, ``#else``, ``#ifdef NAME``, ``#ifndef
   NAME`` and ``#undef NAME``: glslx warns (P021) as C compilers do, but
   glslang rejects them in 3.30 and later, so they become a comment.
+* ``#pragma optimize`` and ``#pragma debug`` in a form other than
+  ``(on)``/``(off)``: GLSL 1.10 §3.3 "If an implementation does not
+  recognize the tokens following #pragma, then it will ignore that pragma",
+  and Mesa does; glslang rejects it, so glslx warns (P090) and the
+  translation makes the line a comment, which every compiler ignores.
 * Backslash-newline: "line continuation" is in GLSL 4.20 §3.2 and ES 3.00
   §3.1, not in 3.30 or 4.10 (glslang rejects it there).  glslx splices it
   in every version, as C does, so the translation writes the spliced
   meaning out: a continued ``//`` comment goes on as ``//`` on the next
   line, a continued directive is joined into one line (the newlines it
   spanned follow it, so later lines keep their numbers), and elsewhere the
-  backslash goes.
+  backslash goes.  Before ``#version`` and inside it this is done for every
+  target: "The #version directive must occur in a shader before anything
+  else, except for comments and white space" (GLSL 1.10 §3.3), and glslang
+  does not splice there (a lone backslash line before ``#version`` is
+  "#version must occur first in shader" even in 4.50).
 * A UTF-8 byte-order mark opening the file (skipped by the front end with
   note X007) is not written: glslang and drivers reject it.
 * Vertical tab and form feed: white space in GLSL 1.10 §3.1 ("the space
@@ -39,6 +52,7 @@ import re
 
 from ..context import ProgramContext, StageContext
 from ..edits import insertion
+from .version import leading_comments_end
 from ...source import Span
 
 _EOL = re.compile(r"\r?\n")
@@ -112,14 +126,44 @@ def scan(text: str):
     return continuations, comments, directives, odd_spaces
 
 
-_INTEGER = re.compile(r"(?:0[xX]([0-9a-fA-F]+)|(0[0-7]*)|([1-9][0-9]*))[uU]?\Z")
+# a preprocessing number (as in C): what glslx's preprocessor reads as one token
+_PP_NUMBER = re.compile(r"(?<![A-Za-z0-9_.])\.?[0-9](?:[eE][+-]|[A-Za-z0-9_.])*")
+_DIGITS = re.compile(r"([0-9]*)(\.[0-9]*)?")
+_EXPONENT = re.compile(r"[eE][+-]?([0-9]*)")
+_HEX = re.compile(r"[0-9a-fA-F]*")
 
 
-def _integer(word: str) -> int | None:
-    m = _INTEGER.match(word)
-    if m is None:
-        return None
-    return int(m.group(1), 16) if m.group(1) else int(m.group(2), 8) if m.group(2) else int(m.group(3))
+def glslang_rejects_number(word: str) -> bool:
+    """Whether glslang's scanner rejects the number that ``word`` (a
+    preprocessing number) starts with, wherever it stands outside a
+    comment (a skipped group and a macro body included): ``0x`` without a
+    digit, a hexadecimal, octal or decimal integer beyond 32 bits, an octal
+    literal with an 8 or 9, an exponent without a digit."""
+    if word[:2] in ("0x", "0X"):
+        digits = _HEX.match(word, 2).group()
+        return not digits or int(digits, 16) > 0xFFFFFFFF
+    m = _DIGITS.match(word)
+    whole, fraction = m.group(1), m.group(2)
+    if word[m.end():m.end() + 1] in ("e", "E"):
+        return not _EXPONENT.match(word, m.end()).group(1)
+    if fraction is not None or not whole:
+        return False
+    if whole.startswith("0"):
+        return any(c in "89" for c in whole) or int(whole, 8) > 0xFFFFFFFF
+    return int(whole) > 0xFFFFFFFF
+
+
+def _neutralise_numbers(stage: StageContext, text: str, regions, comments) -> None:
+    """Write ``0`` for each number glslang rejects in ``regions`` (directive
+    lines and skipped groups, as ``(start, end)`` offsets) outside comments."""
+    done = set()
+    for start, end in regions:
+        for m in _PP_NUMBER.finditer(text, start, end):
+            if m.start() in done or any(a <= m.start() < b for a, b in comments):
+                continue
+            done.add(m.start())
+            if glslang_rejects_number(m.group()):
+                stage.replace(Span(m.start(), m.end()), "0")
 
 
 def _tokens(text: str, start: int, end: int, comments, continuations):
@@ -143,15 +187,12 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
     source_number = str(stage.source_version.number)
     source_es = "1" if stage.language.DEFINES_GL_ES else "0"
     gl_es_changes = stage.language.DEFINES_GL_ES != program.target.DEFINES_GL_ES
+    _neutralise_numbers(stage, text, sorted(lines + list(stage.pp.skipped)), comments)
     for start, end in lines:
         toks = _tokens(text, start, end, comments, continuations)
         if len(toks) < 2 or toks[0][1] != "#":
             continue
         keyword = toks[1][1]
-        for offset, word in toks[1:]:
-            value = _integer(word)
-            if value is not None and value > 0xFFFFFFFF:
-                stage.replace(Span(offset, offset + len(word)), "0")
         if keyword in ("if", "elif"):
             rest = toks[2:]
             for k, (offset, word) in enumerate(rest):
@@ -170,14 +211,31 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
             defined = source_es == "1"
             active = defined if keyword == "ifdef" else not defined
             stage.replace(Span(toks[1][0], toks[2][0] + len("GL_ES")), f"if {int(active)}")
+        if keyword == "pragma" and len(toks) > 2 and toks[2][1] in ("optimize", "debug") and not (
+                len(toks) == 6 and toks[3][1] == "(" and toks[5][1] == ")" and (toks[4][1][0].isalpha() or toks[4][1][0] == "_")):
+            stage.edits.append(insertion(toks[0][0], "// "))
         if keyword in _EXTRA_AFTER:
             rest = toks[2 + _EXTRA_AFTER[keyword]:]
             if rest:
                 stage.edits.append(insertion(rest[0][0], "// "))
+    version = stage.pp.version_span
     if program.target.HAS_LINE_CONTINUATION:
-        return
+        # glslang does not splice before `#version` ("#version must occur
+        # first in shader" after a lone `\` line), so what comes before it,
+        # and the directive itself, is written out in every target
+        limit = leading_comments_end(text)
+        if version is not None:
+            end = next((e for s, e in lines if s <= version.start < e), version.end)
+            limit = max(version.end, end)
+        continuations = [c for c in continuations if c[0] < limit]
     ends = {}
     for offset, eol, context in continuations:
+        if version is not None and version.start <= offset < version.end:
+            # the version rewrite replaces the directive whole; the newlines
+            # it spanned follow it, so later lines keep their numbers
+            end = next((e for s, e in lines if s <= offset < e), version.end)
+            ends[end] = ends.get(end, "") + text[offset + 1:offset + 1 + eol]
+            continue
         if context in ("line-comment", "block-comment"):
             # a run of backslashes (`\\\\` + newline) goes whole: one left at the
             # end of the line would continue it again

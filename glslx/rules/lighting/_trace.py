@@ -14,14 +14,20 @@ back to its definitions, through
   sign), ``faceforward``-free arithmetic with a scalar.
 
 Everything is iterative with a visited set, so cycles (``v = -v``) end.
+
+One :class:`Trace` serves every rule of a shader (:func:`trace_of`, kept
+with the analysis like the data flow): the tree is walked once, and
+:attr:`Trace.nodes` (every node in pre-order) and :meth:`Trace.leaves`
+(memoised) are what the rules iterate instead of walking again.
 """
 
 from __future__ import annotations
 
+import weakref
 from typing import Optional
 
 from ...ast import nodes as ast
-from ...ast.visit import iter_children, walk
+from ...ast.visit import child_fields
 from ...semantic.analysis import BUILTIN, FunctionInfo, Symbol
 
 _KEEPS_DIRECTION = frozenset({"normalize"})
@@ -38,7 +44,14 @@ class Trace:
         self.returns: dict[int, list[ast.Expr]] = {}
         self.arguments: dict[Symbol, list[ast.Expr]] = {}
         self.parents: dict[int, ast.Node] = {}
+        #: Every node of the unit, parents before children, in source order.
+        self.nodes: list[ast.Node] = []
+        self._leaves: dict[int, list[tuple[ast.Expr, int]]] = {}
         self._index()
+
+    def calls(self, *names: str) -> list[ast.Call]:
+        """The calls of the built-in (or user) functions ``names``, in source order."""
+        return [n for n in self.nodes if isinstance(n, ast.Call) and n.callee.name in names]
 
     def _index(self) -> None:
         symbol_of = self.analysis.symbol_of
@@ -52,9 +65,7 @@ class Trace:
                 definitions[id(info)] = info
         current: Optional[FunctionInfo] = None
         by_definition = {id(info.definition): info for info in definitions.values()}
-        for node in walk(self.unit):
-            for child in iter_children(node):
-                self.parents[id(child)] = node
+        for node in _walk(self.unit, self.parents, self.nodes):
             if isinstance(node, ast.FunctionDefinition):
                 current = by_definition.get(id(node))
             elif isinstance(node, ast.Declarator) and node.initializer is not None:
@@ -115,6 +126,13 @@ class Trace:
     def leaves(self, expr: ast.Expr) -> list[tuple[ast.Expr, int]]:
         """The expressions ``expr`` is made of, as ``(node, sign)``: what is
         left after following variables and direction-keeping operations."""
+        key = id(expr)
+        known = self._leaves.get(key)
+        if known is None:
+            known = self._leaves[key] = self._find_leaves(expr)
+        return known
+
+    def _find_leaves(self, expr: ast.Expr) -> list[tuple[ast.Expr, int]]:
         found: list[tuple[ast.Expr, int]] = []
         stack = [(expr, 1)]
         seen: set[tuple[int, int]] = set()
@@ -177,3 +195,36 @@ def _scalar_sign(trace: Trace, node: ast.Expr) -> int:
         return -1 if value is not None and float(value.scalar()) < 0 else 1
     except (TypeError, ValueError, AttributeError):
         return 1
+
+
+_TRACES: "weakref.WeakKeyDictionary[object, Trace]" = weakref.WeakKeyDictionary()
+
+
+def trace_of(analysis, unit: ast.TranslationUnit) -> Trace:
+    """The one :class:`Trace` of an analysed shader, shared by the rules."""
+    trace = _TRACES.get(analysis)
+    if trace is None or trace.unit is not unit:
+        trace = _TRACES[analysis] = Trace(analysis, unit)
+    return trace
+
+
+def _walk(root: ast.Node, parents: dict[int, ast.Node], nodes: list[ast.Node]):
+    """Every node under ``root`` in pre-order (iteratively), recording each
+    child's parent in ``parents`` and the order in ``nodes``."""
+    node_type = ast.Node
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        nodes.append(node)
+        yield node
+        children = []
+        for name in child_fields(type(node)):
+            value = getattr(node, name)
+            if isinstance(value, node_type):
+                children.append(value)
+            elif isinstance(value, list):
+                children.extend(item for item in value if isinstance(item, node_type))
+        for child in children:
+            parents[id(child)] = node
+        children.reverse()
+        stack.extend(children)

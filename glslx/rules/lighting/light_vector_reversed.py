@@ -41,23 +41,22 @@ where the original sign was meant.
 from __future__ import annotations
 
 from ...ast import nodes as ast
-from ...ast.visit import walk
 from ...diagnostics import Applicability, Edit, Fix
 from ..context import RuleContext
 from ..dataflow import NORMAL, is_position
 from ..lecture._common import shader_flow, text_of
 from ._points import is_fixed_point, is_light_point, is_surface_point
-from ._trace import Trace
+from ._trace import Trace, trace_of
 
 CODE = "W008"
 NAME = "light-vector-reversed"
 
 
-def _clamped_dots(trace: Trace, unit) -> set[int]:
+def _clamped_dots(trace: Trace) -> set[int]:
     """``dot`` calls whose value reaches ``max(x, c)`` or ``clamp(x, c, ...)`` with a constant ``c >= 0``."""
     found: set[int] = set()
-    for node in walk(unit):
-        if not isinstance(node, ast.Call) or node.callee.name not in ("max", "clamp") or len(node.arguments) < 2:
+    for node in trace.calls("max", "clamp"):
+        if len(node.arguments) < 2:
             continue
         candidates = node.arguments[:1] if node.callee.name == "clamp" else node.arguments[:2]
         for argument in candidates:
@@ -88,13 +87,14 @@ def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
     if flow is None:
         return
-    trace = Trace(ctx.analysis, ctx.unit)
-    clamped = _clamped_dots(trace, ctx.unit)
+    trace = trace_of(ctx.analysis, ctx.unit)
+    dots = [dot for dot in trace.calls("dot") if len(dot.arguments) == 2]
+    if not dots:
+        return
+    clamped = _clamped_dots(trace)
     stage = ctx.stage or "fragment"
     reported: set[int] = set()
-    for dot in walk(ctx.unit):
-        if not isinstance(dot, ast.Call) or dot.callee.name != "dot" or len(dot.arguments) != 2:
-            continue
+    for dot in dots:
         for normal, light in (dot.arguments, dot.arguments[::-1]):
             if not _may_be_normal(flow, trace, normal) or NORMAL in flow.facts(light):
                 continue

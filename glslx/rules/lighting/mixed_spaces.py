@@ -41,11 +41,10 @@ shader works in.
 from __future__ import annotations
 
 from ...ast import nodes as ast
-from ...ast.visit import walk
 from ..context import RuleContext
 from ..lecture._common import shader_flow, text_of
 from ._spaces import OBJECT, Spaces
-from ._trace import Trace
+from ._trace import trace_of
 
 CODE = "W009"
 NAME = "mixed-spaces"
@@ -62,10 +61,10 @@ def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
     if flow is None:
         return
-    trace = Trace(ctx.analysis, ctx.unit)
+    trace = trace_of(ctx.analysis, ctx.unit)
     spaces = Spaces(flow, trace)
     findings: list[tuple[ast.Node, str]] = []
-    for node in walk(ctx.unit):
+    for node in trace.nodes:
         if isinstance(node, ast.Call) and node.callee.name == "dot" and len(node.arguments) == 2:
             left, right = (spaces.of(a) for a in node.arguments)
             if len(left) == 1 and len(right) == 1 and left != right:

@@ -43,7 +43,7 @@ from ..context import RuleContext
 from ..dataflow import INPUT, INTERPOLATED, LIGHT_DIRECTION, NORMAL, is_position
 from ..lecture._common import shader_flow, text_of
 from ._points import is_fixed_point
-from ._trace import Trace
+from ._trace import trace_of
 
 CODE = "W010"
 NAME = "normalize-may-vanish"
@@ -101,10 +101,10 @@ def _vanishing(flow, trace, vector):
                     yield leaf, ("`{cross}` is zero where the two points coincide", leaf.left, leaf.right)
 
 
-def _guarded(trace, unit) -> set[int]:
+def _guarded(trace) -> set[int]:
     """Definitions whose length is compared somewhere: ``length(v) < e``, ``dot(v, v) > e``."""
     guarded: set[int] = set()
-    for node in walk(unit):
+    for node in trace.nodes:
         if not (isinstance(node, ast.BinaryOp) and node.op in ("<", ">", "<=", ">=")):
             continue
         for side in (node.left, node.right):
@@ -119,12 +119,14 @@ def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
     if flow is None:
         return
-    trace = Trace(ctx.analysis, ctx.unit)
-    guarded = _guarded(trace, ctx.unit)
+    trace = trace_of(ctx.analysis, ctx.unit)
+    candidates = [(node, vector) for node in trace.nodes if (vector := _normalised(node)) is not None]
+    if not candidates:
+        return
+    guarded = _guarded(trace)
     reported: set[int] = set()
-    for node in walk(ctx.unit):
-        vector = _normalised(node)
-        if vector is None or id(node) in reported:
+    for node, vector in candidates:
+        if id(node) in reported:
             continue
         vector_nodes = {id(vector)} | {id(leaf) for leaf, _ in trace.leaves(vector)}
         if vector_nodes & guarded:

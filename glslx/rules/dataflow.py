@@ -130,6 +130,15 @@ _CLAMPS_AT_ZERO = frozenset({"abs", "smoothstep"})
 _TEXTURE_PREFIXES = ("texture", "shadow")
 _MAX_ROUNDS = 8
 _MAX_LOCAL_ITERATIONS = 12
+#: Distinct argument-fact patterns summarised per function in one round;
+#: further calls use one widened summary (the union of their arguments).
+_MAX_PATTERNS = 8
+#: The work bound: expression nodes evaluated per expression node of the
+#: shader (plus a floor).  Past it, a call reuses the function's latest
+#: summary whatever its arguments, so a pathological input (a deep chain of
+#: calls each with new argument facts, a huge function) costs linear work.
+_WORK_PER_NODE = 40
+_WORK_FLOOR = 20_000
 
 
 def builtin_facts(name: str, stage: str) -> Facts:
@@ -231,6 +240,13 @@ class Flow:
     clip_space_inputs: set[Symbol] = field(default_factory=set)
     normal_inputs: set[Symbol] = field(default_factory=set)
 
+    #: Work done computing this flow: expression nodes evaluated and function
+    #: summaries computed (what the scaling tests count), and whether the
+    #: work bound (:data:`_WORK_PER_NODE`) cut the context sensitivity short.
+    nodes_evaluated: int = 0
+    summaries: int = 0
+    bounded: bool = False
+
     def merge(self, other: "Flow") -> None:
         for node, facts in other.values.items():
             self.values[node] = self.values.get(node, frozenset()) | facts
@@ -243,6 +259,13 @@ class Flow:
         self.position_inputs |= other.position_inputs
         self.normal_inputs |= other.normal_inputs
 
+    def include(self, summary: "Flow") -> None:
+        """The events of a callee's summary, by reference: a summary used at
+        many call sites is merged into the shader's flow once
+        (:func:`_flatten`), in the order of its first call."""
+        self.dots.append(summary)
+        self.products.append(summary)
+
     def facts(self, node: ast.Node) -> Facts:
         return self.values.get(node, frozenset())
 
@@ -251,15 +274,63 @@ _CACHE: "weakref.WeakKeyDictionary[Analysis, Flow]" = weakref.WeakKeyDictionary(
 
 
 def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
-    """The data flow of a checked shader (computed once per analysis)."""
+    """The data flow of a checked shader (computed once per analysis and
+    shared by every rule)."""
     flow = _CACHE.get(analysis)
     if flow is None:
         orders: dict = {}
-        first = _Evaluator(analysis, unit, {}, orders).run()
+        first_pass = _Evaluator(analysis, unit, {}, orders)
+        first = first_pass.run()
         seeds = _seeds_from(first, analysis)
-        flow = _Evaluator(analysis, unit, seeds, orders).run() if seeds else first
+        if seeds:
+            second = _Evaluator(analysis, unit, seeds, orders)
+            flow = second.run()
+            flow.nodes_evaluated += first.nodes_evaluated
+            flow.summaries += first.summaries
+            flow.bounded = flow.bounded or first.bounded
+        else:
+            flow = first
         _CACHE[analysis] = flow
     return flow
+
+
+def _flatten(root: Flow) -> Flow:
+    """``root`` with the summaries it includes (transitively) merged in,
+    each once: event lists in the order of first inclusion (iterative, so a
+    deep call chain does not recurse)."""
+    flows: dict[int, Flow] = {id(root): root}
+    out = Flow()
+    for name in ("dots", "products"):
+        items: list = []
+        seen = {id(root)}
+        stack = [iter(getattr(root, name))]
+        while stack:
+            item = next(stack[-1], _END)
+            if item is _END:
+                stack.pop()
+            elif isinstance(item, Flow):
+                if id(item) not in seen:
+                    seen.add(id(item))
+                    flows[id(item)] = item
+                    stack.append(iter(getattr(item, name)))
+            else:
+                items.append(item)
+        setattr(out, name, items)
+    for flow in flows.values():
+        values = out.values
+        for node, facts in flow.values.items():
+            old = values.get(node)
+            values[node] = facts if old is None else old | facts
+        for node, facts in flow.position_swizzles.items():
+            out.position_swizzles[node] = out.position_swizzles.get(node, frozenset()) | facts
+        out.divided |= flow.divided
+        out.clamped |= flow.clamped
+        out.position_inputs |= flow.position_inputs
+        out.normal_inputs |= flow.normal_inputs
+    return out
+
+
+_END = object()
 
 
 def _seeds_from(flow: Flow, analysis: Analysis) -> dict[Symbol, Facts]:
@@ -320,27 +391,42 @@ class _Evaluator:
         #: Globals read in this round, and whether one of them grew afterwards.
         self.global_reads: set = set()
         self.globals_stale = False
+        #: Summaries of each function in this round (argument patterns), and its widened arguments.
+        self.patterns: dict[int, int] = {}
+        self.widened: dict[int, tuple] = {}
+        #: The globals each summary reads (with its callees'), the set of the
+        #: summary being computed, and the globals as the round began.
+        self.reads_of: dict[tuple, set] = {}
+        self.reading: list[set] = [set()]
+        self.snapshot: dict = {}
+        self.latest: dict[int, tuple] = {}
+        #: Work counters (see :class:`Flow`) and what is left of the work bound.
+        self.nodes_evaluated = 0
+        self.summaries = 0
+        self.budget = _WORK_PER_NODE * len(analysis.types) + _WORK_FLOOR
 
     # -- driving -----------------------------------------------------------
     def run(self) -> Flow:
         result = Flow()
         for _ in range(_MAX_ROUNDS):
-            self.memo = {}
+            self._next_round()
             self.global_reads = set()
             self.globals_stale = False
             result = Flow()
             self._global_initialisers(result)
             main = self.analysis.main
             if main is not None:
-                _, _, events = self.call(main, ())
-                result.merge(events)
+                result.include(self.call(main, ())[2])
             reached = {key[0] for key in self.memo}
             for info in self.analysis.functions:
                 if info.definition is not None and id(info) not in reached:
                     args = tuple(frozenset() for _ in info.parameters)
-                    result.merge(self.call(info, args)[2])
+                    result.include(self.call(info, args)[2])
             if not self.globals_stale:  # every read saw the final facts: another round would repeat this one
                 break
+        result = _flatten(result)
+        result.nodes_evaluated, result.summaries = self.nodes_evaluated, self.summaries
+        result.bounded = self.budget <= 0
         result.written = dict(self.globals)
         for symbol, facts in self.globals.items():
             if symbol.kind == BUILTIN and symbol.name == "gl_Position":
@@ -354,6 +440,20 @@ class _Evaluator:
                                                      if s.name == "gl_Vertex"}
         return result
 
+    def _next_round(self) -> None:
+        """Keep the summaries of the last round that read no global that grew
+        in it: evaluating them again would give the same result (a summary
+        depends only on its arguments and the globals it reads, directly or
+        through its callees)."""
+        changed = {s for s, facts in self.globals.items() if self.snapshot.get(s) is not facts}
+        if changed:
+            self.memo = {k: v for k, v in self.memo.items() if not self.reads_of[k] & changed}
+        self.snapshot = dict(self.globals)
+        self.patterns = {}
+        for info_id, _ in self.memo:
+            self.patterns[info_id] = self.patterns.get(info_id, 0) + 1
+        self.widened = {}
+
     def _global_initialisers(self, record: Flow) -> None:
         env = _Env()
         for declaration in self.unit.declarations:
@@ -366,11 +466,31 @@ class _Evaluator:
     def call(self, info: FunctionInfo, args: tuple) -> tuple[Facts, tuple, Flow]:
         """Evaluate ``info``'s body for these argument facts: (return, out params, events)."""
         key = (id(info), args)
-        if key in self.memo:
-            return self.memo[key]
+        known = self.memo.get(key)
+        if known is not None:
+            self.reading[-1] |= self.reads_of[key]
+            return known
         if id(info) in self.active or info.definition is None:
             return frozenset(), tuple(frozenset() for _ in args), Flow()
+        if self.budget <= 0 and id(info) in self.latest:
+            latest_key, latest = self.latest[id(info)]  # past the work bound: no new context
+            self.reading[-1] |= self.reads_of[latest_key]
+            return latest
+        if self.patterns.get(id(info), 0) >= _MAX_PATTERNS:
+            # Too many argument patterns: one summary for the union of them.
+            wide = self.widened.get(id(info))
+            args = args if wide is None else tuple(a | w for a, w in zip(args, wide))
+            self.widened[id(info)] = args
+            key = (id(info), args)
+            known = self.memo.get(key)
+            if known is not None:
+                self.reading[-1] |= self.reads_of[key]
+                return known
+        self.patterns[id(info)] = self.patterns.get(id(info), 0) + 1
+        self.summaries += 1
         self.active.add(id(info))
+        reads: set = set()
+        self.reading.append(reads)
         symbols = [self.analysis.symbol_of.get(p) for p in info.definition.prototype.parameters]
         env = _Env()
         for symbol, parameter, value in zip(symbols, info.parameters, args):
@@ -386,8 +506,12 @@ class _Evaluator:
                 break
         outs = tuple(env.get(symbol, frozenset()) if symbol is not None else frozenset() for symbol in symbols)
         self.active.discard(id(info))
-        self.memo[key] = (returned, outs, events)
-        return self.memo[key]
+        self.reading.pop()
+        self.reading[-1] |= reads
+        self.reads_of[key] = reads
+        summary = self.memo[key] = (returned, outs, events)
+        self.latest[id(info)] = (key, summary)
+        return summary
 
     # -- statements ----------------------------------------------------------
     def body(self, statement: ast.Stmt, env: dict, record: Flow) -> Facts:
@@ -468,7 +592,10 @@ class _Evaluator:
         for node in order:
             facts = node_facts(node, values, env, record)
             values[node] = facts
-            seen[node] = seen.get(node, empty) | facts
+            old = seen.get(node)
+            seen[node] = facts if old is None else old | facts
+        self.nodes_evaluated += len(order)
+        self.budget -= len(order)
         return values.get(root, empty)
 
     def node_facts(self, node, values: dict, env: dict, record: Flow) -> Facts:
@@ -520,6 +647,7 @@ class _Evaluator:
             return frozenset()
         if symbol.kind == BUILTIN:
             self.global_reads.add(symbol)
+            self.reading[-1].add(symbol)
             facts = (builtin_facts(symbol.name, self.stage) | self.globals.get(symbol, frozenset())
                      | self.seeds.get(symbol, frozenset()))
             if self.stage == "fragment" and symbol.storage in ("varying", "in"):
@@ -532,6 +660,7 @@ class _Evaluator:
             return frozenset(facts)
         if symbol.is_global:
             self.global_reads.add(symbol)
+            self.reading[-1].add(symbol)
             return self.globals.get(symbol, frozenset())
         env.reads.add(symbol)
         return env.get(symbol, frozenset())
@@ -692,7 +821,7 @@ class _Evaluator:
         callee = self.analysis.callee_of.get(node)
         if isinstance(callee, FunctionInfo):
             returned, outs, events = self.call(callee, tuple(args))
-            record.merge(events)
+            record.include(events)
             for parameter, argument, out in zip(callee.parameters, node.arguments, outs):
                 if parameter.qualifier in ("out", "inout"):
                     self.assign_target(argument, out, env)

@@ -110,6 +110,7 @@ LAMBERT = "lambert"  # (LAMBERT, node): derived from this Lambert cosine ``dot(L
 MATRIX = "matrix"  # (MATRIX, inverted, transposed): the model-view matrix, possibly inverted/transposed
 
 _CARRIED_TAGS = (INPUT, XYZ, LAMBERT)
+_NOT_A_POINT = _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
 
 #: The built-in model-view family as (inverted, transposed); the normal
 #: matrix is the inverse transpose of its upper-left 3x3.
@@ -158,8 +159,19 @@ def builtin_facts(name: str, stage: str) -> Facts:
 
 def carried(facts: Facts) -> Facts:
     """The facts that survive any operation: provenance and tags."""
-    return frozenset(f for f in facts
-                     if (isinstance(f, tuple) and f[0] in _CARRIED_TAGS) or f in (INTERPOLATED, THROUGH_MATRIX))
+    if not facts:
+        return facts
+    known = _CARRIED.get(facts)
+    if known is None:
+        if len(_CARRIED) > 4096:
+            _CARRIED.clear()
+        known = _CARRIED[facts] = frozenset(
+            f for f in facts if (isinstance(f, tuple) and f[0] in _CARRIED_TAGS) or f in (INTERPOLATED, THROUGH_MATRIX))
+    return known
+
+
+_CARRIED: dict = {}
+_EMPTY: Facts = frozenset()
 
 
 def matrix_states(facts: Facts) -> set[tuple[bool, bool]]:
@@ -599,44 +611,56 @@ class _Evaluator:
         return values.get(root, empty)
 
     def node_facts(self, node, values: dict, env: dict, record: Flow) -> Facts:
-        get = lambda child: values.get(child, frozenset())  # noqa: E731
-        if isinstance(node, ast.Identifier):
-            return self.read(node, env)
-        if isinstance(node, ast.FieldAccess):
-            return self.field(node, get(node.base), record)
-        if isinstance(node, ast.Index):
-            base = get(node.base)
-            return base if self.type(node.base).is_array else carried(base)
-        if isinstance(node, ast.UnaryOp):
-            operand = get(node.operand)
-            if node.op == "+":
-                return operand
-            if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
-                return operand - _POSITIONS - {POSITION_W_UNKNOWN, PROJECTIVE}
-            if node.op in ("++", "--"):
-                return operand - {NORMALIZED}
-            return carried(operand)
-        if isinstance(node, ast.PostfixOp):
-            return get(node.operand) - {NORMALIZED}
-        if isinstance(node, ast.BinaryOp):
-            return self.binary(node, get(node.left), get(node.right), record)
-        if isinstance(node, ast.Assignment):
-            value = get(node.value)
-            if node.op != "=":
-                value = self.binary(_as_binary(node), get(node.target), value, record)
-            self.assign_target(node.target, value, env)
-            return value
-        if isinstance(node, ast.Conditional):
-            return get(node.if_true) | get(node.if_false)
-        if isinstance(node, ast.Sequence):
-            return get(node.expressions[-1])
-        if isinstance(node, ast.Constructor):
-            return self.constructor(node, [get(a) for a in node.arguments], record)
-        if isinstance(node, ast.Call):
-            return self.function_call(node, [get(a) for a in node.arguments], env, record)
-        if isinstance(node, (ast.MethodCall, ast.InitializerList)):
-            return frozenset().union(*(carried(values.get(c, frozenset())) for c in _operands(node)))
-        return frozenset()
+        handler = _HANDLERS.get(type(node))
+        return _EMPTY if handler is None else handler(self, node, values, env, record)
+
+    def _identifier(self, node, values, env, record) -> Facts:
+        return self.read(node, env)
+
+    def _field(self, node, values, env, record) -> Facts:
+        return self.field(node, values.get(node.base, _EMPTY), record)
+
+    def _index(self, node, values, env, record) -> Facts:
+        base = values.get(node.base, _EMPTY)
+        return base if self.type(node.base).is_array else carried(base)
+
+    def _unary(self, node, values, env, record) -> Facts:
+        operand = values.get(node.operand, _EMPTY)
+        if node.op == "+":
+            return operand
+        if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
+            return operand - _NOT_A_POINT
+        if node.op in ("++", "--"):
+            return operand - {NORMALIZED}
+        return carried(operand)
+
+    def _postfix(self, node, values, env, record) -> Facts:
+        return values.get(node.operand, _EMPTY) - {NORMALIZED}
+
+    def _binary(self, node, values, env, record) -> Facts:
+        return self.binary(node, values.get(node.left, _EMPTY), values.get(node.right, _EMPTY), record)
+
+    def _assignment(self, node, values, env, record) -> Facts:
+        value = values.get(node.value, _EMPTY)
+        if node.op != "=":
+            value = self.binary(_as_binary(node), values.get(node.target, _EMPTY), value, record)
+        self.assign_target(node.target, value, env)
+        return value
+
+    def _conditional(self, node, values, env, record) -> Facts:
+        return values.get(node.if_true, _EMPTY) | values.get(node.if_false, _EMPTY)
+
+    def _sequence(self, node, values, env, record) -> Facts:
+        return values.get(node.expressions[-1], _EMPTY)
+
+    def _constructor(self, node, values, env, record) -> Facts:
+        return self.constructor(node, [values.get(a, _EMPTY) for a in node.arguments], record)
+
+    def _call(self, node, values, env, record) -> Facts:
+        return self.function_call(node, [values.get(a, _EMPTY) for a in node.arguments], env, record)
+
+    def _carried_operands(self, node, values, env, record) -> Facts:
+        return frozenset().union(*(carried(values.get(c, _EMPTY)) for c in _operands(node)))
 
     def type(self, node):
         return self.analysis.types.get(node, ERROR_TYPE)
@@ -884,6 +908,23 @@ class _Evaluator:
             bound = self.constant(other)
             if bound is not None and bound >= 0.0:
                 record.clamped |= lamberts_of(value)
+
+
+_HANDLERS = {
+    ast.Identifier: _Evaluator._identifier,
+    ast.FieldAccess: _Evaluator._field,
+    ast.Index: _Evaluator._index,
+    ast.UnaryOp: _Evaluator._unary,
+    ast.PostfixOp: _Evaluator._postfix,
+    ast.BinaryOp: _Evaluator._binary,
+    ast.Assignment: _Evaluator._assignment,
+    ast.Conditional: _Evaluator._conditional,
+    ast.Sequence: _Evaluator._sequence,
+    ast.Constructor: _Evaluator._constructor,
+    ast.Call: _Evaluator._call,
+    ast.MethodCall: _Evaluator._carried_operands,
+    ast.InitializerList: _Evaluator._carried_operands,
+}
 
 
 def _scalar_positions(left_type, right_type) -> frozenset:

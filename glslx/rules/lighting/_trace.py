@@ -27,7 +27,6 @@ import weakref
 from typing import Optional
 
 from ...ast import nodes as ast
-from ...ast.visit import child_fields
 from ...semantic.analysis import BUILTIN, FunctionInfo, Symbol
 
 _KEEPS_DIRECTION = frozenset({"normalize"})
@@ -44,7 +43,7 @@ class Trace:
         self.returns: dict[int, list[ast.Expr]] = {}
         self.arguments: dict[Symbol, list[ast.Expr]] = {}
         self.parents: dict[int, ast.Node] = {}
-        #: Every node of the unit, parents before children, in source order.
+        #: Every expression of the unit, parents before children, in source order.
         self.nodes: list[ast.Node] = []
         self._leaves: dict[int, list[tuple[ast.Expr, int]]] = {}
         self._index()
@@ -54,25 +53,35 @@ class Trace:
         return [n for n in self.nodes if isinstance(n, ast.Call) and n.callee.name in names]
 
     def _index(self) -> None:
-        symbol_of = self.analysis.symbol_of
+        """Definitions from the analysis, without walking the tree: every
+        expression is a key of ``analysis.types``, every variable's
+        initialiser hangs off its declaration; only statements are walked
+        (for ``return``)."""
+        analysis = self.analysis
+        symbol_of = analysis.symbol_of
         parameter_symbols: dict[int, Symbol] = {}
-        for symbol in self.analysis.symbols:
-            if symbol.kind == "parameter" and symbol.declaration is not None:
-                parameter_symbols[id(symbol.declaration)] = symbol
-        definitions: dict[int, FunctionInfo] = {}
-        for info in self.analysis.functions:
+        initialised: list[tuple[int, Symbol, ast.Expr]] = []
+        for symbol in analysis.symbols:
+            declaration = symbol.declaration
+            if symbol.kind == "parameter" and declaration is not None:
+                parameter_symbols[id(declaration)] = symbol
+            elif isinstance(declaration, ast.Declarator) and declaration.initializer is not None:
+                initialised.append((declaration.span.start, symbol, declaration.initializer))
+        for _, symbol, initializer in sorted(initialised, key=lambda item: item[0]):
+            self.values.setdefault(symbol, []).append(initializer)
+        for info in analysis.functions:
             if info.definition is not None:
-                definitions[id(info)] = info
-        current: Optional[FunctionInfo] = None
-        by_definition = {id(info.definition): info for info in definitions.values()}
-        for node in _walk(self.unit, self.parents, self.nodes):
-            if isinstance(node, ast.FunctionDefinition):
-                current = by_definition.get(id(node))
-            elif isinstance(node, ast.Declarator) and node.initializer is not None:
-                symbol = symbol_of.get(node)
-                if symbol is not None:
-                    self.values.setdefault(symbol, []).append(node.initializer)
-            elif isinstance(node, ast.Assignment):
+                returns = _returns(info.definition.body)
+                if returns:
+                    self.returns[id(info)] = returns
+        nodes = sorted(analysis.types, key=lambda n: (n.span.start, -n.span.end))
+        self.nodes = nodes
+        parents = self.parents
+        for node in nodes:
+            kind = type(node)
+            if kind is ast.UnaryOp:
+                parents[id(node.operand)] = node
+            elif kind is ast.Assignment:
                 target = node.target
                 if isinstance(target, ast.Identifier):
                     symbol = symbol_of.get(target)
@@ -87,25 +96,23 @@ class Trace:
                         base = base.base
                     if isinstance(base, ast.Identifier) and base in symbol_of:
                         self.opaque.add(symbol_of[base])
-            elif isinstance(node, ast.ReturnStatement) and node.value is not None and current is not None:
-                self.returns.setdefault(id(current), []).append(node.value)
-            elif isinstance(node, ast.Call):
-                callee = self.analysis.callee_of.get(node)
+            elif kind is ast.Call:
+                callee = analysis.callee_of.get(node)
                 if isinstance(callee, FunctionInfo) and callee.definition is not None:
                     for parameter, argument in zip(callee.definition.prototype.parameters, node.arguments):
                         symbol = parameter_symbols.get(id(parameter))
                         if symbol is not None:
                             self.arguments.setdefault(symbol, []).append(argument)
-                    for parameter in callee.parameters:
-                        if parameter.qualifier != "in":
-                            for argument in node.arguments:
-                                base = argument
-                                while isinstance(base, (ast.FieldAccess, ast.Index)):
-                                    base = base.base
-                                if isinstance(base, ast.Identifier) and base in symbol_of:
-                                    self.opaque.add(symbol_of[base])
+                    if any(parameter.qualifier != "in" for parameter in callee.parameters):
+                        for argument in node.arguments:
+                            base = argument
+                            while isinstance(base, (ast.FieldAccess, ast.Index)):
+                                base = base.base
+                            if isinstance(base, ast.Identifier) and base in symbol_of:
+                                self.opaque.add(symbol_of[base])
 
     def parent(self, node: ast.Node) -> Optional[ast.Node]:
+        """The unary operator applied to ``node``, if any (the only parents kept)."""
         return self.parents.get(id(node))
 
     def type(self, node):
@@ -208,23 +215,23 @@ def trace_of(analysis, unit: ast.TranslationUnit) -> Trace:
     return trace
 
 
-def _walk(root: ast.Node, parents: dict[int, ast.Node], nodes: list[ast.Node]):
-    """Every node under ``root`` in pre-order (iteratively), recording each
-    child's parent in ``parents`` and the order in ``nodes``."""
-    node_type = ast.Node
-    stack = [root]
+def _returns(body: ast.Stmt) -> list[ast.Expr]:
+    """The values of the ``return`` statements under ``body``, in source order
+    (statements only, iteratively)."""
+    found: list[ast.Expr] = []
+    stack: list = [body]
     while stack:
         node = stack.pop()
-        nodes.append(node)
-        yield node
-        children = []
-        for name in child_fields(type(node)):
-            value = getattr(node, name)
-            if isinstance(value, node_type):
-                children.append(value)
-            elif isinstance(value, list):
-                children.extend(item for item in value if isinstance(item, node_type))
-        for child in children:
-            parents[id(child)] = node
-        children.reverse()
-        stack.extend(children)
+        kind = type(node)
+        if kind is ast.CompoundStatement or kind is ast.SwitchStatement:
+            stack.extend(reversed(node.statements))
+        elif kind is ast.ReturnStatement:
+            if node.value is not None:
+                found.append(node.value)
+        elif kind is ast.IfStatement:
+            stack.extend(s for s in (node.else_statement, node.then_statement) if s is not None)
+        elif kind is ast.ForStatement:
+            stack.extend((node.body, node.init))
+        elif kind is ast.WhileStatement or kind is ast.DoWhileStatement:
+            stack.append(node.body)
+    return found

@@ -290,18 +290,14 @@ def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
     shared by every rule)."""
     flow = _CACHE.get(analysis)
     if flow is None:
-        orders: dict = {}
-        first_pass = _Evaluator(analysis, unit, {}, orders)
-        first = first_pass.run()
-        seeds = _seeds_from(first, analysis)
+        evaluator = _Evaluator(analysis, unit, {})
+        flow = evaluator.run()
+        seeds = _seeds_from(flow, analysis)
         if seeds:
-            second = _Evaluator(analysis, unit, seeds, orders)
-            flow = second.run()
-            flow.nodes_evaluated += first.nodes_evaluated
-            flow.summaries += first.summaries
-            flow.bounded = flow.bounded or first.bounded
-        else:
-            flow = first
+            # The second pass goes on from the first: only the summaries that
+            # read a seeded input (or a global that grows) are computed again.
+            evaluator.seeds = seeds
+            flow = evaluator.run(changed=set(seeds))
         _CACHE[analysis] = flow
     return flow
 
@@ -418,10 +414,13 @@ class _Evaluator:
         self.budget = _WORK_PER_NODE * len(analysis.types) + _WORK_FLOOR
 
     # -- driving -----------------------------------------------------------
-    def run(self) -> Flow:
+    def run(self, changed: set = frozenset()) -> Flow:
+        """Rounds until every global read saw its final facts; ``changed``:
+        symbols whose facts changed since the last run (new seeds)."""
         result = Flow()
         for _ in range(_MAX_ROUNDS):
-            self._next_round()
+            self._next_round(changed)
+            changed = frozenset()
             self.global_reads = set()
             self.globals_stale = False
             result = Flow()
@@ -452,12 +451,12 @@ class _Evaluator:
                                                      if s.name == "gl_Vertex"}
         return result
 
-    def _next_round(self) -> None:
+    def _next_round(self, changed) -> None:
         """Keep the summaries of the last round that read no global that grew
         in it: evaluating them again would give the same result (a summary
         depends only on its arguments and the globals it reads, directly or
         through its callees)."""
-        changed = {s for s, facts in self.globals.items() if self.snapshot.get(s) is not facts}
+        changed = set(changed) | {s for s, facts in self.globals.items() if self.snapshot.get(s) is not facts}
         if changed:
             self.memo = {k: v for k, v in self.memo.items() if not self.reads_of[k] & changed}
         self.snapshot = dict(self.globals)
@@ -678,6 +677,7 @@ class _Evaluator:
                 facts = (facts - {NORMALIZED}) | {INTERPOLATED}
             return facts
         if symbol in self.inputs:
+            self.reading[-1].add(symbol)
             facts = {(INPUT, symbol)} | self.seeds.get(symbol, frozenset())
             if self.stage == "fragment":
                 facts = (facts - {NORMALIZED}) | {INTERPOLATED}
@@ -949,39 +949,39 @@ def _as_binary(node: ast.Assignment) -> ast.BinaryOp:
 
 
 def _post_order(root) -> list:
-    """``root``'s subexpressions in evaluation order (children first), iteratively."""
+    """``root``'s subexpressions in evaluation order (children first), iteratively:
+    the reverse of a pre-order that visits the last child first."""
     order: list = []
-    stack: list = [(root, False)]
+    stack: list = [root]
+    children_of = _CHILDREN.get
     while stack:
-        node, ready = stack.pop()
-        if ready:
-            order.append(node)
-            continue
-        stack.append((node, True))
-        stack.extend((child, False) for child in reversed(_operands(node)))
+        node = stack.pop()
+        order.append(node)
+        children = children_of(type(node))
+        if children is not None:
+            stack.extend(children(node))
+    order.reverse()
     return order
+
+
+#: The subexpressions evaluated before a node (post-order children), by node type.
+_CHILDREN = {
+    ast.UnaryOp: lambda n: (n.operand,),
+    ast.PostfixOp: lambda n: (n.operand,),
+    ast.BinaryOp: lambda n: (n.left, n.right),
+    ast.Assignment: lambda n: (n.target, n.value),
+    ast.Conditional: lambda n: (n.condition, n.if_true, n.if_false),
+    ast.Sequence: lambda n: n.expressions,
+    ast.FieldAccess: lambda n: (n.base,),
+    ast.Index: lambda n: (n.base, n.index),
+    ast.Call: lambda n: n.arguments,
+    ast.Constructor: lambda n: n.arguments,
+    ast.MethodCall: lambda n: (n.base, *n.arguments),
+    ast.InitializerList: lambda n: n.items,
+}
 
 
 def _operands(node) -> list:
     """The subexpressions evaluated before ``node`` (post-order children)."""
-    if isinstance(node, (ast.UnaryOp, ast.PostfixOp)):
-        return [node.operand]
-    if isinstance(node, ast.BinaryOp):
-        return [node.left, node.right]
-    if isinstance(node, ast.Assignment):
-        return [node.target, node.value]
-    if isinstance(node, ast.Conditional):
-        return [node.condition, node.if_true, node.if_false]
-    if isinstance(node, ast.Sequence):
-        return list(node.expressions)
-    if isinstance(node, ast.FieldAccess):
-        return [node.base]
-    if isinstance(node, ast.Index):
-        return [node.base, node.index]
-    if isinstance(node, (ast.Call, ast.Constructor)):
-        return list(node.arguments)
-    if isinstance(node, ast.MethodCall):
-        return [node.base, *node.arguments]
-    if isinstance(node, ast.InitializerList):
-        return list(node.items)
-    return []
+    children = _CHILDREN.get(type(node))
+    return [] if children is None else list(children(node))

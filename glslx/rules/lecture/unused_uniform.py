@@ -52,9 +52,12 @@ NAME = "unused-uniform"
 def unread_uniforms(unit, analysis):
     """``(declarator, symbol, readers)`` of each uniform no code reachable from
     ``main`` reads; ``readers`` lists the (unreachable) functions that read it."""
-    function_of = _enclosing_functions(unit)
     main = analysis.main
     reachable = {"main"} | {f.name for f in analysis.functions_called_from_main()} if main else None
+    # Which function reads a uniform matters only when some function is unreachable.
+    unreachable = reachable is not None and any(
+        isinstance(d, FunctionDefinition) and d.prototype.name not in reachable for d in unit.declarations)
+    function_of = _enclosing_functions(unit) if unreachable else {}
     for declaration in unit.declarations:
         if not isinstance(declaration, VariableDeclaration) or "uniform" not in declaration.type.words:
             continue

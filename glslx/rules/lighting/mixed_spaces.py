@@ -71,8 +71,8 @@ def check(ctx: RuleContext) -> None:
                 a, b = node.arguments
                 findings.append((node, f"`{text_of(ctx, node)}` combines {_describe(left)} `{text_of(ctx, a)}` "
                                        f"with {_describe(right)} `{text_of(ctx, b)}`"))
-        elif isinstance(node, ast.Expr):
-            spaces.of(node)
+        elif type(node) is ast.BinaryOp and node.op == "-":
+            spaces.of(node)  # a difference of vectors of two spaces is recorded in spaces.mixes
     for node, left, right in spaces.mixes:
         findings.append((node, f"`{text_of(ctx, node)}` combines {_describe(left)} `{text_of(ctx, node.left)}` "
                                f"with {_describe(right)} `{text_of(ctx, node.right)}`"))

@@ -28,6 +28,19 @@ Choices, made to keep false positives low:
   ``out``/``inout`` parameters are written back to the argument variables.
   Functions that ``main`` never calls are evaluated once with unknown
   parameters.
+* **Linear work.**  Each function is summarised once per pattern of
+  argument facts, and a summary used at many call sites is merged into the
+  shader's flow once (callers hold it by reference).  A summary is kept
+  across the rounds of the global fixed point unless a global (or a seeded
+  input) it reads, directly or through its callees, grew; the seeded
+  second pass goes on from the first.  A work bound (:data:`_WORK_PER_NODE`
+  expression evaluations per expression of the shader) ends the context
+  sensitivity on pathological inputs: past it, a call reuses the callee's
+  latest summary, no further round or local iteration starts, calls nested
+  deeper than :data:`_MAX_CALL_DEPTH` are not followed, and the flow
+  says it is :attr:`Flow.bounded` (the rules that flag a *missing* fact then
+  stay quiet).  :attr:`Flow.nodes_evaluated` and :attr:`Flow.summaries`
+  count the work.
 * **Roles of user inputs are inferred in a first pass.**  A user
   ``attribute`` that flows into ``gl_Position`` is a position; an
   ``attribute`` (vertex) or ``varying`` (fragment) that is multiplied by
@@ -131,15 +144,15 @@ _CLAMPS_AT_ZERO = frozenset({"abs", "smoothstep"})
 _TEXTURE_PREFIXES = ("texture", "shadow")
 _MAX_ROUNDS = 8
 _MAX_LOCAL_ITERATIONS = 12
-#: Distinct argument-fact patterns summarised per function in one round;
-#: further calls use one widened summary (the union of their arguments).
-_MAX_PATTERNS = 8
 #: The work bound: expression nodes evaluated per expression node of the
 #: shader (plus a floor).  Past it, a call reuses the function's latest
 #: summary whatever its arguments, so a pathological input (a deep chain of
 #: calls each with new argument facts, a huge function) costs linear work.
 _WORK_PER_NODE = 40
 _WORK_FLOOR = 20_000
+#: Calls nested deeper than this are not followed (the evaluator recurses
+#: once per call level): the call yields no facts and the flow is bounded.
+_MAX_CALL_DEPTH = 100
 
 
 def builtin_facts(name: str, stage: str) -> Facts:
@@ -399,9 +412,6 @@ class _Evaluator:
         #: Globals read in this round, and whether one of them grew afterwards.
         self.global_reads: set = set()
         self.globals_stale = False
-        #: Summaries of each function in this round (argument patterns), and its widened arguments.
-        self.patterns: dict[int, int] = {}
-        self.widened: dict[int, tuple] = {}
         #: The globals each summary reads (with its callees'), the set of the
         #: summary being computed, and the globals as the round began.
         self.reads_of: dict[tuple, set] = {}
@@ -433,7 +443,7 @@ class _Evaluator:
                 if info.definition is not None and id(info) not in reached:
                     args = tuple(frozenset() for _ in info.parameters)
                     result.include(self.call(info, args)[2])
-            if not self.globals_stale:  # every read saw the final facts: another round would repeat this one
+            if not self.globals_stale or self.budget <= 0:  # every read saw the final facts
                 break
         result = _flatten(result)
         result.nodes_evaluated, result.summaries = self.nodes_evaluated, self.summaries
@@ -460,10 +470,6 @@ class _Evaluator:
         if changed:
             self.memo = {k: v for k, v in self.memo.items() if not self.reads_of[k] & changed}
         self.snapshot = dict(self.globals)
-        self.patterns = {}
-        for info_id, _ in self.memo:
-            self.patterns[info_id] = self.patterns.get(info_id, 0) + 1
-        self.widened = {}
 
     def _global_initialisers(self, record: Flow) -> None:
         env = _Env()
@@ -483,21 +489,13 @@ class _Evaluator:
             return known
         if id(info) in self.active or info.definition is None:
             return frozenset(), tuple(frozenset() for _ in args), Flow()
+        if len(self.active) >= _MAX_CALL_DEPTH:
+            self.budget = min(self.budget, 0)
+            return frozenset(), tuple(frozenset() for _ in args), Flow()
         if self.budget <= 0 and id(info) in self.latest:
             latest_key, latest = self.latest[id(info)]  # past the work bound: no new context
             self.reading[-1] |= self.reads_of[latest_key]
             return latest
-        if self.patterns.get(id(info), 0) >= _MAX_PATTERNS:
-            # Too many argument patterns: one summary for the union of them.
-            wide = self.widened.get(id(info))
-            args = args if wide is None else tuple(a | w for a, w in zip(args, wide))
-            self.widened[id(info)] = args
-            key = (id(info), args)
-            known = self.memo.get(key)
-            if known is not None:
-                self.reading[-1] |= self.reads_of[key]
-                return known
-        self.patterns[id(info)] = self.patterns.get(id(info), 0) + 1
         self.summaries += 1
         self.active.add(id(info))
         reads: set = set()
@@ -513,7 +511,7 @@ class _Evaluator:
             env.restart()
             events = Flow()
             returned = self.body(info.definition.body, env, events)
-            if not env.stale:  # no variable grew after a read: another pass would repeat this one
+            if not env.stale or self.budget <= 0:  # no variable grew after a read: another pass would repeat this one
                 break
         outs = tuple(env.get(symbol, frozenset()) if symbol is not None else frozenset() for symbol in symbols)
         self.active.discard(id(info))

@@ -28,6 +28,9 @@ vec4 p = gl_ModelViewMatrix * gl_Vertex;
 vec3 eye = p.xyz / p.w;
 ```
 
+The rule stays quiet on a shader whose data flow hit its work bound
+(pathological call patterns): what is missing there may only be unknown.
+
 ## Fix safety
 `p.xyz` becomes `p.xyz / p.w` (bracketed where the surrounding expression
 binds tighter).  Safe when `p` is a variable: with an affine matrix `w` is 1
@@ -49,7 +52,7 @@ NAME = "position-xyz-without-divide"
 
 def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
-    if flow is None:
+    if flow is None or flow.bounded:  # past the work bound a missing fact proves nothing
         return
     for node in once(flow.position_swizzles):
         if node in flow.divided:

@@ -31,6 +31,9 @@ float lambcos = max(0., dot(lightdir, mynorm));
 gl_FrontColor = lambcos * gl_Color;
 ```
 
+The rule stays quiet on a shader whose data flow hit its work bound
+(pathological call patterns): what is missing there may only be unknown.
+
 ## Fix safety
 Safe: the cosine is wrapped as `max(0.0, dot(L, N))`, the lecture's form.
 Where else a clamp could go (after attenuation, on the total) is left to the
@@ -50,7 +53,7 @@ NAME = "unclamped-lambert"
 
 def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
-    if flow is None:
+    if flow is None or flow.bounded:  # past the work bound a missing fact proves nothing
         return
     lamberts = once(use.node for use in flow.dots if use.is_lambert)
     clamped = list(flow.clamped)

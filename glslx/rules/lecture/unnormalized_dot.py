@@ -44,6 +44,9 @@ void main() {
 }
 ```
 
+The rule stays quiet on a shader whose data flow hit its work bound
+(pathological call patterns): what is missing there may only be unknown.
+
 ## Fix safety
 The operand is wrapped in `normalize(...)` inside the `dot()` only, so any
 other use of the vector (attenuation by its length) keeps its length.  Safe
@@ -66,7 +69,7 @@ NAME = "unnormalized-dot"
 
 def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
-    if flow is None:
+    if flow is None or flow.bounded:  # past the work bound a missing fact proves nothing
         return
     flagged: dict[int, tuple] = {}
     normalized_somewhere: set[int] = set()

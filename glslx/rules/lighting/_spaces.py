@@ -30,6 +30,8 @@ OBJECT, EYE = "object", "eye"
 _OBJECT_BUILTINS = frozenset({"gl_Vertex", "gl_Normal"})
 _EYE_LIGHT_FIELDS = frozenset({"position", "spotDirection", "halfVector"})
 _SCALAR_RESULTS = frozenset({"dot", "length", "distance"})
+#: Definitions followed at most this deep (the walk recurses): deeper is of unknown space.
+_MAX_DEPTH = 150
 
 
 class Spaces:
@@ -46,8 +48,8 @@ class Spaces:
         key = id(node)
         if key in self.memo:
             return self.memo[key]
-        if key in self.active:
-            return frozenset()
+        if key in self.active or len(self.active) >= _MAX_DEPTH:
+            return frozenset()  # a cycle, or a chain too deep to follow: unknown space
         self.active.add(key)
         try:
             result = self._compute(node)

@@ -28,6 +28,19 @@ Choices, made to keep false positives low:
   ``out``/``inout`` parameters are written back to the argument variables.
   Functions that ``main`` never calls are evaluated once with unknown
   parameters.
+* **Linear work.**  Each function is summarised once per pattern of
+  argument facts, and a summary used at many call sites is merged into the
+  shader's flow once (callers hold it by reference).  A summary is kept
+  across the rounds of the global fixed point unless a global (or a seeded
+  input) it reads, directly or through its callees, grew; the seeded
+  second pass goes on from the first.  A work bound (:data:`_WORK_PER_NODE`
+  expression evaluations per expression of the shader) ends the context
+  sensitivity on pathological inputs: past it, a call reuses the callee's
+  latest summary, no further round or local iteration starts, calls nested
+  deeper than :data:`_MAX_CALL_DEPTH` are not followed, and the flow
+  says it is :attr:`Flow.bounded` (the rules that flag a *missing* fact then
+  stay quiet).  :attr:`Flow.nodes_evaluated` and :attr:`Flow.summaries`
+  count the work.
 * **Roles of user inputs are inferred in a first pass.**  A user
   ``attribute`` that flows into ``gl_Position`` is a position; an
   ``attribute`` (vertex) or ``varying`` (fragment) that is multiplied by
@@ -110,6 +123,7 @@ LAMBERT = "lambert"  # (LAMBERT, node): derived from this Lambert cosine ``dot(L
 MATRIX = "matrix"  # (MATRIX, inverted, transposed): the model-view matrix, possibly inverted/transposed
 
 _CARRIED_TAGS = (INPUT, XYZ, LAMBERT)
+_NOT_A_POINT = _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
 
 #: The built-in model-view family as (inverted, transposed); the normal
 #: matrix is the inverse transpose of its upper-left 3x3.
@@ -130,6 +144,15 @@ _CLAMPS_AT_ZERO = frozenset({"abs", "smoothstep"})
 _TEXTURE_PREFIXES = ("texture", "shadow")
 _MAX_ROUNDS = 8
 _MAX_LOCAL_ITERATIONS = 12
+#: The work bound: expression nodes evaluated per expression node of the
+#: shader (plus a floor).  Past it, a call reuses the function's latest
+#: summary whatever its arguments, so a pathological input (a deep chain of
+#: calls each with new argument facts, a huge function) costs linear work.
+_WORK_PER_NODE = 40
+_WORK_FLOOR = 20_000
+#: Calls nested deeper than this are not followed (the evaluator recurses
+#: once per call level): the call yields no facts and the flow is bounded.
+_MAX_CALL_DEPTH = 100
 
 
 def builtin_facts(name: str, stage: str) -> Facts:
@@ -149,8 +172,19 @@ def builtin_facts(name: str, stage: str) -> Facts:
 
 def carried(facts: Facts) -> Facts:
     """The facts that survive any operation: provenance and tags."""
-    return frozenset(f for f in facts
-                     if (isinstance(f, tuple) and f[0] in _CARRIED_TAGS) or f in (INTERPOLATED, THROUGH_MATRIX))
+    if not facts:
+        return facts
+    known = _CARRIED.get(facts)
+    if known is None:
+        if len(_CARRIED) > 4096:
+            _CARRIED.clear()
+        known = _CARRIED[facts] = frozenset(
+            f for f in facts if (isinstance(f, tuple) and f[0] in _CARRIED_TAGS) or f in (INTERPOLATED, THROUGH_MATRIX))
+    return known
+
+
+_CARRIED: dict = {}
+_EMPTY: Facts = frozenset()
 
 
 def matrix_states(facts: Facts) -> set[tuple[bool, bool]]:
@@ -231,6 +265,13 @@ class Flow:
     clip_space_inputs: set[Symbol] = field(default_factory=set)
     normal_inputs: set[Symbol] = field(default_factory=set)
 
+    #: Work done computing this flow: expression nodes evaluated and function
+    #: summaries computed (what the scaling tests count), and whether the
+    #: work bound (:data:`_WORK_PER_NODE`) cut the context sensitivity short.
+    nodes_evaluated: int = 0
+    summaries: int = 0
+    bounded: bool = False
+
     def merge(self, other: "Flow") -> None:
         for node, facts in other.values.items():
             self.values[node] = self.values.get(node, frozenset()) | facts
@@ -243,6 +284,13 @@ class Flow:
         self.position_inputs |= other.position_inputs
         self.normal_inputs |= other.normal_inputs
 
+    def include(self, summary: "Flow") -> None:
+        """The events of a callee's summary, by reference: a summary used at
+        many call sites is merged into the shader's flow once
+        (:func:`_flatten`), in the order of its first call."""
+        self.dots.append(summary)
+        self.products.append(summary)
+
     def facts(self, node: ast.Node) -> Facts:
         return self.values.get(node, frozenset())
 
@@ -251,15 +299,59 @@ _CACHE: "weakref.WeakKeyDictionary[Analysis, Flow]" = weakref.WeakKeyDictionary(
 
 
 def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
-    """The data flow of a checked shader (computed once per analysis)."""
+    """The data flow of a checked shader (computed once per analysis and
+    shared by every rule)."""
     flow = _CACHE.get(analysis)
     if flow is None:
-        orders: dict = {}
-        first = _Evaluator(analysis, unit, {}, orders).run()
-        seeds = _seeds_from(first, analysis)
-        flow = _Evaluator(analysis, unit, seeds, orders).run() if seeds else first
+        evaluator = _Evaluator(analysis, unit, {})
+        flow = evaluator.run()
+        seeds = _seeds_from(flow, analysis)
+        if seeds:
+            # The second pass goes on from the first: only the summaries that
+            # read a seeded input (or a global that grows) are computed again.
+            evaluator.seeds = seeds
+            flow = evaluator.run(changed=set(seeds))
         _CACHE[analysis] = flow
     return flow
+
+
+def _flatten(root: Flow) -> Flow:
+    """``root`` with the summaries it includes (transitively) merged in,
+    each once: event lists in the order of first inclusion (iterative, so a
+    deep call chain does not recurse)."""
+    flows: dict[int, Flow] = {id(root): root}
+    out = Flow()
+    for name in ("dots", "products"):
+        items: list = []
+        seen = {id(root)}
+        stack = [iter(getattr(root, name))]
+        while stack:
+            item = next(stack[-1], _END)
+            if item is _END:
+                stack.pop()
+            elif isinstance(item, Flow):
+                if id(item) not in seen:
+                    seen.add(id(item))
+                    flows[id(item)] = item
+                    stack.append(iter(getattr(item, name)))
+            else:
+                items.append(item)
+        setattr(out, name, items)
+    for flow in flows.values():
+        values = out.values
+        for node, facts in flow.values.items():
+            old = values.get(node)
+            values[node] = facts if old is None else old | facts
+        for node, facts in flow.position_swizzles.items():
+            out.position_swizzles[node] = out.position_swizzles.get(node, frozenset()) | facts
+        out.divided |= flow.divided
+        out.clamped |= flow.clamped
+        out.position_inputs |= flow.position_inputs
+        out.normal_inputs |= flow.normal_inputs
+    return out
+
+
+_END = object()
 
 
 def _seeds_from(flow: Flow, analysis: Analysis) -> dict[Symbol, Facts]:
@@ -320,27 +412,42 @@ class _Evaluator:
         #: Globals read in this round, and whether one of them grew afterwards.
         self.global_reads: set = set()
         self.globals_stale = False
+        #: The globals each summary reads (with its callees'), the set of the
+        #: summary being computed, and the globals as the round began.
+        self.reads_of: dict[tuple, set] = {}
+        self.reading: list[set] = [set()]
+        self.snapshot: dict = {}
+        self.latest: dict[int, tuple] = {}
+        #: Work counters (see :class:`Flow`) and what is left of the work bound.
+        self.nodes_evaluated = 0
+        self.summaries = 0
+        self.budget = _WORK_PER_NODE * len(analysis.types) + _WORK_FLOOR
 
     # -- driving -----------------------------------------------------------
-    def run(self) -> Flow:
+    def run(self, changed: set = frozenset()) -> Flow:
+        """Rounds until every global read saw its final facts; ``changed``:
+        symbols whose facts changed since the last run (new seeds)."""
         result = Flow()
         for _ in range(_MAX_ROUNDS):
-            self.memo = {}
+            self._next_round(changed)
+            changed = frozenset()
             self.global_reads = set()
             self.globals_stale = False
             result = Flow()
             self._global_initialisers(result)
             main = self.analysis.main
             if main is not None:
-                _, _, events = self.call(main, ())
-                result.merge(events)
+                result.include(self.call(main, ())[2])
             reached = {key[0] for key in self.memo}
             for info in self.analysis.functions:
                 if info.definition is not None and id(info) not in reached:
                     args = tuple(frozenset() for _ in info.parameters)
-                    result.merge(self.call(info, args)[2])
-            if not self.globals_stale:  # every read saw the final facts: another round would repeat this one
+                    result.include(self.call(info, args)[2])
+            if not self.globals_stale or self.budget <= 0:  # every read saw the final facts
                 break
+        result = _flatten(result)
+        result.nodes_evaluated, result.summaries = self.nodes_evaluated, self.summaries
+        result.bounded = self.budget <= 0
         result.written = dict(self.globals)
         for symbol, facts in self.globals.items():
             if symbol.kind == BUILTIN and symbol.name == "gl_Position":
@@ -354,6 +461,16 @@ class _Evaluator:
                                                      if s.name == "gl_Vertex"}
         return result
 
+    def _next_round(self, changed) -> None:
+        """Keep the summaries of the last round that read no global that grew
+        in it: evaluating them again would give the same result (a summary
+        depends only on its arguments and the globals it reads, directly or
+        through its callees)."""
+        changed = set(changed) | {s for s, facts in self.globals.items() if self.snapshot.get(s) is not facts}
+        if changed:
+            self.memo = {k: v for k, v in self.memo.items() if not self.reads_of[k] & changed}
+        self.snapshot = dict(self.globals)
+
     def _global_initialisers(self, record: Flow) -> None:
         env = _Env()
         for declaration in self.unit.declarations:
@@ -366,11 +483,23 @@ class _Evaluator:
     def call(self, info: FunctionInfo, args: tuple) -> tuple[Facts, tuple, Flow]:
         """Evaluate ``info``'s body for these argument facts: (return, out params, events)."""
         key = (id(info), args)
-        if key in self.memo:
-            return self.memo[key]
+        known = self.memo.get(key)
+        if known is not None:
+            self.reading[-1] |= self.reads_of[key]
+            return known
         if id(info) in self.active or info.definition is None:
             return frozenset(), tuple(frozenset() for _ in args), Flow()
+        if len(self.active) >= _MAX_CALL_DEPTH:
+            self.budget = min(self.budget, 0)
+            return frozenset(), tuple(frozenset() for _ in args), Flow()
+        if self.budget <= 0 and id(info) in self.latest:
+            latest_key, latest = self.latest[id(info)]  # past the work bound: no new context
+            self.reading[-1] |= self.reads_of[latest_key]
+            return latest
+        self.summaries += 1
         self.active.add(id(info))
+        reads: set = set()
+        self.reading.append(reads)
         symbols = [self.analysis.symbol_of.get(p) for p in info.definition.prototype.parameters]
         env = _Env()
         for symbol, parameter, value in zip(symbols, info.parameters, args):
@@ -382,12 +511,16 @@ class _Evaluator:
             env.restart()
             events = Flow()
             returned = self.body(info.definition.body, env, events)
-            if not env.stale:  # no variable grew after a read: another pass would repeat this one
+            if not env.stale or self.budget <= 0:  # no variable grew after a read: another pass would repeat this one
                 break
         outs = tuple(env.get(symbol, frozenset()) if symbol is not None else frozenset() for symbol in symbols)
         self.active.discard(id(info))
-        self.memo[key] = (returned, outs, events)
-        return self.memo[key]
+        self.reading.pop()
+        self.reading[-1] |= reads
+        self.reads_of[key] = reads
+        summary = self.memo[key] = (returned, outs, events)
+        self.latest[id(info)] = (key, summary)
+        return summary
 
     # -- statements ----------------------------------------------------------
     def body(self, statement: ast.Stmt, env: dict, record: Flow) -> Facts:
@@ -468,48 +601,63 @@ class _Evaluator:
         for node in order:
             facts = node_facts(node, values, env, record)
             values[node] = facts
-            seen[node] = seen.get(node, empty) | facts
+            old = seen.get(node)
+            seen[node] = facts if old is None else old | facts
+        self.nodes_evaluated += len(order)
+        self.budget -= len(order)
         return values.get(root, empty)
 
     def node_facts(self, node, values: dict, env: dict, record: Flow) -> Facts:
-        get = lambda child: values.get(child, frozenset())  # noqa: E731
-        if isinstance(node, ast.Identifier):
-            return self.read(node, env)
-        if isinstance(node, ast.FieldAccess):
-            return self.field(node, get(node.base), record)
-        if isinstance(node, ast.Index):
-            base = get(node.base)
-            return base if self.type(node.base).is_array else carried(base)
-        if isinstance(node, ast.UnaryOp):
-            operand = get(node.operand)
-            if node.op == "+":
-                return operand
-            if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
-                return operand - _POSITIONS - {POSITION_W_UNKNOWN, PROJECTIVE}
-            if node.op in ("++", "--"):
-                return operand - {NORMALIZED}
-            return carried(operand)
-        if isinstance(node, ast.PostfixOp):
-            return get(node.operand) - {NORMALIZED}
-        if isinstance(node, ast.BinaryOp):
-            return self.binary(node, get(node.left), get(node.right), record)
-        if isinstance(node, ast.Assignment):
-            value = get(node.value)
-            if node.op != "=":
-                value = self.binary(_as_binary(node), get(node.target), value, record)
-            self.assign_target(node.target, value, env)
-            return value
-        if isinstance(node, ast.Conditional):
-            return get(node.if_true) | get(node.if_false)
-        if isinstance(node, ast.Sequence):
-            return get(node.expressions[-1])
-        if isinstance(node, ast.Constructor):
-            return self.constructor(node, [get(a) for a in node.arguments], record)
-        if isinstance(node, ast.Call):
-            return self.function_call(node, [get(a) for a in node.arguments], env, record)
-        if isinstance(node, (ast.MethodCall, ast.InitializerList)):
-            return frozenset().union(*(carried(values.get(c, frozenset())) for c in _operands(node)))
-        return frozenset()
+        handler = _HANDLERS.get(type(node))
+        return _EMPTY if handler is None else handler(self, node, values, env, record)
+
+    def _identifier(self, node, values, env, record) -> Facts:
+        return self.read(node, env)
+
+    def _field(self, node, values, env, record) -> Facts:
+        return self.field(node, values.get(node.base, _EMPTY), record)
+
+    def _index(self, node, values, env, record) -> Facts:
+        base = values.get(node.base, _EMPTY)
+        return base if self.type(node.base).is_array else carried(base)
+
+    def _unary(self, node, values, env, record) -> Facts:
+        operand = values.get(node.operand, _EMPTY)
+        if node.op == "+":
+            return operand
+        if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
+            return operand - _NOT_A_POINT
+        if node.op in ("++", "--"):
+            return operand - {NORMALIZED}
+        return carried(operand)
+
+    def _postfix(self, node, values, env, record) -> Facts:
+        return values.get(node.operand, _EMPTY) - {NORMALIZED}
+
+    def _binary(self, node, values, env, record) -> Facts:
+        return self.binary(node, values.get(node.left, _EMPTY), values.get(node.right, _EMPTY), record)
+
+    def _assignment(self, node, values, env, record) -> Facts:
+        value = values.get(node.value, _EMPTY)
+        if node.op != "=":
+            value = self.binary(_as_binary(node), values.get(node.target, _EMPTY), value, record)
+        self.assign_target(node.target, value, env)
+        return value
+
+    def _conditional(self, node, values, env, record) -> Facts:
+        return values.get(node.if_true, _EMPTY) | values.get(node.if_false, _EMPTY)
+
+    def _sequence(self, node, values, env, record) -> Facts:
+        return values.get(node.expressions[-1], _EMPTY)
+
+    def _constructor(self, node, values, env, record) -> Facts:
+        return self.constructor(node, [values.get(a, _EMPTY) for a in node.arguments], record)
+
+    def _call(self, node, values, env, record) -> Facts:
+        return self.function_call(node, [values.get(a, _EMPTY) for a in node.arguments], env, record)
+
+    def _carried_operands(self, node, values, env, record) -> Facts:
+        return frozenset().union(*(carried(values.get(c, _EMPTY)) for c in _operands(node)))
 
     def type(self, node):
         return self.analysis.types.get(node, ERROR_TYPE)
@@ -520,18 +668,21 @@ class _Evaluator:
             return frozenset()
         if symbol.kind == BUILTIN:
             self.global_reads.add(symbol)
+            self.reading[-1].add(symbol)
             facts = (builtin_facts(symbol.name, self.stage) | self.globals.get(symbol, frozenset())
                      | self.seeds.get(symbol, frozenset()))
             if self.stage == "fragment" and symbol.storage in ("varying", "in"):
                 facts = (facts - {NORMALIZED}) | {INTERPOLATED}
             return facts
         if symbol in self.inputs:
+            self.reading[-1].add(symbol)
             facts = {(INPUT, symbol)} | self.seeds.get(symbol, frozenset())
             if self.stage == "fragment":
                 facts = (facts - {NORMALIZED}) | {INTERPOLATED}
             return frozenset(facts)
         if symbol.is_global:
             self.global_reads.add(symbol)
+            self.reading[-1].add(symbol)
             return self.globals.get(symbol, frozenset())
         env.reads.add(symbol)
         return env.get(symbol, frozenset())
@@ -692,7 +843,7 @@ class _Evaluator:
         callee = self.analysis.callee_of.get(node)
         if isinstance(callee, FunctionInfo):
             returned, outs, events = self.call(callee, tuple(args))
-            record.merge(events)
+            record.include(events)
             for parameter, argument, out in zip(callee.parameters, node.arguments, outs):
                 if parameter.qualifier in ("out", "inout"):
                     self.assign_target(argument, out, env)
@@ -757,6 +908,23 @@ class _Evaluator:
                 record.clamped |= lamberts_of(value)
 
 
+_HANDLERS = {
+    ast.Identifier: _Evaluator._identifier,
+    ast.FieldAccess: _Evaluator._field,
+    ast.Index: _Evaluator._index,
+    ast.UnaryOp: _Evaluator._unary,
+    ast.PostfixOp: _Evaluator._postfix,
+    ast.BinaryOp: _Evaluator._binary,
+    ast.Assignment: _Evaluator._assignment,
+    ast.Conditional: _Evaluator._conditional,
+    ast.Sequence: _Evaluator._sequence,
+    ast.Constructor: _Evaluator._constructor,
+    ast.Call: _Evaluator._call,
+    ast.MethodCall: _Evaluator._carried_operands,
+    ast.InitializerList: _Evaluator._carried_operands,
+}
+
+
 def _scalar_positions(left_type, right_type) -> frozenset:
     """Position facts lost in arithmetic with a scalar: ``(gl_Vertex + 1.0) / 2.0``
     is a texture coordinate or a colour made from a point, not a point."""
@@ -779,39 +947,39 @@ def _as_binary(node: ast.Assignment) -> ast.BinaryOp:
 
 
 def _post_order(root) -> list:
-    """``root``'s subexpressions in evaluation order (children first), iteratively."""
+    """``root``'s subexpressions in evaluation order (children first), iteratively:
+    the reverse of a pre-order that visits the last child first."""
     order: list = []
-    stack: list = [(root, False)]
+    stack: list = [root]
+    children_of = _CHILDREN.get
     while stack:
-        node, ready = stack.pop()
-        if ready:
-            order.append(node)
-            continue
-        stack.append((node, True))
-        stack.extend((child, False) for child in reversed(_operands(node)))
+        node = stack.pop()
+        order.append(node)
+        children = children_of(type(node))
+        if children is not None:
+            stack.extend(children(node))
+    order.reverse()
     return order
+
+
+#: The subexpressions evaluated before a node (post-order children), by node type.
+_CHILDREN = {
+    ast.UnaryOp: lambda n: (n.operand,),
+    ast.PostfixOp: lambda n: (n.operand,),
+    ast.BinaryOp: lambda n: (n.left, n.right),
+    ast.Assignment: lambda n: (n.target, n.value),
+    ast.Conditional: lambda n: (n.condition, n.if_true, n.if_false),
+    ast.Sequence: lambda n: n.expressions,
+    ast.FieldAccess: lambda n: (n.base,),
+    ast.Index: lambda n: (n.base, n.index),
+    ast.Call: lambda n: n.arguments,
+    ast.Constructor: lambda n: n.arguments,
+    ast.MethodCall: lambda n: (n.base, *n.arguments),
+    ast.InitializerList: lambda n: n.items,
+}
 
 
 def _operands(node) -> list:
     """The subexpressions evaluated before ``node`` (post-order children)."""
-    if isinstance(node, (ast.UnaryOp, ast.PostfixOp)):
-        return [node.operand]
-    if isinstance(node, ast.BinaryOp):
-        return [node.left, node.right]
-    if isinstance(node, ast.Assignment):
-        return [node.target, node.value]
-    if isinstance(node, ast.Conditional):
-        return [node.condition, node.if_true, node.if_false]
-    if isinstance(node, ast.Sequence):
-        return list(node.expressions)
-    if isinstance(node, ast.FieldAccess):
-        return [node.base]
-    if isinstance(node, ast.Index):
-        return [node.base, node.index]
-    if isinstance(node, (ast.Call, ast.Constructor)):
-        return list(node.arguments)
-    if isinstance(node, ast.MethodCall):
-        return [node.base, *node.arguments]
-    if isinstance(node, ast.InitializerList):
-        return list(node.items)
-    return []
+    children = _CHILDREN.get(type(node))
+    return [] if children is None else list(children(node))

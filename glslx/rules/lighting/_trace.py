@@ -14,14 +14,19 @@ back to its definitions, through
   sign), ``faceforward``-free arithmetic with a scalar.
 
 Everything is iterative with a visited set, so cycles (``v = -v``) end.
+
+One :class:`Trace` serves every rule of a shader (:func:`trace_of`, kept
+with the analysis like the data flow): the tree is walked once, and
+:attr:`Trace.nodes` (every node in pre-order) and :meth:`Trace.leaves`
+(memoised) are what the rules iterate instead of walking again.
 """
 
 from __future__ import annotations
 
+import weakref
 from typing import Optional
 
 from ...ast import nodes as ast
-from ...ast.visit import iter_children, walk
 from ...semantic.analysis import BUILTIN, FunctionInfo, Symbol
 
 _KEEPS_DIRECTION = frozenset({"normalize"})
@@ -38,30 +43,45 @@ class Trace:
         self.returns: dict[int, list[ast.Expr]] = {}
         self.arguments: dict[Symbol, list[ast.Expr]] = {}
         self.parents: dict[int, ast.Node] = {}
+        #: Every expression of the unit, parents before children, in source order.
+        self.nodes: list[ast.Node] = []
+        self._leaves: dict[int, list[tuple[ast.Expr, int]]] = {}
         self._index()
 
+    def calls(self, *names: str) -> list[ast.Call]:
+        """The calls of the built-in (or user) functions ``names``, in source order."""
+        return [n for n in self.nodes if isinstance(n, ast.Call) and n.callee.name in names]
+
     def _index(self) -> None:
-        symbol_of = self.analysis.symbol_of
+        """Definitions from the analysis, without walking the tree: every
+        expression is a key of ``analysis.types``, every variable's
+        initialiser hangs off its declaration; only statements are walked
+        (for ``return``)."""
+        analysis = self.analysis
+        symbol_of = analysis.symbol_of
         parameter_symbols: dict[int, Symbol] = {}
-        for symbol in self.analysis.symbols:
-            if symbol.kind == "parameter" and symbol.declaration is not None:
-                parameter_symbols[id(symbol.declaration)] = symbol
-        definitions: dict[int, FunctionInfo] = {}
-        for info in self.analysis.functions:
+        initialised: list[tuple[int, Symbol, ast.Expr]] = []
+        for symbol in analysis.symbols:
+            declaration = symbol.declaration
+            if symbol.kind == "parameter" and declaration is not None:
+                parameter_symbols[id(declaration)] = symbol
+            elif isinstance(declaration, ast.Declarator) and declaration.initializer is not None:
+                initialised.append((declaration.span.start, symbol, declaration.initializer))
+        for _, symbol, initializer in sorted(initialised, key=lambda item: item[0]):
+            self.values.setdefault(symbol, []).append(initializer)
+        for info in analysis.functions:
             if info.definition is not None:
-                definitions[id(info)] = info
-        current: Optional[FunctionInfo] = None
-        by_definition = {id(info.definition): info for info in definitions.values()}
-        for node in walk(self.unit):
-            for child in iter_children(node):
-                self.parents[id(child)] = node
-            if isinstance(node, ast.FunctionDefinition):
-                current = by_definition.get(id(node))
-            elif isinstance(node, ast.Declarator) and node.initializer is not None:
-                symbol = symbol_of.get(node)
-                if symbol is not None:
-                    self.values.setdefault(symbol, []).append(node.initializer)
-            elif isinstance(node, ast.Assignment):
+                returns = _returns(info.definition.body)
+                if returns:
+                    self.returns[id(info)] = returns
+        nodes = sorted(analysis.types, key=lambda n: (n.span.start, -n.span.end))
+        self.nodes = nodes
+        parents = self.parents
+        for node in nodes:
+            kind = type(node)
+            if kind is ast.UnaryOp:
+                parents[id(node.operand)] = node
+            elif kind is ast.Assignment:
                 target = node.target
                 if isinstance(target, ast.Identifier):
                     symbol = symbol_of.get(target)
@@ -76,25 +96,23 @@ class Trace:
                         base = base.base
                     if isinstance(base, ast.Identifier) and base in symbol_of:
                         self.opaque.add(symbol_of[base])
-            elif isinstance(node, ast.ReturnStatement) and node.value is not None and current is not None:
-                self.returns.setdefault(id(current), []).append(node.value)
-            elif isinstance(node, ast.Call):
-                callee = self.analysis.callee_of.get(node)
+            elif kind is ast.Call:
+                callee = analysis.callee_of.get(node)
                 if isinstance(callee, FunctionInfo) and callee.definition is not None:
                     for parameter, argument in zip(callee.definition.prototype.parameters, node.arguments):
                         symbol = parameter_symbols.get(id(parameter))
                         if symbol is not None:
                             self.arguments.setdefault(symbol, []).append(argument)
-                    for parameter in callee.parameters:
-                        if parameter.qualifier != "in":
-                            for argument in node.arguments:
-                                base = argument
-                                while isinstance(base, (ast.FieldAccess, ast.Index)):
-                                    base = base.base
-                                if isinstance(base, ast.Identifier) and base in symbol_of:
-                                    self.opaque.add(symbol_of[base])
+                    if any(parameter.qualifier != "in" for parameter in callee.parameters):
+                        for argument in node.arguments:
+                            base = argument
+                            while isinstance(base, (ast.FieldAccess, ast.Index)):
+                                base = base.base
+                            if isinstance(base, ast.Identifier) and base in symbol_of:
+                                self.opaque.add(symbol_of[base])
 
     def parent(self, node: ast.Node) -> Optional[ast.Node]:
+        """The unary operator applied to ``node``, if any (the only parents kept)."""
         return self.parents.get(id(node))
 
     def type(self, node):
@@ -115,6 +133,13 @@ class Trace:
     def leaves(self, expr: ast.Expr) -> list[tuple[ast.Expr, int]]:
         """The expressions ``expr`` is made of, as ``(node, sign)``: what is
         left after following variables and direction-keeping operations."""
+        key = id(expr)
+        known = self._leaves.get(key)
+        if known is None:
+            known = self._leaves[key] = self._find_leaves(expr)
+        return known
+
+    def _find_leaves(self, expr: ast.Expr) -> list[tuple[ast.Expr, int]]:
         found: list[tuple[ast.Expr, int]] = []
         stack = [(expr, 1)]
         seen: set[tuple[int, int]] = set()
@@ -177,3 +202,36 @@ def _scalar_sign(trace: Trace, node: ast.Expr) -> int:
         return -1 if value is not None and float(value.scalar()) < 0 else 1
     except (TypeError, ValueError, AttributeError):
         return 1
+
+
+_TRACES: "weakref.WeakKeyDictionary[object, Trace]" = weakref.WeakKeyDictionary()
+
+
+def trace_of(analysis, unit: ast.TranslationUnit) -> Trace:
+    """The one :class:`Trace` of an analysed shader, shared by the rules."""
+    trace = _TRACES.get(analysis)
+    if trace is None or trace.unit is not unit:
+        trace = _TRACES[analysis] = Trace(analysis, unit)
+    return trace
+
+
+def _returns(body: ast.Stmt) -> list[ast.Expr]:
+    """The values of the ``return`` statements under ``body``, in source order
+    (statements only, iteratively)."""
+    found: list[ast.Expr] = []
+    stack: list = [body]
+    while stack:
+        node = stack.pop()
+        kind = type(node)
+        if kind is ast.CompoundStatement or kind is ast.SwitchStatement:
+            stack.extend(reversed(node.statements))
+        elif kind is ast.ReturnStatement:
+            if node.value is not None:
+                found.append(node.value)
+        elif kind is ast.IfStatement:
+            stack.extend(s for s in (node.else_statement, node.then_statement) if s is not None)
+        elif kind is ast.ForStatement:
+            stack.extend((node.body, node.init))
+        elif kind is ast.WhileStatement or kind is ast.DoWhileStatement:
+            stack.append(node.body)
+    return found

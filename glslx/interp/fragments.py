@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .spans import interpolation_planes, per_point, row_spans
+from .spans import Spans, interpolation_planes, per_point, row_spans
 
 _DERIVATIVE_FUNCTIONS = ("dFdx", "dFdy", "fwidth")
 
@@ -171,16 +171,27 @@ def needed_columns(layout, two_side: bool) -> np.ndarray:
     return np.array(columns, np.int64)
 
 
-def interpolate(attrs, tris, tri, weights, needed, fd) -> np.ndarray:
+def constant_columns(attrs, needed) -> np.ndarray:
+    """(K,) bool: which ``needed`` columns of (T, 3, C) ``attrs`` are equal,
+    bit for bit (-0.0 is not 0.0), at every corner."""
+    if needed.size == 0 or attrs.shape[0] == 0:
+        return np.ones(needed.size, bool)
+    bits = np.ascontiguousarray(attrs[:, :, needed], np.float64).view(np.int64).reshape(-1, needed.size)
+    return (bits == bits[:1]).all(axis=0)
+
+
+def interpolate(attrs, tris, tri, weights, needed, fd, constant=None) -> np.ndarray:
     """(K, n) the ``needed`` attribute columns of (T, 3, C) ``attrs`` (caller's
     corner order) at n fragments of triangles ``tri`` (non-decreasing) with
     perspective-correct weights (2, n) of counter-clockwise corners 1 and 2.
-    A column equal at every corner of the draw is that value at every fragment."""
-    per_tri = attrs[:, :, needed]
+    A column equal at every corner of the draw (``constant``, by default
+    :func:`constant_columns` of ``attrs``) is that value at every fragment."""
+    if constant is None:
+        constant = constant_columns(attrs, needed)
+    every = needed.size == attrs.shape[2] and (needed == np.arange(needed.size)).all()
+    per_tri = attrs if every else attrs[:, :, needed]
     per_tri = np.where(tris.swapped[:, None, None], per_tri[:, [0, 2, 1]], per_tri)
     out = np.empty((needed.size, tri.size), fd)
-    bits = np.ascontiguousarray(per_tri, np.float64).view(np.int64)  # equal bit for bit (-0.0 is not 0.0)
-    constant = (bits == bits[:1, :1]).all(axis=(0, 1))
     for k in np.nonzero(constant)[0]:
         out[k] = per_tri[0, 0, k]
     varying = np.nonzero(~constant)[0]
@@ -204,11 +215,11 @@ def interpolate(attrs, tris, tri, weights, needed, fd) -> np.ndarray:
     return out
 
 
-def _fragment_inputs(program, state, layout, attrs, tris, tri, u, inv_w, front, fglobals):
+def _fragment_inputs(program, state, layout, attrs, tris, tri, u, inv_w, front, fglobals, needed, constant):
     """The interpolated inputs of the fragment stage into ``fglobals`` (``u``:
     the perspective numerators of corners 1 and 2, ``inv_w`` their sum over
-    the three corners)."""
-    needed = needed_columns(layout, state.two_side)
+    the three corners; ``needed`` the columns the stage gets, ``constant``
+    those equal over the whole draw)."""
     if not needed.size:
         return
     n = tri.size
@@ -218,7 +229,7 @@ def _fragment_inputs(program, state, layout, attrs, tris, tri, u, inv_w, front, 
         scale = 1 / np.where(inv_w == 0, 1, inv_w)
         for corner in (0, 1):  # computed in float64, stored in the program's float type
             np.multiply(u[corner], scale, out=weights[corner], casting="same_kind")
-    packed = interpolate(attrs, tris, tri, weights, needed, fd)
+    packed = interpolate(attrs, tris, tri, weights, needed, fd, constant)
     row = 0
     for name, shape, is_colour in layout:
         width_k = int(np.prod(shape))
@@ -237,18 +248,71 @@ def _fragment_inputs(program, state, layout, attrs, tris, tri, u, inv_w, front, 
             fglobals[name] = block.T.reshape((n,) + tuple(shape))
 
 
+#: Fragments rasterized and shaded at once.  A draw with more is cut into
+#: batches: bands of whole rows (even-aligned, so 2x2 quads stay whole) of
+#: at most this many pixels, each band in draw order, cut again between
+#: triangles where it holds more; a pixel's fragments keep their order, so
+#: the depth test and the writes give what one pass gives, in bounded memory.
+FRAGMENTS_AT_ONCE = 1 << 18
+
+
 def rasterize_shade_write(program, fb, state, tris, attrs, front_of, layout, textures):
     """Rasterize all triangles of a draw (``tris``: :class:`~.raster.Triangles`,
     ``attrs`` (T, 3, C) their vertex outputs, ``front_of`` (T,) their facing),
-    run the fragment stage once for the fragments that matter and write the
-    framebuffer."""
+    run the fragment stage for the fragments that matter and write the
+    framebuffer, batch by batch (:data:`FRAGMENTS_AT_ONCE`)."""
+    spans = row_spans(tris, fb.width, fb.height)
+    if spans.total == 0:
+        return
+    needed = needed_columns(layout, state.two_side)
+    values = np.take(attrs, needed, axis=2)  # (T, 3, K): what the fragment stage gets, contiguous
+    every = np.arange(needed.size)
+    constant = constant_columns(values, every)
+    for batch in span_batches(spans, fb.width, FRAGMENTS_AT_ONCE):
+        _shade_batch(program, fb, state, tris, values, front_of, layout, textures, batch, every, constant)
+
+
+def span_batches(spans: Spans, width: int, budget: int):
+    """The spans cut into batches (:data:`FRAGMENTS_AT_ONCE`); every batch
+    triangle-major, with its own ``first``."""
+    if spans.total <= budget:
+        yield spans
+        return
+    band_rows = max(2, (budget // width) & ~1)
+    order = np.argsort(spans.y // band_rows, kind="stable")
+    band = (spans.y // band_rows)[order]
+    tri, count = spans.tri[order], spans.count[order]
+    before = np.cumsum(count) - count
+    band_start = np.r_[True, band[1:] != band[:-1]]
+    tri_start = band_start | np.r_[True, tri[1:] != tri[:-1]]
+    # Fragments of the band before each span, counted from the band's start.
+    base = np.maximum.accumulate(np.where(band_start, before, 0))
+    # Each triangle's spans of the band go with its first: cut at triangle starts only.
+    owner_start = np.maximum.accumulate(np.where(tri_start, np.arange(order.size), 0))
+    group = ((before - base) // budget)[owner_start]
+    cut = np.nonzero(band_start | np.r_[True, group[1:] != group[:-1]])[0]
+    for a, b in zip(cut, np.r_[cut[1:], order.size]):
+        pick = order[a:b]
+        c = spans.count[pick]
+        yield Spans(spans.tri[pick], spans.y[pick], spans.x0[pick], c, np.cumsum(c) - c,
+                    spans.origin_x, spans.origin_y)
+
+
+def _shade_batch(program, fb, state, all_tris, all_attrs, all_front, layout, textures, spans, needed, constant):
+    """One batch of spans: the triangles it touches, their fragments, the
+    early depth test, the fragment stage and the writes (``all_attrs``
+    (T, 3, C) holds columns ``needed`` of the draw's vertex outputs)."""
     width, height = fb.width, fb.height
     size = width * height
     fd = program.float_dtype
-    spans = row_spans(tris, width, height)
-    if spans.total == 0:
-        return
-    planes = interpolation_planes(tris, spans.origin_x, spans.origin_y)
+    # Only the triangles with fragments in this batch, numbered 0.. in draw order.
+    starts = np.r_[True, spans.tri[1:] != spans.tri[:-1]]
+    live = spans.tri[starts]
+    tris = all_tris.subset(live)
+    attrs, front_of = np.take(all_attrs, live, axis=0), np.take(all_front, live)
+    origin_x, origin_y = spans.origin_x[live], spans.origin_y[live]
+    span_tri = np.cumsum(starts) - 1
+    planes = interpolation_planes(tris, origin_x, origin_y)
     discard, derivatives = fragment_traits(program)
     writes_depth = "gl_FragDepth" in program.fragment_written
     early = state.depth_test and not discard and not writes_depth
@@ -258,11 +322,11 @@ def rasterize_shade_write(program, fb, state, tris, attrs, front_of, layout, tex
     owner = spans.owners()
     total = spans.total
     dx = np.arange(total, dtype=np.float64)
-    dx -= np.take((spans.first - spans.x0 + spans.origin_x[spans.tri]).astype(np.float64), owner)
+    dx -= np.take((spans.first - spans.x0 + origin_x[span_tri]).astype(np.float64), owner)
     pid = np.arange(total)
     pid += np.take(spans.y * width + spans.x0 - spans.first, owner)
-    row_values = planes.rows(spans.tri, spans.y - spans.origin_y[spans.tri])  # (4, R)
-    column_step = per_point(planes.per_column, spans.tri)  # (4, R)
+    row_values = planes.rows(span_tri, spans.y - origin_y[span_tri])  # (4, R)
+    column_step = per_point(planes.per_column, span_tri)  # (4, R)
 
     def along_rows(k, owner, dx):
         value = np.take(column_step[k], owner)
@@ -276,7 +340,7 @@ def rasterize_shade_write(program, fb, state, tris, attrs, front_of, layout, tex
         if won.size == 0:
             return
         owner, dx, pid, z = (np.take(a, won) for a in (owner, dx, pid, z))
-    tri = np.take(spans.tri, owner)
+    tri = np.take(span_tri, owner)
     reads = program.fragment_reads
     covered = None
     if derivatives:
@@ -287,7 +351,7 @@ def rasterize_shade_write(program, fb, state, tris, attrs, front_of, layout, tex
         y = np.take(spans.y, owner)
         tri, x, y, covered = quads_of(tris, tri, pid - y * width, y, width, height, pixel_owner)
         pid = y * width + x  # beyond the window for helper pixels off its edge (not written)
-        values = planes.at(tri, x - spans.origin_x[tri], y - spans.origin_y[tri])
+        values = planes.at(tri, x - origin_x[tri], y - origin_y[tri])
         z, u, inv_w = values[0], values[1:3], values[3]
     else:
         u = [along_rows(k, owner, dx) for k in (1, 2)]
@@ -295,7 +359,7 @@ def rasterize_shade_write(program, fb, state, tris, attrs, front_of, layout, tex
     n = tri.size
     front = np.take(front_of, tri)
     fglobals = program.stage_uniforms(state, n, "fragment")
-    _fragment_inputs(program, state, layout, attrs, tris, tri, u, inv_w, front, fglobals)
+    _fragment_inputs(program, state, layout, attrs, tris, tri, u, inv_w, front, fglobals, needed, constant)
     if "gl_FragCoord" in reads:
         y, x = np.divmod(pid, width)
         fglobals["gl_FragCoord"] = np.stack([x + 0.5, y + 0.5, z, inv_w]).astype(fd).T

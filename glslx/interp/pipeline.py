@@ -29,7 +29,8 @@ from .compile import StageProgram
 from .fragments import (fragment_traits, quantise, rasterize_shade_write,  # noqa: F401 (re-exported)
                         stored_colour)
 from .memory import retain_freed_memory
-from .raster import VIEW_VOLUME, Triangles, Viewport, clip_polygon, signed_area, signed_areas
+from .clipping import clip_to_window, corner_rows, view_volume_distances
+from .raster import Triangles, Viewport
 from .state import FixedFunctionState
 from ..types import ScalarKind, vector_of
 
@@ -249,7 +250,7 @@ def draw(program: LinkedProgram, fb: Framebuffer, state: FixedFunctionState, att
     outputs = vctx.globals
     position = np.broadcast_to(np.asarray(outputs["gl_Position"], np.float64), (count, 4))
     layout, flat = _flat_inputs(program, outputs, count)
-    distances = position @ VIEW_VOLUME.T
+    distances = view_volume_distances(position)
     clip_vertex = outputs.get("gl_ClipVertex")
     enabled = [i for i, on in enumerate(state.clip_enabled) if on]
     if enabled:
@@ -264,35 +265,12 @@ def draw(program: LinkedProgram, fb: Framebuffer, state: FixedFunctionState, att
     corners, provoking = assemble_arrays(mode, count)
     if corners.shape[0] == 0:
         return
-    data = vertex_data[corners]  # (T, 3, 4 + K)
+    data = corner_rows(vertex_data, corners)  # (T, 3, 4 + K)
     if state.flat_shading:
         data = _flatten_colours_many(data, vertex_data[provoking], layout)
-    d = distances[corners]
-    unclipped = np.all(d >= 0, axis=(1, 2))
-    if np.all(unclipped):
-        window = viewport.to_window(data[:, :, :4].reshape(-1, 4)).reshape(-1, 3, 4)
-        with np.errstate(all="ignore"):
-            front = signed_areas(window) > 0
-        attrs = data[:, :, 4:]
-    else:
-        windows, attr_list, fronts = [], [], []
-        for t in range(corners.shape[0]):
-            if unclipped[t]:
-                polygon = data[t]
-            else:
-                polygon = clip_polygon(data[t], d[t])
-                if len(polygon) < 3:
-                    continue
-            win = viewport.to_window(polygon[:, :4])
-            is_front = signed_area(win) > 0
-            for k in range(1, len(polygon) - 1):
-                idx = [0, k, k + 1]
-                windows.append(win[idx])
-                attr_list.append(polygon[idx, 4:])
-                fronts.append(is_front)
-        if not windows:
-            return
-        window, attrs, front = np.stack(windows), np.stack(attr_list), np.array(fronts, bool)
+    window, attrs, front = clip_to_window(data, corners, distances, viewport)
+    if window.shape[0] == 0:
+        return
     rasterize_shade_write(program, fb, state, Triangles.setup(window), attrs, front, layout, textures)
 
 

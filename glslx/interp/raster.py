@@ -173,8 +173,11 @@ def rasterize_triangle(window: np.ndarray, width: int, height: int) -> Fragments
 def signed_areas(window: np.ndarray) -> np.ndarray:
     """:func:`signed_area` of (T, 3, >=2) window triangles: (T,)."""
     x, y = window[:, :, 0], window[:, :, 1]
-    terms = x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y
-    return 0.5 * (terms[:, 0] + terms[:, 1] + terms[:, 2])
+    total = x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]
+    total += x[:, 1] * y[:, 2] - x[:, 2] * y[:, 1]
+    total += x[:, 2] * y[:, 0] - x[:, 0] * y[:, 2]
+    total *= 0.5
+    return total
 
 
 @dataclass
@@ -193,16 +196,33 @@ class Triangles:
     @classmethod
     def setup(cls, window: np.ndarray) -> "Triangles":
         window = np.asarray(window, np.float64)
+        count = window.shape[0]
         with np.errstate(all="ignore"):
             area = signed_areas(window)
-        valid = (area != 0) & np.isfinite(window).all(axis=(1, 2)) & np.isfinite(area)
+        finite = np.isfinite(window).reshape(count, -1)
+        valid = (area != 0) & np.isfinite(area)
+        for k in range(finite.shape[1]):
+            valid &= finite[:, k]
         swapped = ~(area > 0)
-        p = np.where(swapped[:, None, None], window[:, [0, 2, 1]], window)
-        a, b = p, np.roll(p, -1, axis=1)
-        dy, dx = b[:, :, 1] - a[:, :, 1], b[:, :, 0] - a[:, :, 0]
+        p = np.empty_like(window)
+        p[:, 0] = window[:, 0]
+        for corner, other in ((1, 2), (2, 1)):
+            np.copyto(p[:, corner], window[:, corner])
+            np.copyto(p[:, corner], window[:, other], where=swapped[:, None])
+        terms = np.empty((count, 3, 4))
+        for i in range(3):  # edge i from corner i to corner i + 1: a, then b - a
+            j = (i + 1) % 3
+            terms[:, i, 0], terms[:, i, 1] = p[:, i, 0], p[:, i, 1]
+            np.subtract(p[:, j, 0], p[:, i, 0], out=terms[:, i, 2])
+            np.subtract(p[:, j, 1], p[:, i, 1], out=terms[:, i, 3])
+        dx, dy = terms[:, :, 2], terms[:, :, 3]
         includes_zero = (dy < 0) | ((dy == 0) & (dx < 0))
-        terms = np.stack([a[:, :, 0], a[:, :, 1], dx, dy], axis=2)
         return cls(window, p, swapped, np.abs(area) * 2, valid, includes_zero, terms)
+
+    def subset(self, keep: np.ndarray) -> "Triangles":
+        """The triangles ``keep`` (indices), set up as they were."""
+        return Triangles(self.window[keep], self.p[keep], self.swapped[keep], self.twice_area[keep],
+                         self.valid[keep], self.includes_zero[keep], self.edge_terms[keep])
 
     def edges(self, tri: np.ndarray, gx: np.ndarray, gy: np.ndarray) -> list:
         """The three edge functions of triangles ``tri`` at points (gx, gy)."""

@@ -61,14 +61,42 @@ class Spans:
         return np.repeat(np.arange(self.count.size), self.count)
 
 
+def _extents(p: np.ndarray):
+    """Least and greatest x and y of each triangle's corners."""
+    x, y = p[:, :, 0], p[:, :, 1]
+    return (np.minimum(np.minimum(x[:, 0], x[:, 1]), x[:, 2]), np.maximum(np.maximum(x[:, 0], x[:, 1]), x[:, 2]),
+            np.minimum(np.minimum(y[:, 0], y[:, 1]), y[:, 2]), np.maximum(np.maximum(y[:, 0], y[:, 1]), y[:, 2]))
+
+
 def _bounding_boxes(p: np.ndarray, width: int, height: int):
-    """Pixel bounds of each triangle (centres within half a pixel), clamped to the window."""
+    """Pixel bounds of each triangle (centres within half a pixel), clamped
+    to the window, and the rows whose centres lie between its least and
+    greatest y (the rows that can hold its fragments)."""
+    x_lo, x_hi, y_lo, y_hi = _extents(p)
     with np.errstate(all="ignore"):
-        xmin = np.maximum(np.floor(p[:, :, 0].min(axis=1) - 0.5), 0)
-        xmax = np.minimum(np.ceil(p[:, :, 0].max(axis=1) + 0.5), width - 1)
-        ymin = np.maximum(np.floor(p[:, :, 1].min(axis=1) - 0.5), 0)
-        ymax = np.minimum(np.ceil(p[:, :, 1].max(axis=1) + 0.5), height - 1)
-    return xmin, xmax, ymin, ymax
+        xmin = np.maximum(np.floor(x_lo - 0.5), 0)
+        xmax = np.minimum(np.ceil(x_hi + 0.5), width - 1)
+        ymin = np.maximum(np.floor(y_lo - 0.5), 0)
+        ymax = np.minimum(np.ceil(y_hi + 0.5), height - 1)
+        first_row = np.maximum(np.ceil(y_lo - 0.5), 0)
+        last_row = np.minimum(np.floor(y_hi - 0.5), height - 1)
+        has_column = np.maximum(np.ceil(x_lo - 0.5), 0) <= np.minimum(np.floor(x_hi - 0.5), width - 1)
+    return xmin, xmax, ymin, ymax, first_row, last_row, has_column
+
+
+def may_cover(window: np.ndarray, width: int, height: int) -> np.ndarray:
+    """(T,) bool: the window triangles (T, 3, >=2) whose extent holds a
+    pixel centre of the window (the others produce no fragment)."""
+    x_lo, x_hi, y_lo, y_hi = _extents(window)
+    with np.errstate(all="ignore"):
+        rows = np.maximum(np.ceil(y_lo - 0.5), 0) <= np.minimum(np.floor(y_hi - 0.5), height - 1)
+        columns = np.maximum(np.ceil(x_lo - 0.5), 0) <= np.minimum(np.floor(x_hi - 0.5), width - 1)
+    return rows & columns
+
+
+#: Rows of triangles set up at once by :func:`row_spans` (about 0.3 KiB
+#: each), so the memory of a draw's set-up stays bounded at any size.
+ROWS_AT_ONCE = 1 << 17
 
 
 def row_spans(tris: Triangles, width: int, height: int) -> Spans:
@@ -85,12 +113,28 @@ def row_spans(tris: Triangles, width: int, height: int) -> Spans:
     origin_x = np.zeros(count_t, np.int64)
     origin_y = np.zeros(count_t, np.int64)
     idx = np.nonzero(tris.valid)[0]
-    xmin, xmax, ymin, ymax = _bounding_boxes(tris.p[idx], width, height)
-    ok = (xmin <= xmax) & (ymin <= ymax)
-    idx, xmin, xmax, ymin, ymax = idx[ok], xmin[ok], xmax[ok], ymin[ok], ymax[ok]
+    xmin, xmax, ymin, ymax, first_row, last_row, has_column = _bounding_boxes(tris.p[idx], width, height)
+    ok = (xmin <= xmax) & (first_row <= last_row) & has_column
+    idx, xmin, xmax, ymin, first_row, last_row = (a[ok] for a in (idx, xmin, xmax, ymin, first_row, last_row))
     origin_x[idx], origin_y[idx] = xmin, ymin
-    rows_of = (ymax - ymin + 1).astype(np.int64)
-    row_owner, row_y = _ranges(ymin.astype(np.int64), rows_of)
+    rows_of = (last_row - first_row + 1).astype(np.int64)
+    # Triangles in draw order, cut where the rows set up at once would pass ROWS_AT_ONCE.
+    ends = np.cumsum(rows_of)
+    cuts = np.searchsorted(ends, np.arange(1, int(ends[-1]) // ROWS_AT_ONCE + 1) * ROWS_AT_ONCE, "right") \
+        if ends.size else np.zeros(0, np.int64)
+    bounds = np.unique(np.concatenate([[0], cuts, [idx.size]]))
+    parts = [_chunk_spans(tris, idx[a:b], xmin[a:b], xmax[a:b], first_row[a:b], rows_of[a:b])
+             for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
+    if not parts:
+        parts = [(np.zeros(0, np.int64),) * 4]
+    tri, y, x0, count = (np.concatenate(columns) for columns in zip(*parts))
+    first = np.cumsum(count) - count
+    return Spans(tri, y, x0, count, first, origin_x, origin_y)
+
+
+def _chunk_spans(tris: Triangles, idx, xmin, xmax, first_row, rows_of):
+    """(tri, y, x0, count) of the non-empty spans of triangles ``idx`` (boxes given)."""
+    row_owner, row_y = _ranges(first_row.astype(np.int64), rows_of)
     row_tri = idx[row_owner]
     # Per row (rows are grouped by triangle): a_x, a_y, b_x - a_x, b_y - a_y and the limit, edge-major.
     table = np.concatenate([tris.edge_terms[idx].transpose(2, 1, 0).reshape(12, -1),
@@ -113,9 +157,7 @@ def row_spans(tris: Triangles, width: int, height: int) -> Spans:
     x0 = np.maximum(starts, lo)
     count = np.minimum(ends, hi) - x0 + 1
     keep = (count > 0) & ~flat_out
-    count = count[keep].astype(np.int64)
-    first = np.cumsum(count) - count
-    return Spans(row_tri[keep], row_y[keep], x0[keep].astype(np.int64), count, first, origin_x, origin_y)
+    return row_tri[keep], row_y[keep], x0[keep].astype(np.int64), count[keep].astype(np.int64)
 
 
 @dataclass

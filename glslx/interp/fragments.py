@@ -308,9 +308,13 @@ def _shade_batch(program, fb, state, all_tris, all_attrs, all_front, layout, tex
     # Only the triangles with fragments in this batch, numbered 0.. in draw order.
     starts = np.r_[True, spans.tri[1:] != spans.tri[:-1]]
     live = spans.tri[starts]
-    tris = all_tris.subset(live)
-    attrs, front_of = np.take(all_attrs, live, axis=0), np.take(all_front, live)
-    origin_x, origin_y = spans.origin_x[live], spans.origin_y[live]
+    if live.size == all_tris.p.shape[0]:  # every triangle of the draw
+        tris, attrs, front_of = all_tris, all_attrs, all_front
+        origin_x, origin_y = spans.origin_x, spans.origin_y
+    else:
+        tris = all_tris.subset(live)
+        attrs, front_of = np.take(all_attrs, live, axis=0), np.take(all_front, live)
+        origin_x, origin_y = spans.origin_x[live], spans.origin_y[live]
     span_tri = np.cumsum(starts) - 1
     planes = interpolation_planes(tris, origin_x, origin_y)
     discard, derivatives = fragment_traits(program)
@@ -321,10 +325,11 @@ def _shade_batch(program, fb, state, all_tris, all_attrs, all_front, layout, tex
     # Every fragment: its span, pixel and depth.
     owner = spans.owners()
     total = spans.total
+    count = spans.count
     dx = np.arange(total, dtype=np.float64)
-    dx -= np.take((spans.first - spans.x0 + origin_x[span_tri]).astype(np.float64), owner)
+    dx -= np.repeat((spans.first - spans.x0 + origin_x[span_tri]).astype(np.float64), count)
     pid = np.arange(total)
-    pid += np.take(spans.y * width + spans.x0 - spans.first, owner)
+    pid += np.repeat(spans.y * width + spans.x0 - spans.first, count)
     row_values = planes.rows(span_tri, spans.y - origin_y[span_tri])  # (4, R)
     column_step = per_point(planes.per_column, span_tri)  # (4, R)
 
@@ -334,7 +339,9 @@ def _shade_batch(program, fb, state, all_tris, all_attrs, all_front, layout, tex
         value += np.take(row_values[k], owner)
         return value
 
-    z = along_rows(0, owner, dx)
+    z = np.repeat(column_step[0], count)  # along_rows(0, ...) for every fragment
+    z *= dx
+    z += np.repeat(row_values[0], count)
     if early:
         won = np.nonzero(depth_winners(pid, z, stored))[0]
         if won.size == 0:

@@ -68,11 +68,20 @@ class Viewport:
     def to_window(self, clip: np.ndarray) -> np.ndarray:
         """(m, 4) clip coordinates to (m, 4) window (x, y, z, 1/w_c)."""
         w = clip[:, 3]
-        ndc = clip[:, :3] / w[:, None]
-        x = (ndc[:, 0] + 1) * self.width / 2 + self.x
-        y = (ndc[:, 1] + 1) * self.height / 2 + self.y
-        z = (self.far - self.near) / 2 * ndc[:, 2] + (self.near + self.far) / 2
-        return np.stack([x, y, z, 1 / w], axis=1)
+        out = np.empty((clip.shape[0], 4))
+        z = out[:, 2]
+        for k, size, origin in ((0, self.width, self.x), (1, self.height, self.y)):
+            column = out[:, k]  # ((x_c / w_c + 1) * width) / 2 + x, operation by operation
+            np.divide(clip[:, k], w, out=column)
+            column += 1
+            column *= size
+            column /= 2
+            column += origin
+        np.divide(clip[:, 2], w, out=z)
+        z *= (self.far - self.near) / 2
+        z += (self.near + self.far) / 2
+        np.divide(1, w, out=out[:, 3])
+        return out
 
 
 def signed_area(window: np.ndarray) -> float:
@@ -220,8 +229,9 @@ class Triangles:
         return cls(window, p, swapped, np.abs(area) * 2, valid, includes_zero, terms)
 
     def subset(self, keep: np.ndarray) -> "Triangles":
-        """The triangles ``keep`` (indices), set up as they were."""
-        return Triangles(self.window[keep], self.p[keep], self.swapped[keep], self.twice_area[keep],
+        """The triangles ``keep`` (indices), set up as they were (without
+        ``window``, which rasterization does not read)."""
+        return Triangles(None, self.p[keep], self.swapped[keep], self.twice_area[keep],
                          self.valid[keep], self.includes_zero[keep], self.edge_terms[keep])
 
     def edges(self, tri: np.ndarray, gx: np.ndarray, gy: np.ndarray) -> list:

@@ -68,11 +68,20 @@ class Viewport:
     def to_window(self, clip: np.ndarray) -> np.ndarray:
         """(m, 4) clip coordinates to (m, 4) window (x, y, z, 1/w_c)."""
         w = clip[:, 3]
-        ndc = clip[:, :3] / w[:, None]
-        x = (ndc[:, 0] + 1) * self.width / 2 + self.x
-        y = (ndc[:, 1] + 1) * self.height / 2 + self.y
-        z = (self.far - self.near) / 2 * ndc[:, 2] + (self.near + self.far) / 2
-        return np.stack([x, y, z, 1 / w], axis=1)
+        out = np.empty((clip.shape[0], 4))
+        z = out[:, 2]
+        for k, size, origin in ((0, self.width, self.x), (1, self.height, self.y)):
+            column = out[:, k]  # ((x_c / w_c + 1) * width) / 2 + x, operation by operation
+            np.divide(clip[:, k], w, out=column)
+            column += 1
+            column *= size
+            column /= 2
+            column += origin
+        np.divide(clip[:, 2], w, out=z)
+        z *= (self.far - self.near) / 2
+        z += (self.near + self.far) / 2
+        np.divide(1, w, out=out[:, 3])
+        return out
 
 
 def signed_area(window: np.ndarray) -> float:
@@ -173,8 +182,11 @@ def rasterize_triangle(window: np.ndarray, width: int, height: int) -> Fragments
 def signed_areas(window: np.ndarray) -> np.ndarray:
     """:func:`signed_area` of (T, 3, >=2) window triangles: (T,)."""
     x, y = window[:, :, 0], window[:, :, 1]
-    terms = x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y
-    return 0.5 * (terms[:, 0] + terms[:, 1] + terms[:, 2])
+    total = x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]
+    total += x[:, 1] * y[:, 2] - x[:, 2] * y[:, 1]
+    total += x[:, 2] * y[:, 0] - x[:, 0] * y[:, 2]
+    total *= 0.5
+    return total
 
 
 @dataclass
@@ -193,16 +205,34 @@ class Triangles:
     @classmethod
     def setup(cls, window: np.ndarray) -> "Triangles":
         window = np.asarray(window, np.float64)
+        count = window.shape[0]
         with np.errstate(all="ignore"):
             area = signed_areas(window)
-        valid = (area != 0) & np.isfinite(window).all(axis=(1, 2)) & np.isfinite(area)
+        finite = np.isfinite(window).reshape(count, -1)
+        valid = (area != 0) & np.isfinite(area)
+        for k in range(finite.shape[1]):
+            valid &= finite[:, k]
         swapped = ~(area > 0)
-        p = np.where(swapped[:, None, None], window[:, [0, 2, 1]], window)
-        a, b = p, np.roll(p, -1, axis=1)
-        dy, dx = b[:, :, 1] - a[:, :, 1], b[:, :, 0] - a[:, :, 0]
+        p = np.empty_like(window)
+        p[:, 0] = window[:, 0]
+        for corner, other in ((1, 2), (2, 1)):
+            np.copyto(p[:, corner], window[:, corner])
+            np.copyto(p[:, corner], window[:, other], where=swapped[:, None])
+        terms = np.empty((count, 3, 4))
+        for i in range(3):  # edge i from corner i to corner i + 1: a, then b - a
+            j = (i + 1) % 3
+            terms[:, i, 0], terms[:, i, 1] = p[:, i, 0], p[:, i, 1]
+            np.subtract(p[:, j, 0], p[:, i, 0], out=terms[:, i, 2])
+            np.subtract(p[:, j, 1], p[:, i, 1], out=terms[:, i, 3])
+        dx, dy = terms[:, :, 2], terms[:, :, 3]
         includes_zero = (dy < 0) | ((dy == 0) & (dx < 0))
-        terms = np.stack([a[:, :, 0], a[:, :, 1], dx, dy], axis=2)
         return cls(window, p, swapped, np.abs(area) * 2, valid, includes_zero, terms)
+
+    def subset(self, keep: np.ndarray) -> "Triangles":
+        """The triangles ``keep`` (indices), set up as they were (without
+        ``window``, which rasterization does not read)."""
+        return Triangles(None, self.p[keep], self.swapped[keep], self.twice_area[keep],
+                         self.valid[keep], self.includes_zero[keep], self.edge_terms[keep])
 
     def edges(self, tri: np.ndarray, gx: np.ndarray, gy: np.ndarray) -> list:
         """The three edge functions of triangles ``tri`` at points (gx, gy)."""

@@ -91,11 +91,34 @@ def _add_check_parser(commands) -> None:
     from .source_cli import add_arguments as add_source_arguments
 
     add_source_arguments(check)
+    add_speed_arguments(check)
     check.add_argument("--variant", action="append", default=[], metavar="NAME=MACRO[=VALUE],...",
                        help="also check under this macro set (repeatable); findings say which variants they occur in")
     check.add_argument("--all-configurations", action="store_true",
                        help="check every combination of the macros the #if conditions test but nothing defines "
                             "(at most 64), and report lines no configuration makes active")
+
+
+def add_speed_arguments(parser, cache: bool = True) -> None:
+    """``-j/--jobs`` (and for ``check``, the cache's options: :mod:`glslx.cache`)."""
+    parser.add_argument("-j", "--jobs", type=_jobs_arg, metavar="N",
+                        help="check in N processes (default: the number of CPUs); the output does not depend on it")
+    if cache:
+        parser.add_argument("--no-cache", action="store_true",
+                            help="neither read nor write the results cache (also GLSLX_NO_CACHE=1)")
+        parser.add_argument("--cache-dir", metavar="DIR",
+                            help="where the results cache lies (default: .glslx_cache; also GLSLX_CACHE_DIR, "
+                                 "`cache-dir` in the configuration)")
+
+
+def _jobs_arg(value: str) -> int:
+    try:
+        jobs = int(value)
+    except ValueError:
+        jobs = 0
+    if jobs < 1:
+        raise argparse.ArgumentTypeError(f"--jobs takes a number of processes (1 or more), not {value!r}")
+    return jobs
 
 
 #: Commands whose parser lives with their implementation: (name, module, help).
@@ -129,6 +152,8 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
             importlib.import_module(module).add_parser(commands)
         else:
             commands.add_parser(name, help=help_text)
+    clean = commands.add_parser("clean", help="remove the results cache of `glslx check`")
+    clean.add_argument("--cache-dir", metavar="DIR", help="the cache to remove (default: the one `glslx check` uses here)")
     rule = commands.add_parser("rule", help="explain a diagnostic code or lint rule")
     rule.add_argument("rule", nargs="?", metavar="CODE|NAME",
                       help="any code (E070, L002, W007) or its name (no-matching-overload, bool-uniform)")
@@ -374,9 +399,9 @@ def check_inputs(inputs: list[tuple[str, bytes, str]], args: argparse.Namespace,
         reports = check_variants(inputs, settings.selection_for, variants, report_never_active=args.all_configurations,
                                  cut=cut, **options["common"])
     else:
-        from .rules.runner import check_files
+        from .jobs import check_in_units
 
-        reports = check_files(inputs, settings.selection_for, **options["common"])
+        reports = check_in_units(inputs, args, settings, options["common"])
     return [d for report in reports for d in report.diagnostics]
 
 
@@ -423,6 +448,7 @@ def run_check(args: argparse.Namespace, out=None) -> int:
             return done
         diagnostics = [d for report in fix_outcome.reports for d in report.diagnostics]
     else:
+        args.results_cache = True  # the command line reads and writes the cache (glslx.cache); the API does not
         diagnostics = check_inputs(inputs, args, settings)
     diagnostics = _stray_diagnostics(strays, settings) + diagnostics
 
@@ -458,6 +484,24 @@ def run_check(args: argparse.Namespace, out=None) -> int:
             summary += fixable_summary(diagnostics, args.unsafe_fixes)
         print(summary, file=sys.stderr)
     return EXIT_FINDINGS if any(d.severity >= floor for d in diagnostics) else EXIT_CLEAN
+
+
+def run_clean(args: argparse.Namespace) -> int:
+    """``glslx clean``: remove the results cache (:mod:`glslx.cache`) that
+    ``glslx check`` uses from here, and any ``.glslx_cache`` below the
+    current directory (as ``ruff clean`` does)."""
+    from .cache import CACHE_DIR_NAME, cache_directory, clean
+
+    settings = _Settings(check_arguments([]))
+    candidates = [cache_directory(args.cache_dir, settings.global_config())]
+    if not args.cache_dir:
+        for directory, names, _ in os.walk(os.curdir):
+            if CACHE_DIR_NAME in names:
+                candidates.append(os.path.normpath(os.path.join(directory, CACHE_DIR_NAME)))
+            names[:] = [n for n in names if n not in (CACHE_DIR_NAME, ".git", ".venv", "node_modules")]
+    for path in clean(list(dict.fromkeys(candidates))):
+        print(f"Removing cache at: {path}", file=sys.stderr)
+    return EXIT_CLEAN
 
 
 def run_rule(args: argparse.Namespace, out=None) -> int:
@@ -557,6 +601,8 @@ def _main(argv: Sequence[str] | None, command: str | None) -> int:
             return run_check(args)
         if args.command == "rule":
             return run_rule(args)
+        if args.command == "clean":
+            return run_clean(args)
     except UsageError as error:
         print(f"glslx: error: {error}", file=sys.stderr)
         return EXIT_USAGE

@@ -46,6 +46,7 @@ KEYS = ("select", "extend-select", "ignore", "per-file-ignores", "output-format"
 #: How sources are read (glslx.source_options), also per glob in ``per-file-options``.
 SOURCE_KEYS = ("default-version", "defines", "include-dirs", "prelude")
 KEYS += SOURCE_KEYS + ("per-file-options", "variants")
+KEYS += ("cache-dir",)
 
 
 class ConfigError(Exception):
@@ -80,6 +81,8 @@ class Config:
     per_file_options: tuple[tuple[str, dict], ...] = ()
     #: ``variants``: glslx.variants.Variant records
     variants: tuple = ()
+    #: ``cache-dir``: where ``glslx check`` keeps its results (glslx.cache), relative to the configuration
+    cache_dir: str | None = None
 
     @property
     def directory(self) -> str:
@@ -197,7 +200,14 @@ def parse(settings: dict, path: str = "<config>") -> Config:
         sources=source_settings(settings, prefix),
         per_file_options=_per_file_options(settings.get("per-file-options", {}), prefix),
         variants=_variants(settings.get("variants", {}), prefix),
+        cache_dir=_cache_dir(settings.get("cache-dir"), prefix),
     )
+
+
+def _cache_dir(value: object, prefix: str) -> str | None:
+    if value is not None and (not isinstance(value, str) or not value):
+        raise ConfigError(f"{prefix}: cache-dir must be a directory name (a non-empty string)")
+    return value
 
 
 def _variants(value: object, prefix: str) -> tuple:

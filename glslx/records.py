@@ -105,10 +105,12 @@ def _make(cls, options: _Options, slots: bool, kw_only: bool):
     namespace = dict(cls.__dict__)
     for f in own:  # defaults live in __init__, not as class attributes (they would clash with slots)
         namespace.pop(f.name, None)
+    # The old class's descriptors would refuse the new class's instances
+    # (``vars()``, pickle); ``type()`` makes fresh ones.
+    namespace.pop("__dict__", None)
+    namespace.pop("__weakref__", None)
     if slots:
         namespace["__slots__"] = tuple(f.name for f in own)
-        namespace.pop("__dict__", None)
-        namespace.pop("__weakref__", None)
     namespace["__record_fields__"] = all_fields
     namespace["__record_options__"] = options
     if options.eq and "__eq__" in namespace and "__hash__" not in namespace:
@@ -117,12 +119,26 @@ def _make(cls, options: _Options, slots: bool, kw_only: bool):
     new.__qualname__ = cls.__qualname__
     if options.eq and "__hash__" not in cls.__dict__:
         new.__hash__ = _first_hash if options.frozen else None
+    if options.frozen and "__setstate__" not in cls.__dict__:
+        new.__setstate__ = _frozen_setstate  # pickle (the check cache, worker processes)
     _PENDING.setdefault(cls.__module__, []).append(new)
     if options.init and "__init__" not in cls.__dict__:
         new.__init__ = _first_init  # the module's batch is compiled on first use
     else:
         _compile(cls.__module__)  # instances may appear without our __init__: compile now
     return new
+
+
+def _frozen_setstate(self, state) -> None:
+    """Unpickling a frozen record: ``state`` is its ``__dict__``, or
+    ``(dict, slots)`` for a record with slots."""
+    if isinstance(state, tuple):
+        values = dict(state[0] or {})
+        values.update(state[1] or {})
+    else:
+        values = state or {}
+    for name, value in values.items():
+        object.__setattr__(self, name, value)
 
 
 def _compile_for(cls) -> None:

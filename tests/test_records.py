@@ -83,3 +83,18 @@ def test_mutable_records_with_eq_are_unhashable_like_dataclasses():
 
 def test_slotted_records_have_no_instance_dict():
     assert not hasattr(Version(110), "__dict__")
+
+
+def test_frozen_records_with_and_without_slots_survive_pickle():
+    """The check cache and worker processes pickle reports: frozen records
+    (Span, Label: slots) and plain ones (SourceFile) come back equal."""
+    import pickle
+
+    from glslx.diagnostics import Label
+    from glslx.source import SourceFile, Span
+
+    source = SourceFile("a.frag", "void main() {}\n")
+    label = Label(Span(1, 4), "here", source)
+    again = pickle.loads(pickle.dumps(label))
+    assert again.span == Span(1, 4) and again.message == "here" and again.source.text == source.text
+    assert vars(pickle.loads(pickle.dumps(source)))["path"] == "a.frag"

@@ -166,6 +166,7 @@ def check_files(
     config_for: Callable[[str], object] | None = None,
     options_for: Callable[[str], object] | None = None,
     fronts_out: dict | None = None,
+    groups_out: list | None = None,
 ) -> list[FileReport]:
     """Check and link ``inputs`` (``(path, data, stage)``): one report per
     given file, then one per partner file that a reported link diagnostic
@@ -194,6 +195,8 @@ def check_files(
         groups = group_files([(path, stage) for path, _, stage in inputs], one_program=one_program,
                              config_for=config_for, defines_main=lambda path: defines_main(fronts[path]),
                              resolves=resolver(fronts))
+        if groups_out is not None:  # the order of the partner reports (glslx.jobs)
+            groups_out.extend(groups)
         for group in groups:
             shaders = [fronts[path] for path in group.given]
             for path, stage in group.partners:

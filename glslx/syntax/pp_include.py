@@ -50,13 +50,22 @@ _INCLUDE = re.compile(r'#[ \t]*include[ \t]*(?:"([^"\n]*)"|<([^>\n]*)>)[ \t\r]*(
 _VERSION_FIRST = re.compile(r"(?:\s|//[^\n]*|/\*.*?\*/)*#[ \t]*version\b", re.S)
 
 
+#: Called as ``observer(path, data)`` for every file :func:`read_file` looks
+#: up (``data`` None: not there): the check cache (:mod:`glslx.cache`)
+#: records what a result depends on.
+READ_OBSERVERS: list = []
+
+
 def read_file(path: str) -> bytes | None:
     """The bytes of ``path``, or None when it is not a readable file."""
     try:
         with open(path, "rb") as handle:
-            return handle.read(MAX_FILE_BYTES + 1)
+            data = handle.read(MAX_FILE_BYTES + 1)
     except OSError:
-        return None
+        data = None
+    for observe in READ_OBSERVERS:
+        observe(path, data)
+    return data
 
 
 class Includes:

@@ -315,3 +315,28 @@ def check_in_units(inputs, args, settings, common: dict) -> list:
     jobs = getattr(args, "jobs", None) or default_jobs()
     results = runner.results(units, jobs)
     return assemble(inputs, units, results, CONVENTION_PREFIX)
+
+
+_MAP_FUNCTION: Callable | None = None
+
+
+def _call_mapped(item):
+    return _MAP_FUNCTION(item)
+
+
+def ordered_map(function: Callable, items: Sequence, jobs: int) -> list:
+    """``[function(item) for item in items]``, in ``jobs`` forked processes
+    when there are several items and ``fork`` is available (``function``
+    need not be picklable; its results must be)."""
+    items = list(items)
+    if jobs <= 1 or len(items) <= 1 or not _can_fork():
+        return [function(item) for item in items]
+    import multiprocessing
+
+    global _MAP_FUNCTION
+    _MAP_FUNCTION = function
+    try:
+        with multiprocessing.get_context("fork").Pool(min(jobs, len(items))) as pool:
+            return pool.map(_call_mapped, items, chunksize=1)
+    finally:
+        _MAP_FUNCTION = None

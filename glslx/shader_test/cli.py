@@ -37,7 +37,8 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--backend", choices=("interp", "gl"), default="interp",
                         help="interp: the numpy interpreter; gl: the translation on the GL driver (EGL)")
     parser.add_argument("--json", action="store_true", help="one JSON line per test")
-    parser.add_argument("-j", "--jobs", type=int, default=1, help="tests run in parallel")
+    parser.add_argument("-j", "--jobs", type=int, default=None,
+                        help="tests run in N processes (default: the number of CPUs); results in the order given")
     parser.add_argument("--float64", action="store_true", help="compute in double precision")
     from ..source_cli import add_arguments as add_source_arguments
 
@@ -105,10 +106,13 @@ def run(args, out=None, err=None) -> int:
     if args.backend == "gl":
         from ..gl.shader_test_backend import outcome_row
 
-        # spawned workers: no process inherits another's GL context
-        results = Outcomes(outcome_row, [(f, options[f]) for f in files], args.jobs, start_method="spawn")
+        # spawned workers: no process inherits another's GL context; llvmpipe
+        # already draws on every CPU, so one process unless -j says otherwise
+        results = Outcomes(outcome_row, [(f, options[f]) for f in files], args.jobs or 1, start_method="spawn")
     else:
-        results = Outcomes(_one, [(f, args.float64, options[f]) for f in files], args.jobs)
+        from ..jobs import default_jobs
+
+        results = Outcomes(_one, [(f, args.float64, options[f]) for f in files], args.jobs or default_jobs())
     with results as rows:
         kinds = report(rows, len(files), args.json, out, err)
     if len(kinds) == 1:

@@ -57,6 +57,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     from ..source_cli import add_arguments as add_source_arguments
 
     add_source_arguments(parser)
+    from ..cli import add_speed_arguments
+
+    add_speed_arguments(parser, cache=False)
     parser.set_defaults(run=run)
     return parser
 
@@ -97,7 +100,10 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
     if len(programs) == 1:
         result, manifests = translate(programs[0][1], args.target, **options), None
     else:
-        result, manifests = translate_programs(programs, args.target, **options)
+        from ..jobs import default_jobs
+
+        jobs = getattr(args, "jobs", None) or default_jobs()
+        result, manifests = translate_programs(programs, args.target, jobs=jobs, **options)
     for diagnostic in result.diagnostics:
         print(render_concise(diagnostic), file=err)
     if not result.ok:

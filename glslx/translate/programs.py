@@ -36,15 +36,17 @@ def group_sources(sources: list[tuple[str, str]], *, one_program: bool) -> list[
     return [(group.name or "program", [(path, text_of[path]) for path in group.given]) for group in groups]
 
 
-def translate_programs(programs: list[tuple[str, list[tuple[str, str]]]], target: str, **options
-                       ) -> tuple[Translation, dict[str, dict]]:
-    """Translate each program; the combined sources and diagnostics, and
-    each program's manifest by program name."""
+def translate_programs(programs: list[tuple[str, list[tuple[str, str]]]], target: str, *, jobs: int = 1,
+                       **options) -> tuple[Translation, dict[str, dict]]:
+    """Translate each program (in ``jobs`` processes, :func:`glslx.jobs.ordered_map`);
+    the combined sources and diagnostics, and each program's manifest by program name."""
+    from ..jobs import ordered_map
+
     combined = Translation({}, {})
     manifests: dict[str, dict] = {}
     seen: set[str] = set()
-    for name, sources in programs:
-        result = translate(sources, target, **options)
+    results = ordered_map(lambda program: translate(program[1], target, **options), programs, jobs)
+    for (name, sources), result in zip(programs, results):
         for diagnostic in result.diagnostics:
             key = (diagnostic.code, diagnostic.message, diagnostic.span.start,
                    diagnostic.source.path if diagnostic.source else None)

@@ -41,14 +41,15 @@ run code.
 
 from __future__ import annotations
 
-import hashlib
-import io
 import os
-import pickle
 import sys
-import tempfile
 
 from . import __version__
+
+try:  # the BLAKE2 module alone: hashlib would load OpenSSL, a cost at every start
+    from _blake2 import blake2b as _blake2b
+except ImportError:  # pragma: no cover - a Python built without it
+    from hashlib import blake2b as _blake2b
 
 CACHE_DIR_NAME = ".glslx_cache"
 #: Changes when the entry layout changes.
@@ -60,7 +61,7 @@ _TAG = ("Signature: 8a477f597d28d172789f06886806bc55\n"
 
 
 def digest(data: bytes | None) -> str | None:
-    return None if data is None else hashlib.blake2b(data, digest_size=16).hexdigest()
+    return None if data is None else _blake2b(data, digest_size=16).hexdigest()
 
 
 def _read(path: str) -> bytes | None:
@@ -97,7 +98,7 @@ def code_fingerprint() -> str:
                     items.append(f"{entry.path[len(root):]}:{stat.st_size}:{stat.st_mtime_ns}")
         items.sort()
         text = "\n".join([__version__, sys.version, *items])
-        _CODE_FINGERPRINT = hashlib.blake2b(text.encode("utf-8", "surrogateescape"), digest_size=16).hexdigest()
+        _CODE_FINGERPRINT = _blake2b(text.encode("utf-8", "surrogateescape"), digest_size=16).hexdigest()
     return _CODE_FINGERPRINT
 
 
@@ -121,19 +122,23 @@ def cache_directory(cli_value: str | None, global_config) -> str:
     return os.path.normpath(os.path.join(base, CACHE_DIR_NAME))
 
 
-class _Loader(pickle.Unpickler):
-    """Builds glslx's classes and the plain containers only."""
+_ALLOWED_BUILTINS = frozenset({"list", "tuple", "dict", "set", "frozenset", "object"})
 
-    _ALLOWED_BUILTINS = frozenset({"list", "tuple", "dict", "set", "frozenset"})
 
-    def find_class(self, module, name):
-        if module == "glslx" or module.startswith("glslx."):
-            return super().find_class(module, name)
-        if module in ("builtins", "copyreg") and (name in self._ALLOWED_BUILTINS or name == "_reconstructor"):
-            return super().find_class(module, name)
-        if module == "builtins" and name == "object":
-            return object
-        raise pickle.UnpicklingError(f"{module}.{name} is not allowed in a cache entry")
+def _load(data: bytes):
+    """Unpickle ``data`` building glslx's classes and plain containers only."""
+    import io
+    import pickle
+
+    class Loader(pickle.Unpickler):
+        def find_class(self, module, name):
+            if module == "glslx" or module.startswith("glslx."):
+                return super().find_class(module, name)
+            if module == "builtins" and name in _ALLOWED_BUILTINS:
+                return super().find_class(module, name)
+            raise pickle.UnpicklingError(f"{module}.{name} is not allowed in a cache entry")
+
+    return Loader(io.BytesIO(data)).load()
 
 
 class Cache:
@@ -169,7 +174,7 @@ class Cache:
         if data is None or not data.startswith(_MAGIC):
             return None
         try:
-            entry = _Loader(io.BytesIO(data[len(_MAGIC):])).load()
+            entry = _load(data[len(_MAGIC):])
             if not isinstance(entry, dict) or entry.get("key") != key:
                 return None
             for path, expected in entry["depends"]:
@@ -181,6 +186,8 @@ class Cache:
 
     def put(self, key: str, value, depends) -> None:
         """Store ``value``, valid while each ``(path, digest)`` of ``depends`` holds."""
+        import pickle
+
         if not self._prepare():
             return
         try:
@@ -191,26 +198,14 @@ class Cache:
             pass  # a cache that cannot be written costs time, never results
 
 
-_MODE: int | None = None
-
-
-def _file_mode() -> int:
-    """0o666 less the umask (the mode ``open`` gives; ``mkstemp`` gives 0o600)."""
-    global _MODE
-    if _MODE is None:
-        umask = os.umask(0o022)
-        os.umask(umask)
-        _MODE = 0o666 & ~umask
-    return _MODE
-
-
 def _write_atomically(path: str, data: bytes) -> None:
-    directory = os.path.dirname(path) or os.curdir
-    handle, temporary = tempfile.mkstemp(prefix=".tmp-", dir=directory)
+    """Write ``data`` to a new file beside ``path`` and rename it over
+    ``path``: a reader sees the old entry or the new one, never a part."""
+    temporary = f"{path}.tmp-{os.getpid()}-{os.urandom(4).hex()}"
+    descriptor = os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)  # the umask applies
     try:
-        with os.fdopen(handle, "wb") as out:
+        with os.fdopen(descriptor, "wb") as out:
             out.write(data)
-        os.chmod(temporary, _file_mode())
         os.replace(temporary, path)
     except BaseException:
         try:
@@ -222,7 +217,7 @@ def _write_atomically(path: str, data: bytes) -> None:
 
 def key_of(parts) -> str:
     """A digest of ``parts`` (strings, numbers, None, nested tuples and lists)."""
-    return hashlib.blake2b(repr(parts).encode("utf-8", "surrogateescape"), digest_size=20).hexdigest()
+    return _blake2b(repr(parts).encode("utf-8", "surrogateescape"), digest_size=20).hexdigest()
 
 
 def clean(paths: list[str]) -> list[str]:

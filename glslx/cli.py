@@ -428,6 +428,11 @@ def run_check(args: argparse.Namespace, out=None) -> int:
 
     out = out or sys.stdout
     settings = _Settings(args)
+    if not (args.fix or args.fix_only or args.diff or args.variant or args.all_configurations):
+        from .jobs import use_cached_code_table
+
+        args.results_cache = True  # the command line reads and writes the cache (glslx.cache); the API does not
+        use_cached_code_table(args, settings)
     strays: list[str] = []
     inputs = _inputs(args, settings, strays)
     global_config = settings.global_config()
@@ -448,7 +453,6 @@ def run_check(args: argparse.Namespace, out=None) -> int:
             return done
         diagnostics = [d for report in fix_outcome.reports for d in report.diagnostics]
     else:
-        args.results_cache = True  # the command line reads and writes the cache (glslx.cache); the API does not
         diagnostics = check_inputs(inputs, args, settings)
     diagnostics = _stray_diagnostics(strays, settings) + diagnostics
 

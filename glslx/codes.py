@@ -32,10 +32,18 @@ INPUT_CODES: dict[str, tuple[str, str]] = {
 }
 
 
+#: The table as gathered before by this same glslx (the results cache keeps
+#: it, :func:`glslx.jobs.use_cached_code_table`): a run that reads its reports
+#: from the cache does not import every phase to learn the codes' names.
+PRESET: dict[str, tuple[str, str]] | None = None
+
+
 def all_codes() -> dict[str, tuple[str, str]]:
     """Every registered code with its name and summary, from every phase:
     input, preprocessor, parser, semantic checker, linker, lint rules,
     suppressions and the translator."""
+    if PRESET is not None:
+        return dict(PRESET)
     from . import source_options, suppress, variants
     from .link import codes as link_codes
     from .rules.registry import rule_codes

@@ -161,13 +161,15 @@ class UnitRunner:
 
     def run_unit(self, unit: Unit):
         """The unit's :class:`UnitResult` and the files ``#include`` looked up."""
-        from .cache import digest
         from .syntax.pp_include import READ_OBSERVERS
 
         looked_up: list = []
 
         def observe(path, data):
-            looked_up.append((path, digest(data)))
+            if self.cache is not None:
+                from .cache import digest
+
+                looked_up.append((path, digest(data)))
 
         READ_OBSERVERS.append(observe)
         try:
@@ -279,6 +281,34 @@ def assemble(inputs, units: list[Unit], results: list[UnitResult], single_prefix
     return ordered
 
 
+def _results_cache(args, settings):
+    """The :class:`glslx.cache.Cache` this command line uses, or None."""
+    if not getattr(args, "results_cache", False) or getattr(args, "no_cache", False):
+        return None
+    from .cache import Cache, cache_directory, disabled_by_environment
+
+    if disabled_by_environment():
+        return None
+    return Cache(cache_directory(getattr(args, "cache_dir", None), settings.global_config()))
+
+
+def use_cached_code_table(args, settings) -> None:
+    """Take the table of codes from the cache (:data:`glslx.codes.PRESET`),
+    or gather it and keep it there."""
+    cache = _results_cache(args, settings)
+    if cache is None:
+        return
+    from . import codes
+    from .cache import code_fingerprint
+
+    key = f"codes-{code_fingerprint()}"
+    table = cache.get(key)
+    if not isinstance(table, dict):
+        table = codes.all_codes()
+        cache.put(key, table, ())
+    codes.PRESET = table
+
+
 def check_in_units(inputs, args, settings, common: dict) -> list:
     """:func:`glslx.rules.runner.check_files` on ``inputs`` under the
     command line ``args``, unit by unit: from the cache when the command
@@ -291,12 +321,7 @@ def check_in_units(inputs, args, settings, common: dict) -> list:
     def check(unit_inputs, groups_out):
         return check_files(unit_inputs, settings.selection_for, groups_out=groups_out, **common)
 
-    cache = None
-    if getattr(args, "results_cache", False) and not getattr(args, "no_cache", False):
-        from .cache import Cache, cache_directory, disabled_by_environment
-
-        if not disabled_by_environment():
-            cache = Cache(cache_directory(getattr(args, "cache_dir", None), settings.global_config()))
+    cache = _results_cache(args, settings)
     config_for, options_for = common["config_for"], common["options_for"]
 
     def fingerprint(path: str):

@@ -47,7 +47,8 @@ def _run(capsys, *argv: str) -> tuple[int, str, str]:
 
 
 def _entries(root: Path) -> list[Path]:
-    return sorted(p for p in root.glob(".glslx_cache/*/*") if p.is_file())
+    """The cached reports (not the table of codes, ``codes-*``)."""
+    return sorted(p for p in root.glob(".glslx_cache/*/*") if p.is_file() and not p.name.startswith("codes-"))
 
 
 def _forbid_checking(monkeypatch) -> None:
@@ -252,7 +253,7 @@ def test_concurrent_runs_share_one_cache(workdir):
         assert (run.returncode, out, err) == (cold.returncode, cold.stdout, cold.stderr)
     warm = subprocess.run(command, capture_output=True, env=env, check=False)
     assert (warm.returncode, warm.stdout, warm.stderr) == (cold.returncode, cold.stdout, cold.stderr)
-    assert not list(workdir.glob(".glslx_cache/*/.tmp-*"))
+    assert not list(workdir.glob(".glslx_cache/*/*.tmp-*"))
 
 
 def test_an_unwritable_cache_costs_time_not_results(workdir, capsys, monkeypatch):
@@ -260,6 +261,19 @@ def test_an_unwritable_cache_costs_time_not_results(workdir, capsys, monkeypatch
     (workdir / "blocked").write_text("a file where the cache directory would go")
     expected = _run(capsys, "check", "--no-cache", "a.frag")
     assert _run(capsys, "check", "--cache-dir", "blocked", "a.frag") == expected
+
+
+def test_a_warm_run_takes_the_table_of_codes_from_the_cache(workdir, capsys, monkeypatch):
+    (workdir / "a.frag").write_text("uniform bool flag;\nvoid main() { gl_FragColor = vec4(float(flag)); }\n")
+    expected = _run(capsys, "check", "a.frag")
+    from glslx import codes
+
+    monkeypatch.setattr(codes, "PRESET", None)
+    (table,) = workdir.glob(".glslx_cache/*/codes-*")
+    monkeypatch.setattr(codes, "all_codes", lambda: (_ for _ in ()).throw(AssertionError("gathered again")))
+    _forbid_checking(monkeypatch)
+    assert _run(capsys, "check", "a.frag") == expected
+    assert table.exists()
 
 
 def test_code_fingerprint_names_the_version(monkeypatch):

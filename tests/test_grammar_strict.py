@@ -14,7 +14,7 @@ import pytest
 from lark.lexer import Lexer
 
 from glslx.resources import grammar_bytes
-from glslx.syntax.parser import build_parser
+from glslx.syntax.reference import build_parser
 
 
 class _NoLexer(Lexer):

@@ -1,7 +1,7 @@
 """The run-time LALR driver parses exactly as lark's own parser does.
 
 :func:`glslx.syntax.parser.parse` runs lark's tables without lark
-(:mod:`glslx.syntax.lalr_runtime`); :func:`~glslx.syntax.parser.parse_reference`
+(:mod:`glslx.syntax.lalr_runtime`); :func:`~glslx.syntax.reference.parse_reference`
 runs lark's LALR parser and contextual lexer with the same AST callbacks,
 postlexer policy and error recovery.  Both must give the same AST (spans
 included) and the same diagnostics (codes, spans, messages) on every piglit
@@ -22,7 +22,8 @@ import pytest
 from glslx.resources import grammar_bytes
 from glslx.source import SourceFile
 from glslx.syntax import lalr_runtime
-from glslx.syntax.parser import parse, parse_reference
+from glslx.syntax.parser import parse
+from glslx.syntax.reference import parse_reference
 from glslx.syntax.preprocess import preprocess
 from glslx.syntax.tables_build import grammar_digest
 
@@ -159,3 +160,49 @@ def test_stale_tables_fall_back_to_lark(monkeypatch):
     from glslx.syntax import _tables
 
     assert len(tables.actions) == len(_tables.STATES)
+
+
+def test_tables_that_need_a_lexer_per_state_are_refused():
+    """The runtime has one lexer: tables_build refuses a grammar whose
+    contextual lexer differs between states, and the runtime refuses such
+    tables if they are given anyway."""
+    from glslx.syntax import _tables
+    from glslx.syntax.tables_build import refuse_several_lexers
+
+    refuse_several_lexers((0, 0, 0), 0)
+    with pytest.raises(ValueError, match="lexer of their own"):
+        refuse_several_lexers((0, 1, 0), 0)
+    data = lalr_runtime._generated_tables(grammar_bytes())
+    data["lexers"] = data["lexers"] + data["lexers"]
+    data["state_lexers"] = (1,) + tuple(data["state_lexers"][1:])
+    with pytest.raises(ValueError, match="different lexers"):
+        lalr_runtime.Tables(data)
+    assert len(set(_tables.STATE_LEXERS)) == 1
+
+
+def test_one_feed_loop_parses_token_by_token():
+    """ParserState.feed is the whole shift/reduce loop: tokens fed one by
+    one, then the end, give the unit the parser gives."""
+    from glslx.syntax.parser import _new_session
+    from glslx.syntax.to_ast import AstBuilder
+
+    pp = preprocess(SourceFile("t.frag", "void main() { float x = 1.0 + 2.0 * 3.0; gl_FragColor = vec4(x); }\n"))
+    tables = lalr_runtime.load_tables()
+    builder = AstBuilder()
+    session = _new_session(pp)
+    builder.begin(pp, session.sink)
+    try:
+        state = lalr_runtime.ParserState(tables, tables.bind(builder))
+        results = []
+        for m in tables.lexer.scan(pp.text):
+            if m.lastgroup in tables.ignore:
+                continue
+            kind = session.table.get(m.group(), m.lastgroup) if m.lastgroup == "IDENTIFIER" else m.lastgroup
+            results.append(state.feed(lalr_runtime.Token(kind, m.group(), *m.span())))
+        assert set(results) == {lalr_runtime.SHIFTED}
+        assert state.feed(lalr_runtime.Token(lalr_runtime.END, "", 0, 0), is_end=True) == lalr_runtime.ACCEPTED
+        unit = state.values[-1]
+    finally:
+        builder.end()
+    assert _same_tree(unit, parse(pp).unit)
+    assert state.feed(lalr_runtime.Token("SEMICOLON", ";", 0, 1)) == lalr_runtime.NO_ACTION

@@ -10,12 +10,16 @@ The driver does what lark's ``Lark.parse`` with the parser's postlexer and
 error handler did, step for step, so the AST and every diagnostic are the
 same (``tests/test_parser_runtime.py`` compares the two):
 
-* the lexer of the current parser state matches one compiled regular
-  expression of that state's terminals, in lark's order (priority, then
-  longest pattern); the ignored terminals are skipped;
+* the lexer is one compiled regular expression of the terminals, in lark's
+  order (priority, then longest pattern), scanned over the text with one
+  ``finditer``; the ignored terminals are skipped.  lark's contextual lexer
+  gives every state of this grammar the same lexer, and
+  :mod:`glslx.syntax.tables_build` refuses tables that would need more than
+  one, so the tokens never depend on the parser state;
 * each word is retyped with the version's keyword table, brackets are
   counted, tokens are counted, and while recovering tokens are skipped;
-* shift/reduce with per-rule (length, callback or None for pass-through,
+* :meth:`ParserState.feed` (lark's ``feed_token(token, is_end)``) is the one
+  shift/reduce loop: per rule (length, callback or None for pass-through,
   goto symbol); a token the state has no action for is handed to the
   session's recovery, an unknown character to its bad-character report.
 """
@@ -62,26 +66,25 @@ BAD_CHARACTER = "bad_character"
 class Lexer:
     """One compiled alternation of terminals, first alternative wins (as lark's scanner).
 
-    ``scan`` iterates over the matches of the same alternation plus a last,
+    ``scan`` iterates over the matches of the alternation plus a last,
     catch-all alternative (group :data:`BAD_CHARACTER`, one character): the
     matches then tile the text, each where the previous one ended, exactly as
     repeated ``match`` calls would find them (no terminal matches the empty
     string).
     """
 
-    __slots__ = ("match", "scan", "allowed", "unless")
+    __slots__ = ("scan", "allowed", "unless")
 
     def __init__(self, names: tuple[str, ...], patterns: dict[str, str], flags: int, ignore: frozenset[str],
                  unless: dict[str, dict[str, str]]):
         alternation = "|".join(f"(?P<{name}>{patterns[name]})" for name in names)
-        self.match = re.compile(alternation, flags).match
         self.scan = re.compile(f"{alternation}|(?P<{BAD_CHARACTER}>(?s:.))", flags).finditer
         self.allowed = frozenset(names) - ignore
         self.unless = unless
 
 
 class Tables:
-    """The parse table, the rules and the lexers, ready for :func:`run`."""
+    """The parse table, the rules and the lexer, ready for :func:`run`."""
 
     def __init__(self, data: dict):
         symbols = data["symbols"]
@@ -99,12 +102,11 @@ class Tables:
         self._patterns = {name: pattern for name, pattern, _ in terminals}
         self.ignore = frozenset(data["ignore"])
         self._flags = data["regex_flags"]
-        self._lexer_specs = data["lexers"]
-        self.state_lexers = data["state_lexers"]
-        self.root_lexer = data["root_lexer"]
-        self._compiled: dict[tuple, Lexer] = {}  # by terminal set (and "unless" map)
-        self._lexers: list[Lexer | None] = [None] * len(self._lexer_specs)
-        self.single_lexer = len(set(self.state_lexers)) == 1
+        if set(data["state_lexers"]) != {data["root_lexer"]}:
+            raise ValueError("the tables give parser states different lexers; the runtime has one "
+                             "(rebuild them with python -m glslx.syntax.tables_build, which refuses such a grammar)")
+        self._lexer_spec = data["lexers"][data["root_lexer"]]
+        self._lexer: Lexer | None = None
         self._chains: tuple = (None, {})
 
     def chains(self, callbacks) -> dict:
@@ -118,21 +120,17 @@ class Tables:
             self._chains = (callbacks, memo)
         return memo
 
-    def lexer(self, index: int) -> Lexer:
-        lexer = self._lexers[index]
-        if lexer is None:
-            order, unless = self._lexer_specs[index]
-            key = (order, unless)
-            lexer = self._compiled.get(key)
-            if lexer is None:
-                names = self._names
-                retype = {
-                    names[regex]: {self._literal(names[s]): names[s] for s in strings} for regex, strings in unless
-                }
-                lexer = Lexer(tuple(names[i] for i in order), self._patterns, self._flags, self.ignore, retype)
-                self._compiled[key] = lexer
-            self._lexers[index] = lexer
-        return lexer
+    @property
+    def lexer(self) -> Lexer:
+        """The lexer (compiled on first use)."""
+        if self._lexer is None:
+            order, unless = self._lexer_spec
+            names = self._names
+            retype = {
+                names[regex]: {self._literal(names[s]): names[s] for s in strings} for regex, strings in unless
+            }
+            self._lexer = Lexer(tuple(names[i] for i in order), self._patterns, self._flags, self.ignore, retype)
+        return self._lexer
 
     def _literal(self, name: str) -> str:
         # An "unless" string terminal: its pattern is an escaped literal.
@@ -198,63 +196,89 @@ def _expected(actions: dict[str, int]) -> set[str]:
     return {name for name in actions if name.isupper()}
 
 
-def _feed_one(tables: Tables, callbacks, stack: list, values: list, token: Token, kind: str) -> bool:
-    """Shift ``token`` (after its reductions); False when the table has no action."""
+#: :meth:`ParserState.feed`'s answers.
+NO_ACTION, SHIFTED, ACCEPTED = 0, 1, 2
+
+
+class ParserState:
+    """The parser's stacks (states, values) and the one shift/reduce loop,
+    :meth:`feed`."""
+
+    __slots__ = ("stack", "values", "feed")
+
+    def __init__(self, tables: Tables, callbacks):
+        self.stack = [tables.start_state]
+        self.values: list = []
+        # ``feed`` is a closure over the tables (cell variables are read
+        # faster than attributes: it runs once per token).
+        self.feed = _feeder(tables, callbacks, self.stack, self.values)
+
+
+def _feeder(tables: Tables, callbacks, stack: list, values: list):
     actions = tables.actions
     origins = tables.origins
     sizes = tables.sizes
-    while True:
-        act = actions[stack[-1]].get(kind)
-        if act is None:
-            return False
-        if act >= 0:
-            stack.append(act)
-            values.append(token)
-            return True
-        rule = ~act
-        callback = callbacks[rule]
-        if callback is None:
-            stack[-1] = actions[stack[-2]][origins[rule]]
-            continue
-        size = sizes[rule]
-        if size:
-            children = values[-size:]
-            del values[-size:]
-            del stack[-size:]
-        else:
-            children = []
-        values.append(callback(children))
-        stack.append(actions[stack[-1]][origins[rule]])
+    final_state = tables.end_state
+    chains = tables.chains(callbacks)
 
-
-def _feed_end(tables: Tables, callbacks, stack: list, values: list):
-    """Reduce at the end of input; (True, unit) on accept, (False, None) on an error."""
-    actions = tables.actions
-    origins = tables.origins
-    sizes = tables.sizes
-    end_state = tables.end_state
-    while True:
-        act = actions[stack[-1]].get(END)
-        if act is None:
-            return False, None
-        if act >= 0:
-            raise AssertionError("the end of input is never shifted")
-        rule = ~act
-        callback = callbacks[rule]
-        if callback is None:
-            stack[-1] = actions[stack[-2]][origins[rule]]
-        else:
-            size = sizes[rule]
-            if size:
-                children = values[-size:]
-                del values[-size:]
-                del stack[-size:]
+    def feed(token: Token, is_end: bool = False) -> int:
+        """Reduce as the table says for ``token`` (of type ``token.type``),
+        then shift it: :data:`SHIFTED`; at the end of input (``is_end``)
+        reduce until the start symbol is accepted: :data:`ACCEPTED`, its
+        value on top of ``values``.  :data:`NO_ACTION` when the table has
+        no action for it in the state reached (the stacks keep the
+        reductions made so far, for the recovery)."""
+        kind = token.type
+        end_state = final_state if is_end else -1
+        state = stack[-1]
+        while True:
+            act = actions[state].get(kind)
+            if act is None:
+                return NO_ACTION
+            if act >= 0:
+                if is_end:
+                    raise AssertionError("the end of input is never shifted")
+                stack.append(act)
+                values.append(token)
+                return SHIFTED
+            rule = ~act
+            callback = callbacks[rule]
+            if callback is None:  # pass-through ?rules: the value stays, the top state changes
+                below = stack[-2]
+                if is_end:
+                    target = actions[below][origins[rule]]
+                else:
+                    key = (below, state, kind)
+                    target = chains.get(key)
+                    if target is None:
+                        below_actions = actions[below]
+                        target = below_actions[origins[rule]]
+                        while True:
+                            follow = actions[target].get(kind)
+                            if follow is None or follow >= 0 or callbacks[~follow] is not None:
+                                break
+                            target = below_actions[origins[~follow]]
+                        chains[key] = target
+                state = stack[-1] = target
             else:
-                children = []
-            values.append(callback(children))
-            stack.append(actions[stack[-1]][origins[rule]])
-        if stack[-1] == end_state:
-            return True, values[-1]
+                size = sizes[rule]
+                if size == 1:  # the value and the top state are replaced in place
+                    values[-1] = callback([values[-1]])
+                    state = stack[-1] = actions[stack[-2]][origins[rule]]
+                else:
+                    if size:
+                        children = values[-size:]
+                        del values[-size:]
+                        del stack[-size:]
+                    else:
+                        children = []
+                    values.append(callback(children))
+                    state = actions[stack[-1]][origins[rule]]
+                    stack.append(state)
+            if state == end_state:
+                return ACCEPTED
+
+    return feed
 
 
 def run(tables: Tables, callbacks, text: str, session):
@@ -268,161 +292,8 @@ def run(tables: Tables, callbacks, text: str, session):
     ``skipping``/``skip_ends_before`` while it skips tokens.
     Raises :class:`GiveUp` where lark's recovery would have given up.
     """
-    start_lexer = tables.lexer(tables.state_lexers[tables.start_state])
-    if tables.single_lexer and start_lexer is tables.lexer(tables.root_lexer):
-        return _run_one_lexer(tables, callbacks, text, session, start_lexer)
+    lexer = tables.lexer
     actions = tables.actions
-    origins = tables.origins
-    sizes = tables.sizes
-    ignore = tables.ignore
-    state_lexers = tables.state_lexers
-    words = session.table
-    max_nesting = session.max_nesting
-    max_tokens = session.max_tokens
-    opens = ("LPAREN", "LSQB", "LBRACE")
-    closes = ("RPAREN", "RSQB", "RBRACE")
-    single = tables.single_lexer
-    lexer_index = state_lexers[tables.start_state]
-    lexer = tables.lexer(lexer_index)
-    match = lexer.match
-    unless = lexer.unless
-
-    stack = [tables.start_state]
-    values: list = []
-    pos = 0
-    end = len(text)
-    depth = 0
-    count = 0
-    skipping = False
-    last = None  # the token $END takes its position from (lark's rule)
-    last_lexed = None
-    end_errors = 0
-
-    while pos < end:
-        if not single and state_lexers[stack[-1]] != lexer_index:
-            lexer_index = state_lexers[stack[-1]]
-            lexer = tables.lexer(lexer_index)
-            match = lexer.match
-            unless = lexer.unless
-        m = match(text, pos)
-        if m is None:
-            root = tables.lexer(tables.root_lexer)
-            found = None
-            probe = pos
-            while probe < end:
-                r = root.match(text, probe)
-                if r is None:
-                    break
-                if r.lastgroup not in ignore:
-                    found = r
-                    break
-                probe = r.end()
-            if found is None:
-                session.bad_character(pos, text[pos])
-                pos += 1
-                last = last_lexed
-                continue
-            # A terminal this state's lexer lacks: lark reports the root lexer's token as is.
-            token = Token(found.lastgroup, found.group(), found.start(), found.end())
-            pos = found.end()
-            last_lexed = token
-            if session.unexpected(token, token.type, set(lexer.allowed), actions, stack, values):
-                if not _feed_one(tables, callbacks, stack, values, token, token.type):
-                    raise GiveUp("UnexpectedToken")
-            skipping = session.skipping
-            last = last_lexed
-            continue
-        kind = m.lastgroup
-        if kind in ignore:
-            pos = m.end()
-            continue
-        value = m.group()
-        start = pos
-        pos = m.end()
-        if unless and kind in unless:
-            kind = unless[kind].get(value, kind)
-        if kind == "IDENTIFIER":
-            word = words.get(value)
-            if word is not None:
-                if word is RESERVED:
-                    session.reserved_word(value, start, pos)
-                else:
-                    kind = word
-        elif kind in opens:
-            depth += 1
-            if depth > max_nesting:
-                session.too_deep(start, pos)
-        elif kind in closes:
-            if depth:
-                depth -= 1
-        count += 1
-        if count > max_tokens:
-            session.too_many_tokens(start, pos)
-        token = Token(kind, value, start, pos)
-        last_lexed = token
-        if skipping:
-            if not session.skip_ends_before(kind, actions[stack[-1]]):
-                skipping = session.skipping
-                continue
-            skipping = session.skipping
-        last = token
-
-        # -- feed the token: reduce as the table says, then shift
-        state = stack[-1]
-        while True:
-            act = actions[state].get(kind)
-            if act is None:
-                if session.unexpected(token, kind, _expected(actions[state]), actions, stack, values):
-                    if not _feed_one(tables, callbacks, stack, values, token, kind):
-                        raise GiveUp("UnexpectedToken")
-                skipping = session.skipping
-                last = last_lexed
-                break
-            if act >= 0:
-                stack.append(act)
-                values.append(token)
-                break
-            rule = ~act
-            callback = callbacks[rule]
-            if callback is None:  # a pass-through ?rule: the value stays, the state changes
-                state = stack[-1] = actions[stack[-2]][origins[rule]]
-                continue
-            size = sizes[rule]
-            if size:
-                children = values[-size:]
-                del values[-size:]
-                del stack[-size:]
-            else:
-                children = []
-            values.append(callback(children))
-            state = actions[stack[-1]][origins[rule]]
-            stack.append(state)
-
-    # -- the end of input
-    while True:
-        accepted, unit = _feed_end(tables, callbacks, stack, values)
-        if accepted:
-            return unit
-        if end_errors:
-            raise GiveUp("UnexpectedToken")  # lark stops at a second error at the end
-        end_errors += 1
-        if last is not None:
-            end_token = Token(END, "", last.start_pos, last.end_pos)
-        else:
-            end_token = Token(END, "", 0, 0)
-        session.unexpected(end_token, END, _expected(actions[stack[-1]]), actions, stack, values)
-        last = last_lexed
-
-
-def _run_one_lexer(tables: Tables, callbacks, text: str, session, lexer: Lexer):
-    """:func:`run` for tables whose every state has the root lexer: the tokens
-    do not depend on the parser state, so the text is scanned with one
-    ``finditer``.  Step for step what :func:`run`'s general loop does (a
-    character no terminal matches is a bad character: the root lexer, tried
-    next there, is this lexer)."""
-    actions = tables.actions
-    origins = tables.origins
-    sizes = tables.sizes
     ignore = tables.ignore
     words = session.table
     max_nesting = session.max_nesting
@@ -432,18 +303,14 @@ def _run_one_lexer(tables: Tables, callbacks, text: str, session, lexer: Lexer):
     closes = ("RPAREN", "RSQB", "RBRACE")
     bad = BAD_CHARACTER
     identifier = "IDENTIFIER"
-    chains = tables.chains(callbacks)
-
-    stack = [tables.start_state]
-    values: list = []
-    append_value = values.append
-    append_state = stack.append
+    parser = ParserState(tables, callbacks)
+    feed = parser.feed
+    stack, values = parser.stack, parser.values
     depth = 0
     count = 0
     skipping = False
     last = None  # the token $END takes its position from (lark's rule)
     last_lexed = None
-    end_errors = 0
 
     for m in lexer.scan(text):
         kind = m.lastgroup
@@ -483,65 +350,20 @@ def _run_one_lexer(tables: Tables, callbacks, text: str, session, lexer: Lexer):
                 continue
             skipping = session.skipping
         last = token
+        if not feed(token):
+            if session.unexpected(token, kind, _expected(actions[stack[-1]]), actions, stack, values):
+                if not feed(token):
+                    raise GiveUp("UnexpectedToken")
+            skipping = session.skipping
+            last = last_lexed
 
-        # -- feed the token: reduce as the table says, then shift
-        state = stack[-1]
-        while True:
-            act = actions[state].get(kind)
-            if act is None:
-                if session.unexpected(token, kind, _expected(actions[state]), actions, stack, values):
-                    if not _feed_one(tables, callbacks, stack, values, token, kind):
-                        raise GiveUp("UnexpectedToken")
-                skipping = session.skipping
-                last = last_lexed
-                break
-            if act >= 0:
-                append_state(act)
-                append_value(token)
-                break
-            rule = ~act
-            callback = callbacks[rule]
-            if callback is None:  # pass-through ?rules: the value stays, the top state changes
-                below = stack[-2]
-                key = (below, state, kind)
-                target = chains.get(key)
-                if target is None:
-                    below_actions = actions[below]
-                    target = below_actions[origins[rule]]
-                    while True:
-                        follow = actions[target].get(kind)
-                        if follow is None or follow >= 0 or callbacks[~follow] is not None:
-                            break
-                        target = below_actions[origins[~follow]]
-                    chains[key] = target
-                state = stack[-1] = target
-                continue
-            size = sizes[rule]
-            if size == 1:  # the value and the top state are replaced in place
-                values[-1] = callback([values[-1]])
-                state = stack[-1] = actions[stack[-2]][origins[rule]]
-                continue
-            if size:
-                children = values[-size:]
-                del values[-size:]
-                del stack[-size:]
-            else:
-                children = []
-            append_value(callback(children))
-            state = actions[stack[-1]][origins[rule]]
-            append_state(state)
-
-    # -- the end of input
-    while True:
-        accepted, unit = _feed_end(tables, callbacks, stack, values)
-        if accepted:
-            return unit
-        if end_errors:
-            raise GiveUp("UnexpectedToken")  # lark stops at a second error at the end
-        end_errors += 1
-        if last is not None:
-            end_token = Token(END, "", last.start_pos, last.end_pos)
-        else:
-            end_token = Token(END, "", 0, 0)
+    # -- the end of input: lark stops at a second error there
+    for attempt in range(2):
+        end_token = Token(END, "", last.start_pos, last.end_pos) if last is not None else Token(END, "", 0, 0)
+        if feed(end_token, is_end=True):
+            return values[-1]
+        if attempt:
+            break
         session.unexpected(end_token, END, _expected(actions[stack[-1]]), actions, stack, values)
         last = last_lexed
+    raise GiveUp("UnexpectedToken")

@@ -9,9 +9,8 @@ made and nothing recurses.  While lexing, words are retyped with the
 version's keyword table, tokens and bracket nesting are counted, and tokens
 are skipped while recovering from a syntax error.
 
-:func:`parse_reference` does the same with lark's own parser, postlexer and
-error handler (the tests compare the two); :func:`build_parser` builds that
-lark parser.
+:func:`glslx.syntax.reference.parse_reference` does the same with lark's own
+parser, postlexer and error handler (the tests compare the two).
 
 Limits: brackets ``( [ {`` may nest :data:`MAX_NESTING` deep (``X004``), a
 source may have :data:`MAX_TOKENS` tokens (``X006``), and parsing stops after
@@ -26,7 +25,6 @@ enclosing ``{ ... }`` or the translation unit) and skips tokens up to the next
 
 from __future__ import annotations
 
-import os
 import re
 import _thread  # the lock alone; `threading` costs the hook start-up time
 from ..records import field, record
@@ -35,7 +33,7 @@ from ..diagnostics import Diagnostic, DiagnosticSink
 from ..resources import grammar_bytes
 from ..source import SourceFile, Span
 from ..version import Version
-from .keywords import RESERVED, keyword_table
+from .keywords import keyword_table
 from .lalr_runtime import END, GiveUp, Tables, load_tables, run
 from .preprocessed import Piece, Preprocessed
 from .to_ast import AstBuilder
@@ -323,169 +321,6 @@ def parse(pp: Preprocessed) -> ParseResult:
             unit = None
         finally:
             runtime.builder.end()
-    return ParseResult(unit, sink.items)
-
-
-# -- the lark reference parser -------------------------------------------------------
-
-
-class _PostLexer:
-    """lark postlexer: retypes words, enforces the limits, drops tokens while recovering."""
-
-    def __init__(self, terminals: tuple[str, ...]):
-        # Every terminal in every state: words are retyped here, and C wants maximal munch.
-        self.always_accept = terminals
-        self.session: _Session | None = None
-        self.parser_state = None
-
-    def process(self, stream):
-        session = self.session
-        table = session.table
-        for token in stream:
-            kind = token.type
-            if kind == "IDENTIFIER":
-                word = table.get(token.value)
-                if word is not None:
-                    if word is RESERVED:
-                        session.reserved_word(token.value, token.start_pos, token.end_pos)
-                    else:
-                        token.type = word
-            elif kind in _OPEN:
-                session.depth += 1
-                if session.depth > MAX_NESTING:
-                    session.too_deep(token.start_pos, token.end_pos)
-            elif kind in _CLOSE:
-                if session.depth:
-                    session.depth -= 1
-            session.tokens += 1
-            if session.tokens > MAX_TOKENS:
-                session.too_many_tokens(token.start_pos, token.end_pos)
-            if session.skipping:
-                state = self.parser_state
-                if not session.skip_ends_before(token.type, state.parse_conf.states[state.position]):
-                    continue
-            yield token
-
-
-def _cache_file(grammar_text: str, strict: bool) -> str | bool:
-    """A cache path under the user cache directory, or False when unusable."""
-    import lark
-
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    import hashlib
-
-    digest = hashlib.sha256(f"{grammar_text}{lark.__version__}{strict}".encode()).hexdigest()[:16]
-    from pathlib import Path
-
-    directory = Path(base) / "glslx"
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-        probe = directory / f".probe-{os.getpid()}"
-        probe.write_bytes(b"")
-        probe.unlink()
-    except OSError:
-        return False
-    return str(directory / f"grammar-{digest}.lark-cache")
-
-
-@record
-class _Parser:
-    lark: object
-    postlexer: _PostLexer
-    builder: AstBuilder
-
-
-def build_parser(strict: bool = False) -> _Parser:
-    """Build the lark parser (cached on disk unless ``strict``).
-
-    ``strict=True`` makes lark reject any shift/reduce or reduce/reduce
-    conflict (lark >= 1.2); the grammar has none.
-    """
-    from .tables_build import build_lark, grammar_terminals
-
-    text = grammar_bytes().decode("utf-8")
-    postlexer = _PostLexer(grammar_terminals(text))
-    builder = AstBuilder()
-    cache = False if strict else _cache_file(text, strict)
-    instance = build_lark(text, strict=strict, transformer=builder, postlex=postlexer, cache=cache)
-    _speed_up_callbacks(instance)
-    return _Parser(instance, postlexer, builder)
-
-
-def _speed_up_callbacks(instance) -> None:
-    """Key lark's callback table by the parse table's own rule objects, and pass
-    single-child ``?`` rules through (as the run-time driver does)."""
-    from operator import itemgetter
-
-    from lark.parsers.lalr_analysis import Reduce
-
-    try:
-        inner = instance.parser.parser.parser
-        callbacks = inner.callbacks
-        rules = {arg for actions in inner.parse_table.states.values() for action, arg in actions.values()
-                 if action is Reduce}
-    except AttributeError:  # another lark layout: keep lark's own table
-        return
-    first_child = itemgetter(0)
-    faster = {}
-    for rule in rules:
-        if rule.options.expand1 and len(rule.expansion) == 1 and not rule.alias:
-            faster[rule] = first_child
-        else:
-            faster[rule] = callbacks[rule]
-    inner.callbacks = faster
-
-
-_REFERENCE: _Parser | None = None
-
-
-def _make_error_handler(session: _Session, postlexer: _PostLexer):
-    from lark.exceptions import UnexpectedCharacters, UnexpectedToken
-
-    def on_error(error) -> bool:
-        if isinstance(error, UnexpectedCharacters):
-            session.bad_character(error.pos_in_stream, error.char)
-            return True
-        if not isinstance(error, UnexpectedToken):
-            return False
-        token = error.token
-        interactive = error.interactive_parser
-        state = interactive.parser_state
-        if token.type != END:
-            postlexer.parser_state = state
-        if session.unexpected(token, token.type, error.expected, state.parse_conf.states,
-                              state.state_stack, state.value_stack):
-            interactive.feed_token(token)
-        return True
-
-    return on_error
-
-
-def parse_reference(pp: Preprocessed) -> ParseResult:
-    """:func:`parse` done by lark's own LALR parser and contextual lexer (for tests)."""
-    from lark.exceptions import UnexpectedInput
-
-    global _REFERENCE
-    session = _new_session(pp)
-    sink = session.sink
-    with _LOCK:
-        if _REFERENCE is None:
-            _REFERENCE = build_parser()
-        parser = _REFERENCE
-        parser.postlexer.session = session
-        parser.builder.begin(pp, sink)
-        try:
-            unit = parser.lark.parse(pp.text, on_error=_make_error_handler(session, parser.postlexer))
-        except _Abort:
-            unit = None
-        except UnexpectedInput as error:  # recovery gave up (end of input)
-            if not sink.has_errors:
-                sink.error("S001", Span(0, 0), f"syntax error: {error.__class__.__name__}")
-            unit = None
-        finally:
-            parser.postlexer.session = None
-            parser.postlexer.parser_state = None
-            parser.builder.end()
     return ParseResult(unit, sink.items)
 
 

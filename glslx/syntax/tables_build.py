@@ -163,6 +163,7 @@ def extract(instance) -> dict:
 
     state_lexers = tuple(lexer_spec(lexer.lexers[state]) for state in state_ids)
     root_lexer = lexer_spec(lexer.root_lexer)
+    refuse_several_lexers(state_lexers, root_lexer)
 
     return {
         "symbols": tuple(symbols),
@@ -177,6 +178,17 @@ def extract(instance) -> dict:
         "state_lexers": state_lexers,
         "root_lexer": root_lexer,
     }
+
+
+def refuse_several_lexers(state_lexers, root_lexer: int) -> None:
+    """The runtime (:mod:`glslx.syntax.lalr_runtime`) scans the text with one
+    lexer: a grammar whose contextual lexer gives some parser state other
+    terminals than the root lexer has is refused here, not run wrongly."""
+    others = sorted(set(state_lexers) - {root_lexer})
+    if others:
+        raise ValueError(f"{len(others)} parser states need a lexer of their own (a terminal that collides "
+                         "with another in some states); the runtime lexes with one lexer for every state: "
+                         "give the colliding terminals a priority or merge them, as grammar/glsl.lark does")
 
 
 def build_tables(data: bytes | None = None) -> dict:

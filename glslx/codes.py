@@ -93,10 +93,18 @@ INPUT_CODES: dict[str, tuple[str, str]] = declare(__name__, {
 })
 
 
+#: The table as gathered before by this same glslx (the results cache keeps
+#: it, :func:`glslx.jobs.use_cached_code_table`): a run that reads its reports
+#: from the cache does not import every phase to learn the codes' names.
+PRESET: dict[str, tuple[str, str]] | None = None
+
+
 def all_codes() -> dict[str, tuple[str, str]]:
     """Every registered code with its name and summary, from every phase:
     input, preprocessor, parser, semantic checker, linker, lint rules,
     suppressions and the translator."""
+    if PRESET is not None:
+        return dict(PRESET)
     import importlib
 
     for name in PHASES:

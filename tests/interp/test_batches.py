@@ -15,7 +15,7 @@ from glslx.interp.fragments import span_batches
 from glslx.interp.pipeline import Framebuffer, LinkedProgram, draw
 from glslx.interp.raster import Triangles
 from glslx.interp.spans import row_spans
-from glslx.interp.state import FixedFunctionState
+from glslx.render.state import FixedFunctionState
 from glslx.source import SourceFile
 from glslx.verify.scene import sphere_scene
 

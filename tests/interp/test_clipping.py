@@ -10,7 +10,7 @@ from glslx.frontend import run_front_end
 from glslx.interp.clipping import (clip_polygons, clip_to_window, polygon_areas, view_volume_distances)
 from glslx.interp.pipeline import Framebuffer, LinkedProgram, draw
 from glslx.interp.raster import VIEW_VOLUME, Viewport, clip_polygon, signed_area
-from glslx.interp.state import FixedFunctionState, frustum_matrix
+from glslx.render.state import FixedFunctionState, frustum_matrix
 from glslx.source import SourceFile
 
 USER_PLANES = np.array([[1.0, 0.3, 0.0, 0.2], [-0.2, 1.0, 0.5, 0.3]])

@@ -121,6 +121,15 @@ EXTENSIONS = (
     T("vec4 shadow1DProjGradARB(sampler1DShadow, vec4, float, float)", **_ARB_LOD),
     T("vec4 shadow2DGradARB(sampler2DShadow, vec3, vec2, vec2)", **_ARB_LOD),
     T("vec4 shadow2DProjGradARB(sampler2DShadow, vec4, vec2, vec2)", **_ARB_LOD),
+    # ARB_shader_texture_lod, interaction with ARB_texture_rectangle: "If
+    # ARB_texture_rectangle is supported" the rectangle lookups take
+    # gradients too (texture2DRectGradARB ... shadow2DRectProjGradARB); the
+    # sampler types themselves need the rectangle extension.
+    T("vec4 texture2DRectGradARB(sampler2DRect, vec2, vec2, vec2)", **_ARB_LOD),
+    T("vec4 texture2DRectProjGradARB(sampler2DRect, vec3, vec2, vec2)", **_ARB_LOD),
+    T("vec4 texture2DRectProjGradARB(sampler2DRect, vec4, vec2, vec2)", **_ARB_LOD),
+    T("vec4 shadow2DRectGradARB(sampler2DRectShadow, vec3, vec2, vec2)", **_ARB_LOD),
+    T("vec4 shadow2DRectProjGradARB(sampler2DRectShadow, vec4, vec2, vec2)", **_ARB_LOD),
     # GL_ARB_texture_rectangle (core types from 1.40, looked up with texture())
     T("vec4 texture2DRect(sampler2DRect, vec2)", **_RECT),
     T("vec4 texture2DRectProj(sampler2DRect, vec3)", **_RECT),

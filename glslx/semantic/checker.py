@@ -30,9 +30,9 @@ from .exprs import ExpressionChecks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
 from .stmts import StatementChecks
+from ..syntax.pp_extensions import enabled_extensions
 
 #: Extension behaviours that make an extension's features available.
-_ENABLING = ("enable", "require", "warn")
 
 
 class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, HelpFixes):
@@ -47,16 +47,7 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         self.version = version
         self.es = version.is_es
         self.number = version.number
-        enabled: set[str] = set()
-        for ext in extensions or ():
-            name = getattr(ext, "name", ext)
-            behavior = getattr(ext, "behavior", "enable")
-            if name == "all":
-                continue
-            if behavior in _ENABLING:
-                enabled.add(name)
-            else:
-                enabled.discard(name)
+        enabled = set(enabled_extensions(extensions, version))
         self.extensions = frozenset(enabled)
         self.sink = DiagnosticSink(source)
         self.source = source

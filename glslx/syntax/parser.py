@@ -36,6 +36,7 @@ from ..resources import grammar_bytes
 from ..source import SourceFile, Span
 from ..version import Version
 from .keywords import RESERVED, keyword_table
+from .pp_extensions import enabled_extensions
 from .lalr_runtime import END, GiveUp, Tables, load_tables, run
 from .preprocessed import Piece, Preprocessed
 from .to_ast import AstBuilder
@@ -281,7 +282,7 @@ def _pop_to_end(states, stack: list, values: list) -> None:
 
 def _new_session(pp: Preprocessed) -> _Session:
     sink = DiagnosticSink(pp.source, limit=10_000)
-    extensions = frozenset(e.name for e in pp.extensions if e.behavior != "disable")
+    extensions = enabled_extensions(pp.extensions, pp.version)
     return _Session(pp, sink, keyword_table(pp.version, extensions))
 
 

@@ -47,3 +47,72 @@ def is_supported(name: str, version: Version) -> bool:
 
 def supported_extensions(version: Version) -> list[str]:
     return [name for name in KNOWN_EXTENSIONS if is_supported(name, version)]
+
+
+def enabled_by_default(version: Version) -> frozenset[str]:
+    """Extensions in force before any ``#extension`` line.
+
+    GL_ARB_texture_rectangle on desktop GLSL below 1.40 (where the types
+    are core): the extension was written before the ``#extension``
+    mechanism existed, and its issue 15 resolves that the rectangle
+    samplers and ``texture2DRect*`` functions are usable without a
+    directive; Mesa (``ARB_texture_rectangle_enable`` is on by default in
+    a compatibility context) and ANGLE (its ARB_texture_rectangle compiler
+    test "NewTypeAndBuiltinsWithoutExtensionDirective") accept such
+    shaders.  ``#extension GL_ARB_texture_rectangle : disable`` and
+    ``#extension all : disable`` still turn it off.
+    """
+    if version.is_desktop and version.number < 140:
+        return frozenset({"GL_ARB_texture_rectangle"})
+    return frozenset()
+
+
+def enabled_extensions(directives, version: Version) -> frozenset[str]:
+    """The extensions in force after ``directives`` (in source order).
+
+    GLSL 1.10 §3.3: "The initial state of the compiler is as if the
+    directive ``#extension all : disable`` was issued"; "require: Behave as
+    specified by the extension extension_name"; "enable: Behave as
+    specified by the extension"; "warn: Behave as specified by the
+    extension extension_name, except issue warnings on any detectable use
+    of that extension"; "disable: Behave (including issuing errors and
+    warnings) as if the extension extension_name is not part of the
+    language definition"; "If all is specified, then the compiler must
+    warn on all usage of any extension" (``all : warn``, which glslx reads
+    as enabling every extension it supports for the version, as Mesa
+    does) and ``all : disable`` disables every one.  "The order of
+    directives matters in setting the behavior for each extension:
+    Directives that occur later override those seen earlier."
+
+    ``directives`` are :class:`ExtensionDirective` records or plain names
+    (read as ``enable``).
+    """
+    enabled = set(enabled_by_default(version))
+    for directive in directives or ():
+        name = getattr(directive, "name", directive)
+        behavior = getattr(directive, "behavior", "enable")
+        if name == "all":
+            if behavior == "disable":
+                enabled.clear()
+            elif behavior == "warn":
+                enabled.update(supported_extensions(version))
+        elif behavior == "disable":
+            enabled.discard(name)
+        elif behavior in ("require", "enable", "warn"):
+            enabled.add(name)
+    return frozenset(enabled)
+
+
+def warned_extensions(directives, version: Version) -> frozenset[str]:
+    """The enabled extensions whose last directive (own or ``all``) is ``warn``."""
+    warned: set[str] = set()
+    for directive in directives or ():
+        name = getattr(directive, "name", directive)
+        behavior = getattr(directive, "behavior", "enable")
+        if name == "all":
+            warned = set(supported_extensions(version)) if behavior == "warn" else set()
+        elif behavior == "warn":
+            warned.add(name)
+        else:
+            warned.discard(name)
+    return frozenset(warned) & enabled_extensions(directives, version)

@@ -1,0 +1,87 @@
+"""The ``#extension`` directive and the extensions legacy and WebGL code enables.
+
+GLSL 1.10 §3.3: "The initial state of the compiler is as if the directive
+``#extension all : disable`` was issued"; "Directives that occur later
+override those seen earlier"; ``disable`` behaves "as if the extension
+extension_name is not part of the language definition".  Each extension's
+own specification names the types, functions and variables it adds and the
+stages that have them.
+"""
+
+from __future__ import annotations
+
+from glslx.frontend import run_front_end
+from glslx.source import SourceFile
+from glslx.syntax.pp_extensions import enabled_extensions, warned_extensions
+from glslx.version import Version
+
+from .test_basics import assert_clean
+
+RECT = "uniform sampler2DRect s;\nvoid main() { gl_FragColor = texture2DRect(s, vec2(1.0)); }\n"
+
+
+def all_errors(text: str, stage: str = "fragment") -> list[str]:
+    front = run_front_end(SourceFile("t.frag", text), stage)
+    return [d.code for d in front.diagnostics if d.is_error]
+
+
+# -- GL_ARB_texture_rectangle without a directive ---------------------------------
+
+def test_rectangle_textures_need_no_directive_in_110_and_120():
+    # ARB_texture_rectangle issue 15: written before #extension existed, the
+    # extension needs no directive (Mesa and ANGLE accept such shaders).
+    for version in ("110", "120"):
+        assert all_errors(f"#version {version}\n" + RECT) == []
+    assert all_errors(RECT) == []
+
+
+def test_rectangle_textures_disabled_by_their_directive_are_rejected():
+    errors = all_errors("#version 110\n#extension GL_ARB_texture_rectangle : disable\n" + RECT)
+    assert errors, "sampler2DRect after `disable` must be an error"
+
+
+def test_rectangle_textures_disabled_by_all_disable_are_rejected():
+    # piglit glsl-1.10 compiler test: `#extension all: disable` then sampler2DRect fails.
+    assert all_errors("#version 110\n#extension all : disable\n" + RECT)
+
+
+def test_rectangle_textures_are_not_in_es_100_without_a_directive():
+    assert all_errors("#version 100\nprecision mediump float;\n" + RECT)
+
+
+# -- behaviours, in order ---------------------------------------------------------
+
+V110, V100 = Version(110, "desktop"), Version(100, "es")
+
+
+class _D:
+    def __init__(self, name, behavior):
+        self.name, self.behavior = name, behavior
+
+
+def test_a_later_directive_overrides_an_earlier_one():
+    ext = "GL_ARB_shader_texture_lod"
+    assert ext in enabled_extensions([_D(ext, "require")], V110)
+    assert ext not in enabled_extensions([_D(ext, "enable"), _D(ext, "disable")], V110)
+    assert ext in enabled_extensions([_D(ext, "disable"), _D(ext, "warn")], V110)
+
+
+def test_all_disable_turns_off_what_was_enabled_before_it():
+    ext = "GL_OES_standard_derivatives"
+    assert enabled_extensions([_D(ext, "enable"), _D("all", "disable")], V100) == frozenset()
+
+
+def test_all_warn_enables_every_supported_extension_with_warnings():
+    enabled = enabled_extensions([_D("all", "warn")], V100)
+    assert "GL_OES_standard_derivatives" in enabled and "GL_EXT_frag_depth" in enabled
+    assert "GL_OES_standard_derivatives" in warned_extensions([_D("all", "warn")], V100)
+    assert not warned_extensions([_D("all", "warn"), _D("GL_EXT_frag_depth", "enable")], V100) & {"GL_EXT_frag_depth"}
+
+
+def test_derivatives_need_their_extension_in_es_100():
+    # ES 1.00 §8.8 / OES_standard_derivatives: dFdx, dFdy, fwidth exist only
+    # when the extension is enabled, and only in fragment shaders.
+    body = "varying vec2 v;\nvoid main() { gl_FragColor = vec4(dFdx(v.x)); }\n"
+    head = "#version 100\nprecision mediump float;\n"
+    assert "E076" in all_errors(head + body)
+    assert_clean(head.replace("\n", "\n#extension GL_OES_standard_derivatives : enable\n", 1) + body)

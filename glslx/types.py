@@ -538,10 +538,13 @@ def _sampler_rows() -> list[TypeRow]:
     add(S("2DRect", shadow=True), 140, None, rect)
     # GLSL 1.30 §4.1.7
     add(S("Cube", shadow=True), 130, 300)
-    add(S("1D", arrayed=True), 130, None)
-    add(S("2D", arrayed=True), 130, 300)
-    add(S("1D", arrayed=True, shadow=True), 130, None)
-    add(S("2D", arrayed=True, shadow=True), 130, 300)
+    # GL_EXT_texture_array before 1.30: "sampler1DArray, sampler2DArray,
+    # sampler1DArrayShadow, and sampler2DArrayShadow" are new sampler types.
+    array = ("GL_EXT_texture_array", "desktop", 110, 130)
+    add(S("1D", arrayed=True), 130, None, array)
+    add(S("2D", arrayed=True), 130, 300, array)
+    add(S("1D", arrayed=True, shadow=True), 130, None, array)
+    add(S("2D", arrayed=True, shadow=True), 130, 300, array)
     for k in (_I, _U):
         add(S("1D", k), 130, None)
         add(S("2D", k), 130, 300)

@@ -105,6 +105,7 @@ _EXT_LOD = dict(since=None, es_since=100, es_until=300, stages=FRAGMENT,
 _OES_3D = dict(since=None, es_since=100, es_until=300, extension="GL_OES_texture_3D")
 _OES_EXT = dict(since=None, es_since=100, es_until=300, extension="GL_OES_EGL_image_external")
 _RECT = dict(until=140, extension="GL_ARB_texture_rectangle")
+_ARRAY = dict(until=130, extension="GL_EXT_texture_array")
 EXTENSIONS = (
     # GL_ARB_shader_texture_lod: the Lod names in fragment shaders, plus Grad
     *(T(sig, stages=FRAGMENT, **_ARB_LOD) for sig, _ in _LOD_SIGNATURES),
@@ -136,6 +137,19 @@ EXTENSIONS = (
     T("vec4 texture2DRectProj(sampler2DRect, vec4)", **_RECT),
     T("vec4 shadow2DRect(sampler2DRectShadow, vec3)", **_RECT),
     T("vec4 shadow2DRectProj(sampler2DRectShadow, vec4)", **_RECT),
+    # GL_EXT_texture_array (desktop before 1.30): "vec4 texture1DArray(
+    # sampler1DArray sampler, vec2 coord [, float bias])" ... the Lod forms
+    # in vertex shaders (as the 1.10 Lod names), shadow2DArray without bias.
+    T("vec4 texture1DArray(sampler1DArray, vec2)", **_ARRAY),
+    T("vec4 texture1DArray(sampler1DArray, vec2, float)", **_ARRAY, **_BIAS),
+    T("vec4 texture1DArrayLod(sampler1DArray, vec2, float)", **_ARRAY, stages=VERTEX),
+    T("vec4 texture2DArray(sampler2DArray, vec3)", **_ARRAY),
+    T("vec4 texture2DArray(sampler2DArray, vec3, float)", **_ARRAY, **_BIAS),
+    T("vec4 texture2DArrayLod(sampler2DArray, vec3, float)", **_ARRAY, stages=VERTEX),
+    T("vec4 shadow1DArray(sampler1DArrayShadow, vec3)", **_ARRAY),
+    T("vec4 shadow1DArray(sampler1DArrayShadow, vec3, float)", **_ARRAY, **_BIAS),
+    T("vec4 shadow1DArrayLod(sampler1DArrayShadow, vec3, float)", **_ARRAY, stages=VERTEX),
+    T("vec4 shadow2DArray(sampler2DArrayShadow, vec4)", **_ARRAY),
     # GL_EXT_shader_texture_lod (ES 1.00, fragment shaders)
     T("vec4 texture2DLodEXT(sampler2D, vec2, float)", **_EXT_LOD),
     T("vec4 texture2DProjLodEXT(sampler2D, vec3, float)", **_EXT_LOD),

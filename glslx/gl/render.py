@@ -234,6 +234,9 @@ def upload_texture(ctx, tex):
         faces = [np.asarray(face_levels[0])[0] for face_levels in levels]
         h, w = faces[0].shape[:2]
         gl_tex = ctx.texture_cube((w, h), 4, b"".join(_rgba8(f) for f in faces))
+    elif tex.target in ("2DRect", "1DArray", "2DArray"):
+        from .raw_textures import upload
+        return upload(tex)
     else:
         return None
     gl_tex.filter = (_FILTERS.get(tex.min_filter, 0x2702), _FILTERS.get(tex.mag_filter, 0x2601))

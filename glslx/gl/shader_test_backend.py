@@ -111,7 +111,8 @@ def _run(path: Path, ctx, target: str = TARGET, options=None) -> Outcome:
     try:
         flat = any(line.split()[0] == "shade" and line.split()[-1] == "flat" for line in lines)
         modes = [line.split()[3] for line in lines if len(line.split()) > 3 and line.split()[0] == "texparameter"
-                 and line.split()[1] in ("1D", "2D") and line.split()[2] == "depth_mode"]
+                 and line.split()[1] in ("1D", "2D", "Rect", "1DArray", "2DArray")
+                 and line.split()[2] == "depth_mode"]
         program = GLProgram(ctx, test_sources(test, req.glsl_version), target, synthesize=False, flat_colors=flat,
                             depth_mode=modes[-1] if modes else "luminance", options=options)
     except ProgramError as error:

@@ -65,6 +65,15 @@ class Texture:
         return len(levels) >= need
 
 
+def layer_of(tex: Texture, layer: int) -> Texture:
+    """One layer of a 1D or 2D array texture (EXT_texture_array) as a 1D or
+    2D texture with the same sampling state: "the layer ... is selected"
+    before filtering, which never blends layers."""
+    levels = [level[layer:layer + 1] for level in tex.levels]
+    return Texture(tex.target.replace("Array", ""), levels, tex.min_filter, tex.mag_filter, list(tex.wrap),
+                   tex.border, tex.compare, tex.compare_func, tex.depth_mode)
+
+
 def generate_mipmaps(image: np.ndarray) -> list[np.ndarray]:
     """Levels by 2x2(x2) box filtering down to 1x1 (§3.8.8 "GENERATE_MIPMAP")."""
     levels = [image]

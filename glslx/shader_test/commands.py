@@ -36,6 +36,10 @@ def numbers(text: str) -> list[float]:
     return out
 
 
+#: Extensions whose programs both back ends run: the interpreter executes
+#: their lookups, the GL back end their translation onto core features.
+RUNS_EXTENSIONS = frozenset({"GL_ARB_texture_rectangle", "GL_ARB_shader_texture_lod", "GL_EXT_texture_array"})
+
 #: ``Requirements.glsl_version`` of a GLSL ES 1.00 test (``#version 100``).
 ES_100 = 100
 
@@ -97,7 +101,7 @@ def parse_requirements(lines: list[str]) -> Requirements:
             if not ok:
                 req.skip_reason = f"requires {words[0]} {op} {needed} (have {have})"
         elif words[0].startswith("GL_") or words[0].startswith("!GL_"):
-            if not words[0].startswith("!"):
+            if not words[0].startswith("!") and words[0] not in RUNS_EXTENSIONS:
                 req.skip_reason = f"requires extension {words[0]}"
         elif words[0] == "rlimit":
             continue

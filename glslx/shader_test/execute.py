@@ -179,7 +179,30 @@ class Session:
             self.textures[unit] = T.Texture(words[2], [image.copy()], min_filter="nearest",
                                             mag_filter="nearest", wrap=["clamp_to_edge"] * 3)
             return True
+        if words[1] == "rgbw" and words[2] in ("1DArray", "2DArray"):
+            # piglit_array_texture: "each slice is a different color ... red,
+            # green, blue, white, red, green, ..."; nearest filtering.
+            unit = int(words[3])
+            self.active_unit = unit
+            sizes = [int(v) for v in C.numbers(" ".join(words[4:]))]
+            w, h, layers = (sizes[0], 1, sizes[1]) if words[2] == "1DArray" else sizes[:3]
+            colours = np.array([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 1, 1]], float)
+            image = np.zeros((layers, h, w, 4))
+            image[:] = colours[np.arange(layers) % 4][:, None, None, :]
+            self.textures[unit] = T.Texture(words[2], [image], min_filter="nearest", mag_filter="nearest",
+                                            wrap=["clamp_to_edge"] * 3)
+            self.active_unit = unit
+            return True
         kind, unit = words[1], int(words[2])
+        if kind == "miptree":
+            # piglit_miptree_texture: "a 8x8 mipmapped texture whose layers
+            # contain solid r, g, b, and w", NEAREST_MIPMAP_NEAREST, clamped.
+            self.active_unit = unit
+            colours = ([1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 1, 1])
+            levels = [np.tile(np.array(c, float), (1, 8 >> i, 8 >> i, 1)) for i, c in enumerate(colours)]
+            self.textures[unit] = T.Texture("2D", levels, min_filter="nearest_mipmap_nearest",
+                                            mag_filter="nearest", wrap=["clamp_to_edge"] * 3)
+            return True
         values = C.numbers(" ".join(words[3:]))
         self.active_unit = unit
         if kind == "rgbw":
@@ -194,13 +217,18 @@ class Session:
             self.textures[unit] = T.Texture("2D", [quantise(image)], min_filter="nearest", mag_filter="nearest",
                                             wrap=["clamp_to_edge"] * 3)
             return True
-        if kind in ("shadow1D", "shadow2D"):
+        if kind in ("shadow1D", "shadow2D", "shadowRect", "shadow1DArray", "shadow2DArray"):
+            # piglit_depth_texture: depth ramps 0..1 along x, every row and
+            # layer alike; shadow1DArray's second size is its layer count.
             w = int(values[0])
-            h = int(values[1]) if kind == "shadow2D" and len(values) > 1 else 1
+            h = int(values[1]) if kind in ("shadow2D", "shadowRect", "shadow2DArray") and len(values) > 1 else 1
+            layers = int(values[1]) if kind == "shadow1DArray" and len(values) > 1 else \
+                int(values[2]) if kind == "shadow2DArray" and len(values) > 2 else 1
             ramp = np.arange(w) / max(w - 1, 1)
-            image = np.zeros((1, h, w, 4))
+            image = np.zeros((layers, h, w, 4))
             image[..., :] = ramp[None, None, :, None]
-            self.textures[unit] = T.Texture(kind[-2:], [image], min_filter="nearest", mag_filter="nearest",
+            target = {"shadowRect": "2DRect"}.get(kind, kind[len("shadow"):])
+            self.textures[unit] = T.Texture(target, [image], min_filter="nearest", mag_filter="nearest",
                                             wrap=["clamp_to_edge"] * 3, compare=True, compare_func="greater")
             return True
         self.last_failure = f"unsupported texture command `{line}`"

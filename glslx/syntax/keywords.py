@@ -67,6 +67,7 @@ _EXTENSION_TYPES = {
     "GL_OES_texture_3D": "sampler3D",
     "GL_OES_EGL_image_external": "samplerExternalOES",
     "GL_EXT_shadow_samplers": "sampler2DShadow",
+    "GL_EXT_texture_array": "sampler1DArray sampler2DArray sampler1DArrayShadow sampler2DArrayShadow",
 }
 
 # GLSL 1.30-4.60: (desktop version introducing it, terminal, words).

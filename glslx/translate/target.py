@@ -29,6 +29,13 @@ class Target:
     #: 1D and rectangle textures exist (ES 3.00 has neither).
     HAS_TEXTURE_1D = True
     HAS_TEXTURE_RECT = True
+    #: 1D array textures (GLSL 1.30 §4.1.7 ``sampler1DArray``); ES 3.00 has
+    #: only ``sampler2DArray`` (§4.1.7).
+    HAS_TEXTURE_1D_ARRAY = True
+    #: An external-image sampler (``samplerExternalOES``) through an
+    #: extension the target has: ES 3.00 with GL_OES_EGL_image_external_essl3;
+    #: desktop GLSL has none.
+    EXTERNAL_IMAGE_EXTENSION: str | None = None
     #: GLSL 4.20 §3.2 and ES 3.00 §3.1 splice backslash-newline ("line
     #: continuation"); 3.30 and 4.10 do not (glslang rejects it there).
     HAS_LINE_CONTINUATION = False
@@ -98,6 +105,8 @@ class Essl300(Target):
     HAS_CLIP_DISTANCE = False
     HAS_TEXTURE_1D = False
     HAS_TEXTURE_RECT = False
+    HAS_TEXTURE_1D_ARRAY = False
+    EXTERNAL_IMAGE_EXTENSION = "GL_OES_EGL_image_external_essl3"
     HAS_LINE_CONTINUATION = True
     IMPLICIT_CONVERSIONS = False
     # GLSL ES 3.00 §3.8 "reserved for future use" (beyond the desktop 3.30 list)

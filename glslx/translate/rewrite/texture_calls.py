@@ -13,6 +13,16 @@ the float r.  The translation calls a helper ``vec4 glx_shadow2D(...)`` that
 returns ``vec4(vec3(r), 1.0)``, the default mode (the manifest says so).
 The ES ``shadow2DEXT`` returns float already and is only renamed.  1D
 lookups on 2D textures of height 1 are :mod:`.textures_1d`'s.
+
+Extensions map the same way: ARB_texture_rectangle's ``texture2DRect*`` and
+``shadow2DRect*`` become ``texture*`` on the core ``sampler2DRect`` types
+(GLSL 1.40 §8.7), ARB_shader_texture_lod's ``*GradARB`` and
+EXT_shader_texture_lod's ``*LodEXT`` / ``*GradEXT`` the core ``*Lod`` /
+``*Grad`` forms, EXT_texture_array's ``texture1DArray*``,
+``texture2DArray*``, ``shadow1DArray*``, ``shadow2DArray`` the overloaded
+lookups on the core array samplers (GLSL 1.30 §4.1.7 "sampler1DArray ...
+sampler2DArrayShadow").  A target without the texture kind (ES 3.00: no
+rectangle or 1D array textures) gets M004.
 """
 
 from __future__ import annotations
@@ -23,7 +33,7 @@ from ...ast import nodes as ast
 from ...builtins.signatures import FunctionSignature
 from ..context import ProgramContext, StageContext
 
-LEGACY = re.compile(r"^(texture|shadow)(1D|2D|3D|Cube|2DRect)(Proj)?(Lod|Grad)?(ARB|EXT)?$")
+LEGACY = re.compile(r"^(texture|shadow)(1DArray|2DArray|1D|2D|3D|Cube|2DRect)(Proj)?(Lod|Grad)?(ARB|EXT)?$")
 
 
 def modern_name(name: str) -> str | None:
@@ -50,6 +60,9 @@ def texture_calls(stage: StageContext, program: ProgramContext) -> None:
         if m.group(2) == "2DRect" and not target.HAS_TEXTURE_RECT:
             stage.error("M004", call.callee.span, f"`{signature.name}`: {target.name} has no rectangle textures")
             continue
+        if m.group(2) == "1DArray" and not target.HAS_TEXTURE_1D_ARRAY:
+            stage.error("M004", call.callee.span, f"`{signature.name}`: {target.name} has no 1D array textures")
+            continue
         modern = modern_name(signature.name)
         if m.group(1) == "shadow" and str(signature.return_type) == "vec4":
             modern = _shadow_helper(stage, program, signature, modern)
@@ -69,9 +82,10 @@ def _shadow_helper(stage: StageContext, program: ProgramContext, signature: Func
 def register_renames(stage: StageContext, program: ProgramContext) -> None:
     """Legacy lookup names that need no declaration are spelled in the target
     wherever they appear (macro bodies, inactive branches)."""
-    for kind in ("1D", "2D", "3D", "Cube", "2DRect"):
+    for kind in ("1D", "2D", "3D", "Cube", "2DRect", "1DArray", "2DArray"):
         if kind == "1D" and (program.textures_1d_as_2d or not program.target.HAS_TEXTURE_1D) \
-                or kind == "2DRect" and not program.target.HAS_TEXTURE_RECT:
+                or kind == "2DRect" and not program.target.HAS_TEXTURE_RECT \
+                or kind == "1DArray" and not program.target.HAS_TEXTURE_1D_ARRAY:
             continue
         for proj in ("", "Proj"):
             for lod in ("", "Lod", "Grad"):

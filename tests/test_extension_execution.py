@@ -1,0 +1,36 @@
+"""Extension lookups in execution, on both back ends.
+
+Each ``tests/shader_tests_extensions/*.shader_test`` exercises one rule of an
+extension specification with probes of exact colours (rectangle lookups
+address texels, array lookups round and clamp the layer, gradients and Lod
+choose the mipmap level) and passes on Mesa's own ``shader_runner``.  The
+interpreter runs the original program, the GL back end its 3.30 core
+translation.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from glslx.gl.shader_test_backend import run_shader_test as run_on_gl
+from glslx.shader_test.runner import run_shader_test as run_on_interpreter
+
+TESTS = sorted((Path(__file__).parent / "shader_tests_extensions").glob("*.shader_test"))
+
+
+def test_the_extension_execution_tests_are_found():
+    assert len(TESTS) >= 3
+
+
+@pytest.mark.parametrize("path", TESTS, ids=[p.stem for p in TESTS])
+def test_the_interpreter_runs_the_original(path):
+    outcome = run_on_interpreter(path)
+    assert outcome.result == "pass", outcome.reason
+
+
+@pytest.mark.parametrize("path", TESTS, ids=[p.stem for p in TESTS])
+def test_gl_runs_the_330_translation(path):
+    outcome = run_on_gl(path, target="330 core")
+    assert outcome.result == "pass", outcome.reason

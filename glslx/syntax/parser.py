@@ -34,7 +34,7 @@ from ..diagnostics import Diagnostic, DiagnosticSink
 from ..resources import grammar_bytes
 from ..source import SourceFile, Span
 from ..version import Version
-from .keywords import RESERVED, keyword_table
+from .keywords import keyword_table
 from .pp_extensions import enabled_extensions
 from .lalr_runtime import END, GiveUp, Tables, load_tables, run
 from .preprocessed import Piece, Preprocessed

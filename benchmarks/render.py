@@ -179,8 +179,10 @@ def markdown(result: dict, note: str | None) -> str:
                is not None else "")
     lines += ["", "Frame = clear + draw + read back; median of "
               f"{rows[0]['interpreter_frames']} interpreter and {rows[0]['gl_frames']} GL frames per row, "
-              "the two back ends' frames interleaved in one run" + machine + " (`python benchmarks/render.py`). "
-              "CPU = process CPU time per frame (llvmpipe's threads included). The interpreter "
+              + ("the two back ends' frames interleaved in one run" + machine + " (`python benchmarks/render.py`). "
+                 "CPU = process CPU time per frame (llvmpipe's threads included). "
+                 if "cpu_ratio" in rows[0] else "in one run (`python benchmarks/render.py`). ")
+              + "The interpreter "
               + ("keeps freed memory between frames (glibc `mallopt`, `glslx/interp/memory.py`; "
                  "`GLSLX_KEEP_FREED_MEMORY=0` turns that off)." if result.get("keeps_freed_memory")
                  else "ran without keeping freed memory between frames."), ""]

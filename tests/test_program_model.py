@@ -231,3 +231,20 @@ def test_the_language_server_view_is_a_program(tmp_path):
     program = workspace.program(path_to_uri(str(frag))).program
     assert sorted(program.stages) == ["fragment", "vertex"]
     assert [d.code for d in program.link_diagnostics] == ["L002"]
+
+
+def test_verify_reads_the_program_once_for_both_back_ends(tmp_path, monkeypatch, capsys):
+    """``glslx verify`` builds the Program that its compile check reads and
+    hands it to both renderers: the interpreter does not read the shaders
+    again (the GL back end's translation reads them for the target)."""
+    import glslx.verify.run as run
+    from glslx.verify.cli import main
+
+    def again(*args, **kwargs):
+        raise AssertionError("the shaders were read a second time")
+
+    monkeypatch.setattr(run, "verify_program", again)
+    corpus = ROOT / "corpus" / "lambert"
+    status = main([str(corpus / "lambert.vert"), str(corpus / "lambert.frag"), "--out", str(tmp_path),
+                   "--size", "16x16", "--quiet"])
+    assert status == 0, capsys.readouterr()

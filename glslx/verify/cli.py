@@ -81,14 +81,12 @@ def _order_by_extension(args) -> str | None:
     return None
 
 
-def _compile_errors(paths: tuple[str, str], texts: list[str], options_for) -> list[str]:
-    """The errors of the two shaders as ``glslx check`` words them (concise),
-    so a program that does not compile is reported, not a ``ValueError``;
-    read with the source options (``-D``, ``-I`` ...) verify renders with."""
+def _compile_errors(program) -> list[str]:
+    """The errors of the program's shaders as ``glslx check`` words them
+    (concise), so a program that does not compile is reported, not a
+    ``ValueError``."""
     from ..diagnostics import relocate, render_concise
-    from ..program import Program
 
-    program = Program.from_sources(list(zip(paths, texts, ("vertex", "fragment"))), options=options_for, align=False)
     return [render_concise(relocate(d)) for front in program.shaders for d in front.diagnostics if d.is_error]
 
 
@@ -105,8 +103,16 @@ def run(args, out=None) -> int:
         return EXIT_USAGE
     from ..source_cli import options_for_args
 
+    from ..program import Program
+
     source_options = options_for_args(args)
-    errors = _compile_errors((args.vertex, args.fragment), texts, source_options.for_path)
+    # read once, with the source options (-D, -I ...) verify renders with; the
+    # interpreter renders this program and the GL back end translates its sources
+    options = source_options.for_path(args.vertex)
+    same = options == source_options.for_path(args.fragment)
+    program = Program.from_sources(list(zip((args.vertex, args.fragment), texts, ("vertex", "fragment"))),
+                                   options=options if same else source_options.for_path)
+    errors = _compile_errors(program)
     if errors:
         print("\n".join(errors), file=sys.stderr)
         print(f"glslx: error: {args.vertex} + {args.fragment} does not compile; nothing to verify", file=sys.stderr)
@@ -127,7 +133,7 @@ def run(args, out=None) -> int:
 
     # the paths as given: #include "file" is found next to them
     names = (args.vertex, args.fragment)
-    options = source_options.for_path(args.vertex)
+    shared = program if same else None  # verify reads both with the vertex shader's options
     several = len(scenes) > 1
     verdicts = []
     for number, (stem, scene) in enumerate(scenes, 1):
@@ -139,7 +145,7 @@ def run(args, out=None) -> int:
                 if several else stderr_progress
         out_dir = Path(args.out) / stem if several else args.out
         result = verify(texts[0], texts[1], scene, out_dir, tolerance, progress, names=names, seed=args.seed,
-                        sets=args.sets, options=options)
+                        sets=args.sets, options=options, program=shared)
         verdicts.append("fail" if result.error else result.verdict)
         _write_result(out, args, scene, result)
     if several:

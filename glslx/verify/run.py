@@ -220,11 +220,13 @@ def write_png(path: Path, image: np.ndarray) -> None:
 def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
            tolerance: Tolerance = Tolerance(), progress=None, ctx=None,
            names=("program.vert", "program.frag"), seed: int = 0, sets: int | None = None,
-           options=None) -> VerifyResult:
+           options=None, program=None) -> VerifyResult:
     """Render the original with the interpreter and the translation with GL,
     compare, and (with ``out_dir``) write original/translated/diff PNGs.
     ``options``: how the sources are read (dialect, macros, includes,
-    preludes: :class:`glslx.source_options.SourceOptions`).
+    preludes: :class:`glslx.source_options.SourceOptions`); ``program``: the
+    :class:`glslx.program.Program` of the two texts read so, when built
+    already (both back ends render it: no front end runs again here).
 
     Uniforms and 2D textures the scene does not set get ``sets`` seeded
     sets of values (:mod:`.uniform_sets`; default
@@ -240,7 +242,8 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
     outcomes = []
     try:
         ctx = ctx or shared_context()
-        interp = prepare_interpreter(vertex_text, fragment_text, names, diagnose=True, options=options)
+        interp = prepare_interpreter(vertex_text, fragment_text, names, diagnose=True, options=options,
+                                     program=program)
         gl = prepare_gl(vertex_text, fragment_text, ctx, names, options, program=interp.source)
         chosen = uniform_sets(interp.program.uniform_types, scene, seed, DEFAULT_SETS if sets is None else sets)
         try:

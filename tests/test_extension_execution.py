@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from glslx.gl.shader_test_backend import run_shader_test as run_on_gl
+from glslx.shader_test.gl_backend import run_shader_test as run_on_gl
 from glslx.shader_test.runner import run_shader_test as run_on_interpreter
 
 TESTS = sorted((Path(__file__).parent / "shader_tests_extensions").glob("*.shader_test"))

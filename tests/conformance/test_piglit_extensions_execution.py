@@ -49,7 +49,7 @@ def _run(back_end: str, path: Path):
     if back_end == "interp":
         from glslx.shader_test.runner import run_shader_test
         return run_shader_test(path)
-    from glslx.gl.shader_test_backend import run_shader_test
+    from glslx.shader_test.gl_backend import run_shader_test
     return run_shader_test(path)
 
 

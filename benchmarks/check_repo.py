@@ -127,7 +127,8 @@ def phases(files: list[Path]) -> dict[str, float]:
     process, with the calls the command makes: the front end per file, the
     enabled rules on each file without errors, the linker per program."""
     from glslx.diagnostics import Severity  # noqa: F401  (the check path's imports, loaded before timing)
-    from glslx.link import Program, link
+    from glslx.link import link
+    from glslx.program import Program
     from glslx.link.grouping import group_files
     from glslx.rules.context import RuleContext
     from glslx.rules.registry import all_rules

@@ -44,7 +44,7 @@ from __future__ import annotations
 import os
 import sys
 
-from . import __version__
+from .about import __version__
 
 try:  # the BLAKE2 module alone: hashlib would load OpenSSL, a cost at every start
     from _blake2 import blake2b as _blake2b
@@ -64,7 +64,7 @@ def digest(data: bytes | None) -> str | None:
     return None if data is None else _blake2b(data, digest_size=16).hexdigest()
 
 
-def _read(path: str) -> bytes | None:
+def read_bytes(path: str) -> bytes | None:
     try:
         with open(path, "rb") as handle:
             return handle.read()
@@ -170,7 +170,7 @@ class Cache:
     def get(self, key: str):
         """The value stored under ``key`` whose recorded dependencies are
         unchanged, or None (absent, broken, or stale)."""
-        data = _read(self._path(key))
+        data = read_bytes(self._path(key))
         if data is None or not data.startswith(_MAGIC):
             return None
         try:
@@ -178,7 +178,7 @@ class Cache:
             if not isinstance(entry, dict) or entry.get("key") != key:
                 return None
             for path, expected in entry["depends"]:
-                if digest(_read(path)) != expected:
+                if digest(read_bytes(path)) != expected:
                     return None
             return entry["value"]
         except Exception:  # a broken entry is a miss; the run rewrites it
@@ -227,7 +227,7 @@ def clean(paths: list[str]) -> list[str]:
 
     removed = []
     for path in paths:
-        tag = _read(os.path.join(path, "CACHEDIR.TAG"))
+        tag = read_bytes(os.path.join(path, "CACHEDIR.TAG"))
         if tag is None or b"glslx" not in tag:
             continue
         shutil.rmtree(path, ignore_errors=True)

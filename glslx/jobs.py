@@ -104,7 +104,7 @@ def plan(inputs: Sequence[tuple[str, bytes, str]], *, link: bool, one_program: b
 def _partner_candidates(paths: Sequence[str]) -> list:
     """``(path, digest)`` of every shader file in the directories of
     ``paths`` with the stem of one of them: what the linker may read from disk."""
-    from .cache import _read, digest
+    from .cache import read_bytes, digest
     from .stages import stage_from_filename, stem_of
 
     stems: dict[str, set] = {}
@@ -121,7 +121,7 @@ def _partner_candidates(paths: Sequence[str]) -> list:
         for name in names:
             if stage_from_filename(name) is not None and stem_of(name) in wanted:
                 path = os.path.join(directory, name)
-                out.append((path, digest(_read(path)) if os.path.isfile(path) else None))
+                out.append((path, digest(read_bytes(path)) if os.path.isfile(path) else None))
     return out
 
 
@@ -232,9 +232,9 @@ class UnitRunner:
 
 
 def _read_file(path: str) -> bytes | None:
-    from .cache import _read
+    from .cache import read_bytes
 
-    return _read(path)
+    return read_bytes(path)
 
 
 _WORKER_RUNNER: UnitRunner | None = None

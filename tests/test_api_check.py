@@ -84,7 +84,7 @@ def test_an_unknown_selector_is_a_value_error():
 
 def test_a_linked_program_is_taken_like_translate_takes_it():
     from glslx.frontend import run_front_end
-    from glslx.link import Program
+    from glslx.program import Program
     from glslx.source import SourceFile
 
     vert = "varying vec2 uv;\nvoid main() { uv = vec2(0.0); gl_Position = ftransform(); }\n"

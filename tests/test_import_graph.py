@@ -29,10 +29,8 @@ import glslx
 ROOT = Path(glslx.__file__).parent
 
 #: Cycles that are known and owned by an open issue item; each is removed
-#: here when it is broken.  Issue 11 item 2 ("gl/ does not import
-#: shader_test/"): the GL back end's shader_test runner imports the
-#: shader_test package, whose CLI imports that runner.
-KNOWN_PACKAGE_CYCLES = [{"glslx.gl", "glslx.shader_test"}]
+#: here when it is broken (none is left).
+KNOWN_PACKAGE_CYCLES: list[set[str]] = []
 
 
 def _modules() -> dict[str, Path]:

@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 
 from glslx.frontend import front_end_bytes
-from glslx.link import Program, link
+from glslx.link import link
+from glslx.program import Program
 from glslx.piglit import piglit_root, shader_tests
 from glslx.rules.registry import all_rules
 from glslx.checking import check_files

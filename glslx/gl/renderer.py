@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..render.renderer import scene_textures
+from ..interp.texture import scene_textures
 from ..render.uniforms import same_uniforms
 
 

@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..render.renderer import scene_textures
-from ..render.uniforms import same_uniforms, set_uniforms
+from .texture import scene_textures
+from ..render.uniforms import same_uniforms
+from .uniforms import set_uniforms
 
 
 class InterpreterRenderer:

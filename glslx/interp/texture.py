@@ -290,3 +290,12 @@ def shadow_compare(tex: Texture, depth_rgba: np.ndarray, r: np.ndarray) -> np.nd
         zero = np.zeros_like(value)
         return np.stack([zero, zero, zero, value], 1)
     return np.stack([value, value, value, one], 1)
+
+
+def scene_textures(scene) -> dict | None:
+    """The 2D textures of a scene by texture unit (None: the scene has none)."""
+    textures = getattr(scene, "textures", None)
+    if not textures:
+        return None
+    return {t.unit: Texture("2D", [np.asarray(t.image, float)[None]], min_filter=t.filter, mag_filter=t.filter,
+                            wrap=["repeat"] * 3) for t in textures}

@@ -27,7 +27,6 @@ from .functions import check_functions
 from .globals import check_stage_globals
 from .invariance import check_builtin_invariance
 from .limits import check_resource_limits
-from .program import Program
 from .stage_rules import check_fragment_outputs, check_position_written, check_versions
 from .uniforms import check_uniforms
 from .varyings import check_varyings
@@ -36,7 +35,7 @@ CHECKS = (check_versions, check_functions, check_stage_globals, check_uniforms,
           check_varyings, check_builtin_invariance, check_position_written, check_fragment_outputs,
           check_builtin_varyings, check_resource_limits)
 
-__all__ = ["CODES", "CHECKS", "Program", "link"]
+__all__ = ["CODES", "CHECKS", "link"]
 
 
 def link(program: Program) -> list[Diagnostic]:

@@ -18,13 +18,17 @@ fragment-only program is fed by fixed function and is not checked.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from typing import Optional
 
 from ..ast import nodes as ast
 from ..ast.visit import walk
 from ..diagnostics import Diagnostic
-from .program import Program
 from .report import label, start_of, warning
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 #: Fragment input -> the vertex outputs it is derived from (GLSL 1.10 §7.6).
 SOURCES = {

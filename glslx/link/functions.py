@@ -19,14 +19,18 @@ function, which must then be defined in the stage.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from typing import Optional
 
 from ..diagnostics import Diagnostic
 from ..frontend import FrontEnd
 from ..source import Span
-from .program import Program
 from .report import error, label, start_of
 from .type_match import same_type
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 
 def check_functions(program: Program) -> list[Diagnostic]:

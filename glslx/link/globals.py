@@ -20,11 +20,16 @@ Uniforms are compared program-wide in :mod:`.uniforms`.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..diagnostics import Diagnostic
 from ..types import ArrayType
-from .program import Declared, Program, globals_by_name
+from .program import Declared, globals_by_name
 from .report import error, label
 from .type_match import describe_pair, same_or_implicitly_sized
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 
 def check_stage_globals(program: Program) -> list[Diagnostic]:

@@ -16,14 +16,18 @@ has no such rule (1.20 §4.6.1 speaks only of varyings).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from typing import Optional
 
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic
 from ..frontend import FrontEnd
 from ..source import Span
-from .program import Program
 from .report import error, label, start_of
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 #: Fragment built-in -> the vertex built-in whose invariance it needs.
 PAIRS = (("gl_FragCoord", "gl_Position"), ("gl_PointCoord", "gl_PointSize"))

@@ -26,14 +26,18 @@ left, four to a row.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import math
 
 from ..builtins.constants import constant_value
 from ..diagnostics import Diagnostic, Severity
 from ..frontend import FrontEnd
 from ..types import ArrayType, MatrixType, StructType, Type
-from .program import Program
 from .report import diagnostic, label
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 
 def check_resource_limits(program: Program) -> list[Diagnostic]:

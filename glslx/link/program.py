@@ -13,7 +13,6 @@ from ..records import record
 from typing import Iterator, Optional
 
 from ..frontend import FrontEnd
-from ..program import STAGE_ORDER, Program  # noqa: F401  (the program model, built in glslx.program)
 from ..source import SourceFile, Span
 
 

@@ -18,10 +18,14 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..diagnostics import Diagnostic, Severity
 from ..source import Span
-from .program import Program
 from .report import diagnostic, error, label, start_of
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 
 def check_position_written(program: Program) -> list[Diagnostic]:

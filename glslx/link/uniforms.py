@@ -18,14 +18,19 @@ int;``; both predeclare ``lowp`` for ``sampler2D`` and ``samplerCube``).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from typing import Optional
 
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic
 from ..types import ArrayType, MatrixType, SamplerType, ScalarKind, ScalarType, VectorType
 from .globals import check_shared
-from .program import Declared, Program, globals_by_name
+from .program import Declared, globals_by_name
 from .report import error, label
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 PRECISIONS = ("lowp", "mediump", "highp")
 DEFAULT_PRECISION = {

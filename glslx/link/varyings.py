@@ -31,10 +31,15 @@ stage: a fragment-only program is fed by fixed-function vertex processing.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..diagnostics import Diagnostic, Severity
-from .program import Program, first_read, first_write, globals_by_name
+from .program import first_read, first_write, globals_by_name
 from .report import diagnostic, error, label, start_of, warning
 from .type_match import describe_pair, same_type
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 
 def check_varyings(program: Program) -> list[Diagnostic]:

@@ -40,19 +40,6 @@ class Renderer(Protocol):
     def close(self) -> None: ...
 
 
-def scene_textures(scene) -> dict | None:
-    """The 2D textures of a scene by texture unit (None: the scene has none)."""
-    import numpy as np
-
-    from ..interp.texture import Texture
-
-    textures = getattr(scene, "textures", None)
-    if not textures:
-        return None
-    return {t.unit: Texture("2D", [np.asarray(t.image, float)[None]], min_filter=t.filter, mag_filter=t.filter,
-                            wrap=["repeat"] * 3) for t in textures}
-
-
 def render_scene(renderer: Renderer, program, scene, progress=None, label: str = ""):
     """One frame of a verify ``scene``: prepare, draw every object with its
     fixed-function state and mesh, read back.  ``progress(text)`` hears of

@@ -13,7 +13,7 @@ import numpy as np
 from ..interp import texture as T
 from ..interp.pipeline import InterpreterLimit, check_draw_count, draw, quantise
 from ..render.state import FixedFunctionState, frustum_matrix, ortho_matrix
-from ..render.uniforms import set_path
+from ..interp.uniforms import set_path
 from . import commands as C
 
 

@@ -16,7 +16,8 @@ from __future__ import annotations
 import pytest
 
 from glslx.frontend import run_front_end
-from glslx.link import Program, link
+from glslx.link import link
+from glslx.program import Program
 from glslx.piglit import compiler_tests, piglit_root, shader_tests
 from glslx.source import SourceFile
 

@@ -21,7 +21,7 @@ import re
 import pytest
 
 from glslx.frontend import run_front_end
-from glslx.link import Program
+from glslx.program import Program
 from glslx.piglit import compiler_tests, piglit_root, shader_tests
 from glslx.source import SourceFile
 

@@ -185,7 +185,7 @@ def test_desktop_110_and_120_shaders_may_link():
 
 def test_a_program_with_a_compile_error_is_not_linked():
     from glslx.frontend import run_front_end
-    from glslx.link import Program
+    from glslx.program import Program
     from glslx.source import SourceFile
 
     broken = run_front_end(SourceFile("b.frag", "void main() { gl_FragColor = vec4(1.0) }\n"), "fragment")

@@ -147,7 +147,8 @@ def test_rendered_mismatch_shows_both_sides(tmp_path, monkeypatch, capsys):
 
 def test_render_full_of_a_missing_varying(tmp_path):
     from glslx.frontend import front_end_bytes
-    from glslx.link import Program, link
+    from glslx.link import link
+    from glslx.program import Program
 
     vert = front_end_bytes("v.vert", b"void main() { gl_Position = ftransform(); }\n", "vertex")
     frag = front_end_bytes("v.frag", b"varying vec3 n;\nvoid main() { gl_FragColor = vec4(n, 1.0); }\n", "fragment")

@@ -9,7 +9,8 @@ import pytest
 
 from glslx.diagnostics import Severity
 from glslx.frontend import front_end_bytes
-from glslx.link import Program, link
+from glslx.link import link
+from glslx.program import Program
 
 ROOT = Path(__file__).resolve().parents[2]
 CORPUS = ROOT / "corpus" / "link"

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from glslx.frontend import run_front_end
-from glslx.link import Program, link
+from glslx.link import link
+from glslx.program import Program
 from glslx.source import SourceFile
 
 SUFFIX = {"vertex": "vert", "fragment": "frag"}

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import glslx
 from glslx.frontend import run_front_end
-from glslx.link.program import Program
+from glslx.program import Program
 from glslx.source import SourceFile
 
 LAMBERT = Path(__file__).resolve().parents[2] / "corpus" / "lambert"

@@ -30,14 +30,15 @@ from __future__ import annotations
 
 import os
 import tempfile
-from dataclasses import dataclass
+
+from .records import record
 
 
 class FileChanged(OSError):
     """A file changed on disk between glslx's read and its write."""
 
 
-@dataclass
+@record
 class _Pending:
     path: str      # the name given
     target: str    # where the bytes go (symbolic links resolved)

@@ -19,8 +19,9 @@ from __future__ import annotations
 import glob
 import os
 import re
-from dataclasses import dataclass, field
 from pathlib import Path
+
+from .records import field, record
 
 STAGE_BY_SUFFIX = {".vert": "vertex", ".frag": "fragment", ".geom": "geometry"}
 
@@ -60,7 +61,7 @@ def read_config(text: str) -> dict[str, str]:
     return config
 
 
-@dataclass
+@record
 class CompilerTest:
     path: Path
     stage: str
@@ -95,7 +96,7 @@ def read_compiler_test(path: Path) -> CompilerTest | None:
     return CompilerTest(path, stage, text, config)
 
 
-@dataclass
+@record
 class ShaderSection:
     """One shader of a ``.shader_test``; ``line`` is the 1-based line of its
     first source line in the test file."""
@@ -105,7 +106,7 @@ class ShaderSection:
     line: int
 
 
-@dataclass
+@record
 class ShaderTest:
     path: Path
     sections: dict[str, list[str]] = field(default_factory=dict)

@@ -1,5 +1,5 @@
-"""Light record classes for the check path: the subset of :mod:`dataclasses`
-that glslx uses, built at a fraction of the import cost.
+"""Record classes, the one way glslx defines them: the subset of
+:mod:`dataclasses` that glslx uses, built at a fraction of the import cost.
 
 ``glslx check`` runs as a pre-commit hook, once per commit, so its start-up
 time is felt.  Importing :mod:`dataclasses` pulls in :mod:`inspect` (and
@@ -25,7 +25,7 @@ base classes; methods written in the class body are never replaced.
 
 from __future__ import annotations
 
-__all__ = ["record", "field", "fields", "FrozenInstanceError"]
+__all__ = ["record", "field", "fields", "replace", "FrozenInstanceError"]
 
 _MISSING = object()
 
@@ -63,6 +63,18 @@ def fields(record_or_class) -> tuple[Field, ...]:
     """The fields of a record class or instance, in order."""
     cls = record_or_class if isinstance(record_or_class, type) else type(record_or_class)
     return cls.__record_fields__
+
+
+def replace(obj, /, **changes):
+    """A copy of record ``obj`` with the fields in ``changes`` replaced, as
+    :func:`dataclasses.replace`."""
+    cls = type(obj)
+    values = {f.name: getattr(obj, f.name) for f in cls.__record_fields__}
+    unknown = sorted(changes.keys() - values.keys())
+    if unknown:
+        raise TypeError(f"{cls.__qualname__} has no field {unknown[0]!r}")
+    values.update(changes)
+    return cls(**values)
 
 
 class _Options:

@@ -83,3 +83,38 @@ def test_mutable_records_with_eq_are_unhashable_like_dataclasses():
 
 def test_slotted_records_have_no_instance_dict():
     assert not hasattr(Version(110), "__dict__")
+
+
+def test_replace_copies_with_changed_fields_and_refuses_unknown_ones():
+    from glslx.records import replace
+
+    derived = Derived(1, 5)
+    copy = replace(derived, y=7)
+    assert (copy.x, copy.y, copy.total) == (1, 7, 8) and derived.y == 5
+    assert replace(Row(signature="f"), since=120) == Row(signature="f", since=120)
+    with pytest.raises(TypeError, match="no field 'z'"):
+        replace(derived, z=1)
+
+
+#: Modules still defining classes with dataclasses (to move onto glslx.records;
+#: their packages are being reworked by the program-model and interpreter work).
+DATACLASS_MODULES = {
+    "interp/compile.py", "interp/nonfinite.py", "interp/pipeline.py", "interp/raster.py", "interp/spans.py",
+    "interp/state.py", "interp/texture.py", "verify/compare.py", "verify/meshes.py", "verify/run.py",
+    "verify/scene.py", "verify/uniform_sets.py", "shader_test/commands.py", "shader_test/runner.py",
+    "bench/methods.py", "bench/metrics.py", "bench/reference.py", "bench/run.py", "bench/shapes.py",
+    "bench/stability.py",
+}
+
+
+def test_record_classes_are_defined_one_way():
+    from pathlib import Path
+
+    import glslx
+
+    root = Path(glslx.__file__).parent
+    using = {path.relative_to(root).as_posix() for path in root.rglob("*.py")
+             if "from dataclasses import" in path.read_text(encoding="utf-8")
+             or "import dataclasses" in path.read_text(encoding="utf-8")}
+    assert using <= DATACLASS_MODULES, sorted(using - DATACLASS_MODULES)
+    assert using == DATACLASS_MODULES, f"moved onto records, drop from the list: {sorted(DATACLASS_MODULES - using)}"

@@ -22,9 +22,9 @@ or M015 error and ``ok`` is false.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Iterable, Mapping, Union
 
+from ..records import field, record
 from ..diagnostics import Diagnostic, Severity
 from ..source import SourceFile, Span
 from ..stages import stage_from_filename, stem_of
@@ -38,7 +38,7 @@ __all__ = ["translate", "Translation", "Target", "TARGET_NAMES"]
 SourceList = Union[Mapping[str, str], Iterable[tuple]]
 
 
-@dataclass
+@record
 class Translation:
     sources: dict[str, str]
     manifest: dict

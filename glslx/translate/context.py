@@ -19,9 +19,9 @@ A rewrite reads the tree and its Analysis and records:
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
 from typing import Optional
 
+from ..records import field, record
 from ..ast import nodes as ast
 from ..ast.visit import iter_children, walk
 from ..diagnostics import Diagnostic, Edit, Severity
@@ -37,7 +37,7 @@ from .target import SourceLanguage, Target
 RANKS = {"precision": 0, "const": 1, "struct": 2, "uniform": 3, "in": 4, "out": 5, "global": 6}
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class StageContext:
     name: str
     stage: str
@@ -181,7 +181,7 @@ class StageContext:
         return self.text[span.start:span.end]
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class ProgramContext:
     target: Target
     stages: list[StageContext] = field(default_factory=list)

@@ -34,8 +34,8 @@ from __future__ import annotations
 
 import bisect
 import re
-from dataclasses import dataclass, field
 
+from ..records import field, record
 from ..ast import nodes as ast
 from ..ast.visit import walk
 from ..builtins.functions import builtin_function_names
@@ -56,7 +56,7 @@ def declaration_key(text: str) -> str:
     return " ".join(t for t in _TOKENS.findall(text) if not t.startswith(("//", "/*")))
 
 
-@dataclass
+@record
 class _Segment:
     merged_start: int
     part: int
@@ -66,7 +66,7 @@ class _Segment:
     copied: bool
 
 
-@dataclass
+@record
 class MergedStage:
     """The merged source of one stage and where its pieces came from."""
 

@@ -13,7 +13,8 @@ import shutil
 import subprocess
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+
+from ..records import record
 
 SUFFIX = {"vertex": ".vert", "fragment": ".frag", "geometry": ".geom"}
 
@@ -26,7 +27,7 @@ def glslang() -> str | None:
     return shutil.which("glslangValidator")
 
 
-@dataclass
+@record
 class Verdict:
     ok: bool
     detail: str = ""

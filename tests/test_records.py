@@ -115,7 +115,7 @@ def test_replace_copies_with_changed_fields_and_refuses_unknown_ones():
 #: their packages are being reworked by the program-model and interpreter work).
 DATACLASS_MODULES = {
     "interp/compile.py", "interp/nonfinite.py", "interp/pipeline.py", "interp/raster.py", "interp/spans.py",
-    "interp/state.py", "interp/texture.py", "verify/compare.py", "verify/meshes.py", "verify/run.py",
+    "render/state.py", "interp/texture.py", "verify/compare.py", "verify/meshes.py", "verify/run.py",
     "verify/scene.py", "verify/uniform_sets.py", "shader_test/commands.py", "shader_test/runner.py",
     "bench/methods.py", "bench/metrics.py", "bench/reference.py", "bench/run.py", "bench/shapes.py",
     "bench/stability.py",

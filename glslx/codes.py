@@ -42,10 +42,11 @@ def all_codes() -> dict[str, tuple[str, str]]:
     from .semantic import codes as semantic_codes
     from .syntax import parser, preprocess
     from .translate import codes as translate_codes
+    from .translate import configurations as translate_configurations
 
     parts = [INPUT_CODES, preprocess.CODES, parser.CODES, semantic_codes.CODES, link_codes.CODES,
              rule_codes(), suppress.CODES, translate_codes.CODES, source_options.CODES,
-             variants.CODES]
+             variants.CODES, translate_configurations.CODES]
     table: dict[str, tuple[str, str]] = {}
     for part in parts:
         overlap = table.keys() & part.keys()

@@ -100,18 +100,27 @@ def for_driver(text: str, path: str, options: "SourceOptions | None") -> str:
     ``options``: the ``-D`` macros as ``#define`` lines after ``#version``
     and the ``#include`` lines expanded (drivers have no ``#include``).
     Preludes are legacy text the translation did not see; they are not
-    added."""
+    added.  Once the lines are expanded, the include extensions' own
+    ``#extension`` lines go (Mesa, for one, refuses
+    ``GL_GOOGLE_include_directive``, glslang's extension)."""
     if options is None:
         return text
     from .syntax.pp_include import expand_includes
 
     text = expand_includes(text, path, options.include_dirs)
+    # the lines are expanded: the include extensions' directives go too (a
+    # driver without GL_GOOGLE_include_directive refuses `require`)
+    text = _INCLUDE_EXTENSION.sub("", text)
     if not options.defines:
         return text
     lines = "".join(f"#define {name} {value}\n" for name, value in options.defines)
     match = re.search(r"^[ \t]*#[ \t]*version[^\n]*\n", text, re.M)  # comments may come first
     at = match.end() if match else 0
     return text[:at] + lines + text[at:]
+
+
+_INCLUDE_EXTENSION = re.compile(
+    r"^[ \t]*#[ \t]*extension[ \t]+(?:GL_GOOGLE_include_directive|GL_ARB_shading_language_include)\b[^\n]*\n", re.M)
 
 
 def parse_version(text: str) -> Version:

@@ -10,6 +10,11 @@ linked, by glslangValidator (the driver's text: ``-D`` macros and
     <standard output>
     [exit 0]
 
+Every configuration of a translation (each combination of the macros its
+inputs test and never define, each stage build of a one-file program) is
+compiled and linked by glslangValidator and by the GL core context's driver
+(Mesa llvmpipe through EGL here).
+
 ``{out}`` in a command is a fresh directory; ``pytest --update-goldens``
 rewrites the outputs and exit statuses.
 """
@@ -61,8 +66,39 @@ def _run(command: str, out_dir: Path) -> tuple[str, int]:
     return output.replace(str(out_dir), "{out}"), code
 
 
-def _validate_translation(command: str, out_dir: Path) -> None:
-    """glslangValidator compiles and links the translation in ``out_dir``."""
+def _inputs_of(command: str) -> list[Path]:
+    return [ROOT / a for a in shlex.split(command)[1:] if (ROOT / a).is_file() and not a.endswith(".toml")
+            and a.endswith((".vert", ".frag", ".glsl"))]
+
+
+def _configurations(command: str, given: set[str]) -> list[tuple[str, dict, list]]:
+    """(name, macros, builds) of every configuration the translation must
+    compile in: each combination of the macros the inputs test and never
+    define (``--variant`` ones when given), a one-file program's stage
+    builds in each."""
+    from glslx.conventions import convention_for
+    from glslx.variants import derive, parse_variant
+
+    inputs = _inputs_of(command)
+    texts = [p.read_text() for p in inputs]
+    convention = convention_for(str(inputs[0]), texts[0]) if len(inputs) == 1 and \
+        stage_from_filename(inputs[0].name) is None else None
+    builds = list(convention.builds) if convention else []
+    given = given | {n for b in builds for n, _ in b.defines}
+    words = shlex.split(command)
+    variants = [parse_variant(words[i + 1]) for i, w in enumerate(words) if w == "--variant"]
+    if not variants and "--one-configuration" not in words:
+        variants = derive(texts, given)[0]
+    if not variants:
+        variants = derive([], given)[0]
+    return [(v.name, dict(v.defines), builds) for v in variants]
+
+
+def _validate_translation(command: str, out_dir: Path) -> int:
+    """glslangValidator (strict, the target version) compiles and links the
+    translation in ``out_dir`` under every configuration, and so does the
+    driver of a GL core context (Mesa llvmpipe here); the number of
+    configurations checked."""
     from glslx.translate.validate import validate
 
     if shutil.which("glslangValidator") is None:
@@ -82,14 +118,36 @@ def _validate_translation(command: str, out_dir: Path) -> None:
                                 tuple(os.path.abspath(d) for d in options.include_dirs), options.preludes)
     finally:
         os.chdir(cwd)
-    sources = []
-    for path in sorted(out_dir.iterdir()):
-        stage = stage_from_filename(path.name)
-        if stage is not None:
-            sources.append((stage, for_driver(path.read_text(), str(path), options)))
-    assert sources, "the translation wrote no shaders"
-    verdict = validate(sources)
-    assert verdict.ok, verdict.detail
+    configurations = _configurations(command, {n for n, _ in options.defines})
+    context = _gl_context() if "--target" not in command or "core" in command else None
+    checked = 0
+    for name, macros, builds in configurations:
+        here = options.merged(type(options)(defines=tuple(macros.items())))
+        sources = []
+        for path in sorted(out_dir.iterdir()):
+            stage = stage_from_filename(path.name)
+            if stage is not None:
+                sources.append((stage, for_driver(path.read_text(), str(path), here)))
+            elif builds and path.suffix == ".glsl":
+                for build in builds:
+                    built = here.merged(type(options)(defines=build.defines))
+                    sources.append((build.stage, for_driver(path.read_text(), str(path), built)))
+        assert sources, "the translation wrote no shaders"
+        verdict = validate(sources)
+        assert verdict.ok, f"configuration {name}: {verdict.detail}"
+        if context is not None:
+            from glslx.gl.backend import link_on_context
+
+            stages = dict(sources)
+            link_on_context(context, stages["vertex"], stages["fragment"])  # raises with the driver's log
+        checked += 1
+    return checked
+
+
+def _gl_context():
+    from glslx.gl.context import shared_context
+
+    return shared_context()
 
 
 @pytest.mark.parametrize("program", PROGRAMS)

@@ -69,7 +69,8 @@ def _items(sources) -> list[tuple[str, str, str | None]]:
 
 def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, clamp_colors: bool = True,
               synthesize: bool = True, format: bool = False, pipeline=None, merge_stages: bool | None = None,
-              textures_1d_as_2d: bool = False, options=None) -> Translation:
+              textures_1d_as_2d: bool = False, options=None, configurations=None,
+              _contexts: list | None = None) -> Translation:
     """Translate a program: ``sources`` is a dict name -> text or a list of
     ``(name, text[, stage])``; the stage comes from the name when not given.
 
@@ -81,7 +82,18 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
     without 1D textures.  ``options``: a
     :class:`~glslx.source_options.SourceOptions` for every source, or a
     callable name -> options (dialect, macros, include directories,
-    preludes)."""
+    preludes).  ``configurations``: translate under each of these
+    :class:`~glslx.variants.Variant` macro sets and merge the translations
+    on the original text (:mod:`glslx.translate.configurations`); ``"all"``
+    derives them from the sources' conditionals, ``"auto"`` does so when
+    the sources test macros they never define."""
+    if configurations is not None:
+        from .configurations import translate_configurations
+
+        return translate_configurations(
+            sources, target, configurations, options=options, format=format,
+            keywords=dict(clamp_colors=clamp_colors, synthesize=synthesize, pipeline=pipeline,
+                          merge_stages=merge_stages, textures_1d_as_2d=textures_1d_as_2d))
     from ..frontend import run_front_end
     from . import finalise, manifest as manifest_module
     from .merge import merge_items
@@ -162,6 +174,10 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
             program.diagnostics.append(Diagnostic("M006", Severity.ERROR, f"internal: {error}", error.second.span,
                                                   stage.source))
             out[stage.name] = stage.text
+    if _contexts is not None:  # one configuration of several: merged and checked by the caller
+        _contexts.append(program)
+        return Translation(out, manifest_module.build(program), _remapped(program.diagnostics, merges), generated,
+                           {m.name: list(m.inputs) for m in merges})
     if format:
         out = {name: _formatted(name, text, stage.stage)
                for (name, text), stage in zip(out.items(), program.stages)}

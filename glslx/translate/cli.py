@@ -54,6 +54,17 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                         help="merge the shaders of each stage into one source (always for ES targets)")
     parser.add_argument("--1d-as-2d", dest="textures_1d_as_2d", action="store_true",
                         help="rewrite 1D textures as 2D textures of height 1 (always for ES targets)")
+    configurations = parser.add_argument_group("configurations")
+    configurations.add_argument(
+        "--variant", action="append", default=[], metavar="NAME=DEF,...",
+        help="translate under this macro set (repeatable); the translations are merged into one output")
+    configurations.add_argument(
+        "--all-configurations", action="store_true",
+        help="translate every combination of the macros the sources test and never define, and merge them "
+             "(the default when they test such macros)")
+    configurations.add_argument(
+        "--one-configuration", action="store_true",
+        help="translate only the configuration the options give (inactive branches are M002)")
     from ..source_cli import add_arguments as add_source_arguments
 
     add_source_arguments(parser)
@@ -91,7 +102,12 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
     programs = group_sources(sources, one_program=getattr(args, "program", False))
     from ..source_cli import options_for_args
 
-    options = dict(format=args.format, clamp_colors=not args.no_clamp_colors, synthesize=not args.no_synthesize,
+    try:
+        configurations = _configurations(args)
+    except ValueError as error:
+        print(f"glslx: error: {error}", file=err)
+        return EXIT_USAGE
+    options = dict(configurations=configurations, format=args.format, clamp_colors=not args.no_clamp_colors, synthesize=not args.no_synthesize,
                    merge_stages=args.merge, textures_1d_as_2d=args.textures_1d_as_2d,
                    options=options_for_args(args).for_path)
     if len(programs) == 1:
@@ -148,6 +164,21 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
         print(f"glslx: error: cannot write: {error.strerror or error}; nothing was written", file=err)
         return EXIT_USAGE
     return EXIT_CLEAN
+
+
+def _configurations(args):
+    """``--variant`` list, ``"all"``, None (``--one-configuration``) or
+    ``"auto"`` (every configuration when the sources test macros they
+    never define: :mod:`glslx.translate.configurations`)."""
+    from ..variants import parse_variant
+
+    if getattr(args, "one_configuration", False):
+        if args.variant or args.all_configurations:
+            raise ValueError("--one-configuration does not go with --variant or --all-configurations")
+        return None
+    if args.variant:
+        return [parse_variant(text) for text in args.variant]  # OptionError is a ValueError
+    return "all" if args.all_configurations else "auto"
 
 
 def _notes(notes: list[str], err) -> None:

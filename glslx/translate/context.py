@@ -61,6 +61,9 @@ class StageContext:
     #: built-in names a rewrite needs declared although the source does not
     #: name them (``ftransform()`` needs gl_Vertex and the MVP matrix).
     wanted: set[str] = field(default_factory=set)
+    #: the edits :func:`~glslx.translate.finalise.finish` applied, the header
+    #: insertion left out (read when configurations are merged)
+    body_edits: list[Edit] = field(default_factory=list)
     _parents: Optional[dict] = None
 
     # -- what the front end found ------------------------------------

@@ -223,10 +223,12 @@ def finish(stage: StageContext) -> str:
     edits += macro_and_inactive_edits(stage)
     edits += prologue_edits(stage)
     edits += epilogue_edits(stage)
+    edits = _own_edits(stage, edits)
+    stage.body_edits = list(edits)
     header = header_text(stage)
     if header:
         edits.insert(0, Edit(Span(stage.header_at, stage.header_at), header))
-    return apply_edits(stage.text, _own_edits(stage, edits))
+    return apply_edits(stage.text, edits)
 
 
 def _own_edits(stage: StageContext, edits: list) -> list:

@@ -1,0 +1,170 @@
+"""Translating every configuration of a program and merging the edits
+(glslx.translate.configurations): each configuration's translation must
+compile in glslangValidator (strict, the target version) after the merge."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+
+from glslx.conventions import LIBRETRO
+from glslx.diagnostics import Severity
+from glslx.source_options import SourceOptions, for_driver
+from glslx.translate import translate
+from glslx.translate.validate import validate
+
+needs_glslang = pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslangValidator missing")
+
+VERT = """#version 120
+attribute vec3 a_position;
+#ifdef USE_MAP
+attribute vec2 a_uv;
+varying vec2 v_uv;
+#endif
+attribute vec4 a_color;
+varying vec4 v_color;
+void main() {
+#ifdef USE_MAP
+    v_uv = a_uv;
+#endif
+    v_color = a_color;
+    gl_Position = gl_ModelViewProjectionMatrix * vec4(a_position, 1.0);
+}
+"""
+
+FRAG = """#version 120
+uniform sampler2D u_map;
+#ifdef USE_MAP
+varying vec2 v_uv;
+#endif
+varying vec4 v_color;
+void main() {
+    vec4 color = v_color;
+#ifdef USE_MAP
+    color *= texture2D(u_map, v_uv);
+#endif
+#ifdef USE_FOG
+    color.rgb = mix(color.rgb, gl_Fog.color.rgb, 0.5);
+#endif
+    gl_FragColor = color;
+}
+"""
+
+
+def _each_configuration_compiles(sources: dict[str, str], configurations: list[dict], target="330 core") -> None:
+    for macros in configurations:
+        options = SourceOptions(defines=tuple(macros.items()))
+        stages = [("vertex" if name.endswith(".vert") else "fragment", for_driver(text, name, options))
+                  for name, text in sources.items()]
+        verdict = validate(stages)
+        assert verdict.ok, f"{macros}: {verdict.detail}"
+
+
+EVERY = [{}, {"USE_MAP": "1"}, {"USE_FOG": "1"}, {"USE_MAP": "1", "USE_FOG": "1"}]
+
+
+def test_one_configuration_leaves_the_inactive_branches_as_M002():
+    result = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core")
+    assert {d.code for d in result.diagnostics if d.is_error} == {"M002"}
+
+
+@needs_glslang
+def test_every_configuration_is_translated_and_each_compiles_after_the_merge():
+    result = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core", configurations="all")
+    assert result.ok, [d.message for d in result.diagnostics]
+    assert "attribute" not in result.sources["s.vert"] and "varying" not in result.sources["s.frag"]
+    _each_configuration_compiles(result.sources, EVERY)
+    assert [c["name"] for c in result.manifest["configurations"]] == ["default", "USE_MAP", "USE_FOG",
+                                                                       "USE_MAP+USE_FOG"]
+
+
+def test_identical_edits_of_several_configurations_are_made_once():
+    result = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core", configurations="all")
+    assert result.sources["s.vert"].count("in vec3 a_position;") == 1
+    assert result.sources["s.frag"].count("glx_FragColor = color;") == 1
+
+
+def test_a_declaration_only_some_configurations_need_goes_under_their_guard():
+    result = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core", configurations="all")
+    frag = result.sources["s.frag"]
+    guard = frag.index("#if defined(USE_FOG)\n")
+    assert "uniform" in frag[guard:frag.index("#endif", guard)]  # the fog state, for the fog configurations only
+
+
+def test_edits_that_differ_between_configurations_are_written_under_guards():
+    vert = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core", configurations="all").sources["s.vert"]
+    # a_color is location 1 without the map and 2 with it
+    assert "#if !defined(USE_MAP)\nlayout(location = 1) in vec4 a_color;\n#else\nlayout(location = 2) in vec4 a_color;\n#endif\n" in vert
+    assert vert.count("#if") >= 2
+
+
+def test_differing_edits_on_lines_a_comment_runs_past_are_M050_naming_both_spans():
+    vert = VERT.replace("attribute vec4 a_color;\n", "attribute vec4 a_color; /* the tint:\n   per vertex */\n")
+    result = translate({"s.vert": vert, "s.frag": FRAG}, "330 core", configurations="all")
+    conflicts = [d for d in result.diagnostics if d.code == "M050"]
+    assert conflicts and not result.ok and result.sources == {}
+    assert conflicts[0].labels and conflicts[0].source.path == "s.vert"
+    assert vert[conflicts[0].span.start:conflicts[0].span.end] == "attribute"
+
+
+def test_a_configuration_that_does_not_compile_is_a_note_and_its_branch_is_left_as_is():
+    frag = FRAG.replace("#ifdef USE_FOG\n", "#ifdef BROKEN\n    color.rgb = undeclared;\n#endif\n#ifdef USE_FOG\n")
+    result = translate({"s.vert": VERT, "s.frag": frag}, "330 core", configurations="all")
+    notes = [d for d in result.diagnostics if d.code == "M051"]
+    assert result.ok and notes and all(d.severity == Severity.NOTE for d in notes)
+    assert "color.rgb = undeclared;" in result.sources["s.frag"]
+    assert "configuration BROKEN does not compile" in notes[0].message
+
+
+def test_legacy_code_no_configuration_makes_active_is_still_M002():
+    frag = FRAG.replace("    gl_FragColor = color;", "#if 0\n    gl_FragColor = gl_SecondaryColor;\n#endif\n"
+                        "    gl_FragColor = color;")
+    result = translate({"s.vert": VERT, "s.frag": frag}, "330 core", configurations="all")
+    assert [d.code for d in result.diagnostics if d.is_error] == ["M002"]
+
+
+ONE_FILE = """#version 120
+#pragma parameter STRENGTH "Strength" 0.5 0.0 1.0 0.1
+varying vec2 uv;
+#if defined(VERTEX)
+void main() {
+    uv = gl_MultiTexCoord0.xy;
+    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
+}
+#elif defined(FRAGMENT)
+uniform sampler2D Texture;
+#ifdef PARAMETER_UNIFORM
+uniform float STRENGTH;
+#else
+#define STRENGTH 0.5
+#endif
+void main() {
+    gl_FragColor = texture2D(Texture, uv) * STRENGTH;
+}
+#endif
+"""
+
+
+@needs_glslang
+def test_a_one_file_program_translates_to_one_file_that_works_with_either_stage_macro():
+    result = translate([("crt.glsl", ONE_FILE, None)], "330 core", configurations="auto")
+    assert result.ok, [d.message for d in result.diagnostics]
+    (name, text), = result.sources.items()
+    assert name == "crt.glsl"
+    # the shared varying is `out` for the vertex build and `in` for the fragment build
+    assert "#if defined(VERTEX)\nout vec2 uv;\n#else\nin vec2 uv;\n#endif\n" in text
+    stages = []
+    for build in LIBRETRO.builds:
+        stages.append((build.stage, for_driver(text, name, SourceOptions(defines=build.defines))))
+    verdict = validate(stages)
+    assert verdict.ok, verdict.detail
+
+
+def test_given_variants_are_the_configurations_translated():
+    from glslx.variants import Variant
+
+    result = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core",
+                       configurations=[Variant("plain", ()), Variant("mapped", (("USE_MAP", "1"),))])
+    # USE_FOG is in neither: its branch stays inactive everywhere, and its legacy code is M002
+    assert [d.code for d in result.diagnostics if d.is_error] == ["M002"]

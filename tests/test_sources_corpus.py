@@ -114,8 +114,11 @@ def _validate_translation(command: str, out_dir: Path) -> int:
     os.chdir(ROOT)
     try:
         options = SourceOptionsFor(known).for_path("x")
+        # an #include "lib/x.glsl" relative to the input is found next to it
+        # (the translation is written elsewhere, {out})
+        beside = tuple(sorted({str(p.parent) for p in _inputs_of(command)}))
         options = type(options)(options.default_version, options.defines,
-                                tuple(os.path.abspath(d) for d in options.include_dirs), options.preludes)
+                                tuple(os.path.abspath(d) for d in options.include_dirs) + beside, options.preludes)
     finally:
         os.chdir(cwd)
     configurations = _configurations(command, {n for n, _ in options.defines})
@@ -173,3 +176,42 @@ def test_corpus_program_gives_its_expected_results(program, tmp_path, request):
 def test_every_corpus_program_has_expected_results():
     programs = [p.name for p in CORPUS.iterdir() if p.is_dir()]
     assert sorted(programs) == PROGRAMS
+
+
+#: a configuration of each corpus program that renders something with the
+#: verify scenes' fixed-function state (the programs of user attributes
+#: only, such as the WebGL ones, draw nothing without an engine to feed them)
+RENDERED = {
+    "forward-uber": ["-D", "USE_SPECULAR", "-D", "USE_DIFFUSE_MAP", "-D", "USE_VERTEX_COLOR", "-D", "USE_RIM",
+                     "corpus/sources/forward-uber/forward.vert", "corpus/sources/forward-uber/forward.frag"],
+    "forward-uber (default)": ["corpus/sources/forward-uber/forward.vert", "corpus/sources/forward-uber/forward.frag"],
+    "pbr-include": ["-D", "USE_OCCLUSION_MAP", "corpus/sources/pbr-include/material.vert",
+                    "corpus/sources/pbr-include/material.frag"],
+    "crt-legacy": ["corpus/sources/crt-legacy/crt-aperture.glsl"],
+}
+
+
+@pytest.mark.parametrize("program", sorted(RENDERED))
+def test_verify_passes_on_a_configuration_of_each_program_that_renders(program, tmp_path):
+    """The original on the interpreter against the merged translation of
+    every configuration, linked in this one, on GL; the picture is not
+    empty (a blank image on both sides would pass and prove nothing)."""
+    import json
+
+    import numpy as np
+    from PIL import Image
+
+    args = ["verify", *RENDERED[program], "--size", "48x48", "--sets", "1", "--quiet", "--json",
+            "--out", str(tmp_path)]
+    stdout = io.StringIO()
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        with redirect_stdout(stdout):
+            code = main(args)
+    finally:
+        os.chdir(cwd)
+    result = json.loads(stdout.getvalue().splitlines()[-1])
+    assert code == 0 and result["verdict"] == "pass", result
+    image = np.asarray(Image.open(result["images"]["original"]))
+    assert len(np.unique(image.reshape(-1, 4), axis=0)) > 10, "the original renders (next to) nothing"

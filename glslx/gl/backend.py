@@ -81,7 +81,7 @@ class GLProgram:
     """A legacy program, translated for ``target`` and linked on ``ctx``."""
 
     def __init__(self, ctx, sources, target: str = "330 core", synthesize: bool = True, flat_colors: bool = False,
-                 depth_mode: str = "luminance", options=None):
+                 depth_mode: str = "luminance", options=None, configurations=None):
         """``flat_colors``: qualify the colour varyings ``flat``, which is how
         core GL expresses ``glShadeModel(GL_FLAT)`` (GL 2.1 §2.14.7: with flat
         shading the colour of the provoking vertex is used for the whole
@@ -90,14 +90,20 @@ class GLProgram:
         ``shadow*`` helpers expand the comparison result as it did (GL 2.1
         §3.8.14: luminance (r, r, r, 1), intensity (r, r, r, r), alpha
         (0, 0, 0, r), red (r, 0, 0, 1)).  ``options``: how the sources are
-        read (:class:`glslx.source_options.SourceOptions`)."""
+        read (:class:`glslx.source_options.SourceOptions`).  ``configurations``:
+        as :func:`glslx.translate.translate` takes it (``"auto"``: every
+        configuration is translated and merged, and the merge is linked
+        under the one ``options`` give)."""
         from ..translate import translate
 
         self.ctx = ctx
+        one_file = one_file_program(sources)
+        if one_file is not None:  # a one-file program: translated as one file, linked once per stage build
+            sources, configurations = [(one_file[0], one_file[1], None)], "auto"
         # moderngl takes one source per stage: the shaders of a stage are
         # merged; it has no 1D texture object: 1D textures are 2D of height 1
         self.translation = translate(sources, target, synthesize=synthesize, merge_stages=True,
-                                     textures_1d_as_2d=True, options=options)
+                                     textures_1d_as_2d=True, options=options, configurations=configurations)
         if not self.translation.ok:
             errors = [d for d in self.translation.diagnostics if d.is_error]
             raise ProgramError(f"translation failed: {errors[0].message if errors else 'unknown error'}")
@@ -106,14 +112,21 @@ class GLProgram:
         texts = {"vertex": [], "fragment": []}
         for kind in texts:
             for name in stages.get(kind, {}).get("files", []):
-                texts[kind].append(self.translation.sources[name])
+                texts[kind].append(self.translation.sources[one_file[0] if one_file else name])
         if len(texts["vertex"]) != 1 or len(texts["fragment"]) != 1:
             raise ProgramError("the translation lacks a vertex or a fragment stage")
         from ..source_options import for_driver
 
         files = {kind: stages.get(kind, {}).get("files", []) for kind in texts}
-        self.vertex_source = for_driver(texts["vertex"][0], files["vertex"][0], options)
-        self.fragment_source = for_driver(texts["fragment"][0], files["fragment"][0], options)
+        built = {kind: options for kind in texts}
+        if one_file is not None:
+            from ..source_options import SourceOptions
+
+            for build in one_file[2].builds:
+                built[build.stage] = (options or SourceOptions()).merged(SourceOptions(defines=build.defines))
+            files = {kind: [one_file[0]] for kind in texts}
+        self.vertex_source = for_driver(texts["vertex"][0], files["vertex"][0], built["vertex"])
+        self.fragment_source = for_driver(texts["fragment"][0], files["fragment"][0], built["fragment"])
         if flat_colors:
             names = [entry["name"] for entry in stages.get("vertex", {}).get("outputs", [])
                      if entry.get("builtin") in _COLOR_VARYINGS]
@@ -220,6 +233,24 @@ class GLProgram:
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 _ES_VERSION = re.compile(r"^\s*#\s*version\s+(100|\d+\s+es)\b", re.M)
+
+
+def one_file_program(sources):
+    """``(path, text, convention)`` when ``sources`` is one file holding both
+    stages (:mod:`glslx.conventions`): given once without a stage, or as
+    the same file and text for the vertex and the fragment stage."""
+    from ..conventions import convention_for
+
+    items = _source_items(sources)
+    if len(items) == 1 and (len(items[0]) < 3 or items[0][2] is None):
+        path, text = items[0][0], items[0][1]
+    elif len(items) == 2 and items[0][:2] == items[1][:2] and {i[2] for i in items if len(i) > 2} == \
+            {"vertex", "fragment"}:
+        path, text = items[0][0], items[0][1]
+    else:
+        return None
+    convention = convention_for(path, text)
+    return (path, text, convention) if convention is not None else None
 
 
 def _source_items(sources):

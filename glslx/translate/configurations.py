@@ -123,6 +123,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
     generated: dict[str, dict[str, str]] = {}
     manifests: list[tuple[_Config, dict]] = []
     names_of: dict[str, str] = {}  # a build's name -> the file's
+    failed_active: dict[str, list] = {}  # file -> skipped ranges of each configuration that does not compile
     for variant in variants:
         extra = SourceOptions(defines=variant.defines)
         if convention is None:
@@ -149,6 +150,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
         config = _Config(label, dict(variant.defines))
         per_config.append((config, result.diagnostics, compiled))
         if not compiled:
+            _active_in_failed(program, options_for, names_of, failed_active)
             continue
         manifests.append((config, result.manifest))
         for stage in contexts[0].stages:
@@ -161,7 +163,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
                 generated.setdefault(stage.name, {})[label] = result.sources.get(stage.name, "")
                 continue
             files.setdefault(real, _File(real, stage.text)).entries.append(_FileEntry(stage_config, stage))
-    diagnostics = _merged_diagnostics(per_config, names_of, items, files)
+    diagnostics = _merged_diagnostics(per_config, names_of, items, files, failed_active)
     if cut:
         diagnostics.append(Diagnostic(
             "P087", Severity.WARNING, f"{len(variants)} configurations are translated; "
@@ -190,9 +192,12 @@ def translate_configurations(sources, target, configurations, *, options=None, f
 
 
 def _manifest(manifests: list) -> dict:
-    """The first configuration's interface, and every configuration's."""
+    """The interface of the configuration the options give (else the first
+    that compiles), and every configuration's."""
     if not manifests:
         return {}
+    # the configuration the options give (no derived macro) first: the one an engine runs without -D
+    manifests = sorted(manifests, key=lambda m: m[0].name != "default")
     first = dict(manifests[0][1])
     if len(manifests) > 1:
         first["configurations"] = [{"name": config.name, "defines": dict(config.defines), "interface": manifest}
@@ -218,7 +223,18 @@ def _relabel(diagnostic: Diagnostic, names_of: dict, items) -> Diagnostic:
                       diagnostic.labels, diagnostic.help, diagnostic.fix)
 
 
-def _merged_diagnostics(per_config, names_of, items, files) -> list[Diagnostic]:
+def _active_in_failed(program, options_for, names_of, failed_active) -> None:
+    """The text each file of a configuration that does not compile makes
+    active (its skipped ranges): legacy code there is that configuration's,
+    left as it is under note M051, not M002."""
+    from ..frontend import preprocess_with
+
+    for name, text, stage in program:
+        pp = preprocess_with(SourceFile(name, text), stage, options_for(name))
+        failed_active.setdefault(names_of.get(name, name), []).append(pp.skipped)
+
+
+def _merged_diagnostics(per_config, names_of, items, files, failed_active=None) -> list[Diagnostic]:
     """Each configuration's findings once, naming the configurations when
     only some have them; M002/M003 only where every build of the file in
     every compiled configuration reports them (no configuration makes the
@@ -242,6 +258,9 @@ def _merged_diagnostics(per_config, names_of, items, files) -> list[Diagnostic]:
         code, path = key[0], key[1]
         if code in ("M002", "M003") and len(builds[key]) != len(files[path].entries if path in files else ()):
             continue  # another configuration makes the text active and translates it
+        if code in ("M002", "M003") and any(not _inside(skipped, diagnostic.span.start)
+                                            for skipped in (failed_active or {}).get(path, ())):
+            continue  # active only in a configuration that does not compile: M051 says so
         if len(where) != len(compiled) and code not in ("M002", "M003"):
             shown = ", ".join(where[:4]) + (f", +{len(where) - 4} more" if len(where) > 4 else "")
             diagnostic = Diagnostic(diagnostic.code, diagnostic.severity, f"{diagnostic.message} [{shown}]",
@@ -494,11 +513,18 @@ def _header(entries) -> tuple[str, Diagnostic | None]:
     everyone = set(range(len(stages)))
     out: list[str] = []
     current: set[int] | None = None
+    opened: set[int] | None = None  # the set the open #if selects (None: an #else is open)
     for entry in order:
         who = owners[entry]
         if who != current:
+            if opened is not None and who == everyone - opened:
+                out.append("#else\n")  # the other configurations: one guard of two branches
+                current, opened = who, None
+                out.append(entry[1])
+                continue
             if current is not None and current != everyone:
                 out.append("#endif\n")
+            opened = who if who != everyone else None
             if who != everyone:
                 inside = [entries[i].config.defines for i in sorted(who)]
                 outside = [entries[i].config.defines for i in sorted(everyone - who)]

@@ -40,7 +40,9 @@ EXIT_PASS, EXIT_FAIL, EXIT_USAGE, EXIT_INCONCLUSIVE = 0, 1, 2, 3
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("verify", help="render a program on the interpreter and its translation on GL")
     parser.add_argument("vertex", metavar="VERT", help="vertex shader of the legacy program")
-    parser.add_argument("fragment", metavar="FRAG", help="fragment shader of the legacy program")
+    parser.add_argument("fragment", metavar="FRAG", nargs="?",
+                        help="fragment shader of the legacy program (left out: VERT is a one-file program, "
+                             "libretro style, built once per stage)")
     parser.add_argument("--scene", metavar="FILE", action="append",
                         help="scene TOML (default: the lecture's four objects); repeat for several scenes")
     parser.add_argument("--out", metavar="DIR", default="verify-out", help="where the PNGs go (default verify-out)")
@@ -81,7 +83,13 @@ def _order_by_extension(args) -> str | None:
     return None
 
 
-def _compile_errors(paths: tuple[str, str], texts: list[str], options_for) -> list[str]:
+def _stage_macros(path: str, text: str) -> dict:
+    from ..conventions import convention_for
+
+    return {b.stage: b.defines for b in convention_for(path, text).builds}
+
+
+def _compile_errors(paths: tuple[str, str], texts: list[str], options_for, stage_macros=None) -> list[str]:
     """The errors of the two shaders as ``glslx check`` words them (concise),
     so a program that does not compile is reported, not a ``ValueError``;
     read with the source options (``-D``, ``-I`` ...) verify renders with."""
@@ -89,31 +97,64 @@ def _compile_errors(paths: tuple[str, str], texts: list[str], options_for) -> li
     from ..frontend import run_front_end
     from ..source import SourceFile
 
+    from ..source_options import SourceOptions
+
     found = []
     for path, text, stage in zip(paths, texts, ("vertex", "fragment")):
-        front = run_front_end(SourceFile(path, text), stage, options=options_for(path))
+        options = options_for(path)
+        if stage_macros:  # a one-file program: each stage with its build's macros
+            options = (options or SourceOptions()).merged(SourceOptions(defines=stage_macros[stage]))
+        front = run_front_end(SourceFile(path, text), stage, options=options)
         found += [render_concise(relocate(d)) for d in front.diagnostics if d.is_error]
     return found
 
 
+def _one_file_program(args) -> tuple[list[str], tuple[str, str]] | str:
+    """A one-file program (:mod:`glslx.conventions`) as the texts and names
+    of the two stages (the same file twice); or a message when the file is
+    not one."""
+    from ..conventions import convention_for
+
+    path = args.vertex
+    try:
+        text = Path(path).read_text()
+    except OSError as error:
+        return f"cannot read {path}: {error.strerror}"
+    convention = convention_for(path, text)
+    if convention is None:
+        return (f"{path} is not a one-file program (no `#if defined(VERTEX)` ... `defined(FRAGMENT)`); "
+                "give a vertex and a fragment shader")
+    # the same file and text as both stages: the interpreter reads it once per stage build, the GL back end
+    # translates it as one file (glslx.gl.backend.one_file_program)
+    return [text, text], (path, path)
+
+
 def run(args, out=None) -> int:
     out = out or sys.stdout
-    wrong = _order_by_extension(args)
+    one_file = None
+    if args.fragment is None:
+        one_file = _one_file_program(args)
+        if isinstance(one_file, str):
+            print(f"glslx: error: {one_file}", file=sys.stderr)
+            return EXIT_USAGE
+    wrong = None if one_file else _order_by_extension(args)
     if wrong:
         print(f"glslx: error: {wrong}", file=sys.stderr)
         return EXIT_USAGE
     try:
-        texts = [Path(p).read_text() for p in (args.vertex, args.fragment)]
+        texts = one_file[0] if one_file else [Path(p).read_text() for p in (args.vertex, args.fragment)]
     except OSError as error:
         print(f"glslx: error: cannot read {error.filename}: {error.strerror}", file=sys.stderr)
         return EXIT_USAGE
     from ..source_cli import options_for_args
 
     source_options = options_for_args(args)
-    errors = _compile_errors((args.vertex, args.fragment), texts, source_options.for_path)
+    # the paths as given: #include "file" is found next to them
+    names = one_file[1] if one_file else (args.vertex, args.fragment)
+    errors = _compile_errors(names, texts, source_options.for_path, _stage_macros(args.vertex, texts[0]) if one_file else None)
     if errors:
         print("\n".join(errors), file=sys.stderr)
-        print(f"glslx: error: {args.vertex} + {args.fragment} does not compile; nothing to verify", file=sys.stderr)
+        print(f"glslx: error: {' + '.join(names)} does not compile; nothing to verify", file=sys.stderr)
         return EXIT_FAIL
     from .compare import Tolerance
     from .scene import SceneError, default_scene, load_scene
@@ -129,8 +170,6 @@ def run(args, out=None) -> int:
         return EXIT_USAGE
     from .run import stderr_progress, verify
 
-    # the paths as given: #include "file" is found next to them
-    names = (args.vertex, args.fragment)
     options = source_options.for_path(args.vertex)
     several = len(scenes) > 1
     verdicts = []
@@ -170,7 +209,8 @@ def _write_result(out, args, scene, result) -> None:
                    "seconds": {k: round(v, 3) for k, v in result.seconds.items()}}
         out.write(json.dumps(payload) + "\n")
     else:
-        out.write(f"{args.vertex} + {args.fragment} on {scene.name} ({scene.width}x{scene.height}), "
+        program = args.vertex if args.fragment is None else f"{args.vertex} + {args.fragment}"
+        out.write(f"{program} on {scene.name} ({scene.width}x{scene.height}), "
                   f"GL: {result.renderer or 'n/a'}\n")
         for uset in result.uniform_sets:
             out.write(f"uniform set {uset.index} (--seed {uset.seed}): {uset.describe()}\n")

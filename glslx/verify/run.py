@@ -72,13 +72,22 @@ def _progress(callback, text):
 
 
 def _interp_program(vertex_text: str, fragment_text: str, names=("program.vert", "program.frag"), options=None):
+    """The original program for the interpreter; the same one-file program
+    (:mod:`glslx.conventions`) as both stages is read once per stage build."""
     from ..frontend import align_program_dialect, run_front_end
     from ..interp.pipeline import LinkedProgram
     from ..source import SourceFile
 
+    from ..gl.backend import one_file_program
+    from ..source_options import SourceOptions
+
+    items = [(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")]
+    one_file = one_file_program(items)
+    builds = {b.stage: b.defines for b in one_file[2].builds} if one_file else {}
     fronts = []
-    for name, text, stage in ((names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")):
-        fronts.append(run_front_end(SourceFile(name, text), stage, options=options))
+    for name, text, stage in items:
+        here = (options or SourceOptions()).merged(SourceOptions(defines=builds[stage])) if one_file else options
+        fronts.append(run_front_end(SourceFile(name, text), stage, options=here))
     fronts = align_program_dialect(fronts, lambda front: options)
     for fe in fronts:
         errors = [d for d in fe.diagnostics if d.is_error]
@@ -206,8 +215,9 @@ class GLRenderer:
         from ..gl.context import shared_context
 
         self.ctx = ctx or shared_context()
+        # every configuration translated and merged; rendered in the one the options give
         self.program = GLProgram(self.ctx, [(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")],
-                                 options=options)
+                                 options=options, configurations="auto")
         self._target = None
         self._target_size = None
 

@@ -168,3 +168,12 @@ def test_given_variants_are_the_configurations_translated():
                        configurations=[Variant("plain", ()), Variant("mapped", (("USE_MAP", "1"),))])
     # USE_FOG is in neither: its branch stays inactive everywhere, and its legacy code is M002
     assert [d.code for d in result.diagnostics if d.is_error] == ["M002"]
+
+
+def test_legacy_code_only_a_configuration_that_does_not_compile_makes_active_is_left_without_M002():
+    frag = FRAG.replace("#ifdef USE_FOG\n", "#ifdef BROKEN\n    color.rgb = undeclared * gl_SecondaryColor.rgb;\n#endif\n"
+                        "#ifdef USE_FOG\n")
+    result = translate({"s.vert": VERT, "s.frag": frag}, "330 core", configurations="all")
+    assert result.ok, [d.message for d in result.diagnostics if d.is_error]
+    assert "undeclared * gl_SecondaryColor.rgb" in result.sources["s.frag"]
+    assert any(d.code == "M051" for d in result.diagnostics)

@@ -168,12 +168,16 @@ def run(args, out=None) -> int:
     except (ValueError, SceneError) as error:
         print(f"glslx: error: {error}", file=sys.stderr)
         return EXIT_USAGE
+    from ..conventions import parameters
     from .run import stderr_progress, verify
 
     options = source_options.for_path(args.vertex)
     several = len(scenes) > 1
     verdicts = []
     for number, (stem, scene) in enumerate(scenes, 1):
+        if one_file:  # the `#pragma parameter` values the frontend starts with, unless the scene sets them
+            for parameter in parameters(texts[0]):
+                scene.uniforms.setdefault(parameter.name, [parameter.initial])
         if size:
             scene.width, scene.height = size
         progress = None

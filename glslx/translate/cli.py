@@ -167,9 +167,10 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
 
 
 def _configurations(args):
-    """``--variant`` list, ``"all"``, None (``--one-configuration``) or
-    ``"auto"`` (every configuration when the sources test macros they
-    never define: :mod:`glslx.translate.configurations`)."""
+    """``--variant`` list, ``"all"``, None (``--one-configuration``), the
+    configuration file's ``variants``, or ``"auto"`` (every configuration
+    when the sources test macros they never define:
+    :mod:`glslx.translate.configurations`)."""
     from ..variants import parse_variant
 
     if getattr(args, "one_configuration", False):
@@ -178,7 +179,15 @@ def _configurations(args):
         return None
     if args.variant:
         return [parse_variant(text) for text in args.variant]  # OptionError is a ValueError
-    return "all" if args.all_configurations else "auto"
+    if args.all_configurations:
+        return "all"
+    from ..config import ConfigError, ConfigFinder
+
+    try:  # the nearest configuration's `variants` table, as `glslx check` reads it
+        config = ConfigFinder().for_file(args.files[0]) if args.files and args.files[0] != "-" else None
+    except ConfigError as error:
+        raise ValueError(str(error)) from None
+    return list(config.variants) if config is not None and config.variants else "auto"
 
 
 def _notes(notes: list[str], err) -> None:

@@ -14,7 +14,14 @@
   the first of them (always for ES targets, which link one shader per
   stage); ``--in-place`` cannot write a merge back (use ``-o DIR``);
 * ``--1d-as-2d`` rewrites 1D samplers and lookups as 2D textures of
-  height 1 (always for ES targets, which have no 1D textures).
+  height 1 (always for ES targets, which have no 1D textures);
+* every configuration is translated and merged into one output
+  (:mod:`glslx.translate.configurations`): by default every combination
+  of the macros the sources test and never define (``--all-configurations``
+  asks for it explicitly), else the ``--variant NAME=DEF,...`` given, else
+  the configuration file's ``variants``; ``--one-configuration``
+  translates only what ``-D``/``-U`` select.  A one-file program
+  (:mod:`glslx.conventions`) is written as one file.
 
 Exit status: 0 clean, 1 when some construct could not be translated (each
 is reported; nothing is written), 2 usage or I/O error.

@@ -123,6 +123,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
     generated: dict[str, dict[str, str]] = {}
     manifests: list[tuple[_Config, dict]] = []
     names_of: dict[str, str] = {}  # a build's name -> the file's
+    mismatched: list[tuple[str, str]] = []  # (file, configuration) whose text to edit differs
     failed_active: dict[str, list] = {}  # file -> skipped ranges of each configuration that does not compile
     for variant in variants:
         extra = SourceOptions(defines=variant.defines)
@@ -162,13 +163,23 @@ def translate_configurations(sources, target, configurations, *, options=None, f
             if stage.generated:
                 generated.setdefault(stage.name, {})[label] = result.sources.get(stage.name, "")
                 continue
-            files.setdefault(real, _File(real, stage.text)).entries.append(_FileEntry(stage_config, stage))
+            file = files.setdefault(real, _File(real, stage.text))
+            if stage.text != file.text:  # the shaders of a stage merged differently (merge_stages)
+                mismatched.append((real, label))
+                continue
+            file.entries.append(_FileEntry(stage_config, stage))
     diagnostics = _merged_diagnostics(per_config, names_of, items, files, failed_active)
     if cut:
         diagnostics.append(Diagnostic(
             "P087", Severity.WARNING, f"{len(variants)} configurations are translated; "
             f"{', '.join(cut)} stay undefined in all of them", Span(0, 0), SourceFile(items[0][0], items[0][1]),
             help="name the configurations that matter with --variant NAME=MACRO,..."))
+    for name, label in mismatched:
+        diagnostics.append(Diagnostic(
+            "M050", Severity.ERROR, f"the shaders merged into {name} merge into a different text in configuration "
+            f"{label}, so its edits cannot be merged with the others'", Span(0, 0),
+            SourceFile(name, files[name].text), help="translate the configurations one at a time "
+            "(--variant NAME=MACRO,...), or give the stage as one shader"))
     if not any(compiled for _, _, compiled in per_config):
         return Translation({}, {}, diagnostics)
     out: dict[str, str] = {}

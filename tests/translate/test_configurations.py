@@ -177,3 +177,13 @@ def test_legacy_code_only_a_configuration_that_does_not_compile_makes_active_is_
     assert result.ok, [d.message for d in result.diagnostics if d.is_error]
     assert "undeclared * gl_SecondaryColor.rgb" in result.sources["s.frag"]
     assert any(d.code == "M051" for d in result.diagnostics)
+
+
+def test_shaders_of_a_stage_that_merge_differently_per_configuration_are_M050():
+    first = "#version 100\nprecision mediump float;\nuniform vec4 c;\nvec4 tint();\nvoid main() { gl_FragColor = tint(); }\n"
+    second = ("#version 100\nprecision mediump float;\n#ifdef USE_C\nuniform vec4 c;\n#endif\n"
+              "vec4 tint() {\n#ifdef USE_C\n    return c;\n#else\n    return vec4(1.0);\n#endif\n}\n")
+    result = translate([("a.frag", first, "fragment"), ("b.frag", second, "fragment")], "300 es",
+                       configurations="all")
+    assert not result.ok
+    assert any(d.code == "M050" and "merge into a different text" in d.message for d in result.diagnostics)

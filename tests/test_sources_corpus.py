@@ -13,7 +13,7 @@ linked, by glslangValidator (the driver's text: ``-D`` macros and
 Every configuration of a translation (each combination of the macros its
 inputs test and never define, each stage build of a one-file program) is
 compiled and linked by glslangValidator and by the GL core context's driver
-(Mesa llvmpipe through EGL here).
+(Mesa llvmpipe through EGL here; it takes `#version 300 es` too).
 
 ``{out}`` in a command is a fresh directory; ``pytest --update-goldens``
 rewrites the outputs and exit statuses.
@@ -122,7 +122,7 @@ def _validate_translation(command: str, out_dir: Path) -> int:
     finally:
         os.chdir(cwd)
     configurations = _configurations(command, {n for n, _ in options.defines})
-    context = _gl_context() if "--target" not in command or "core" in command else None
+    context = _gl_context()  # Mesa takes `#version 300 es` in a core context too (ARB_ES3_compatibility)
     checked = 0
     for name, macros, builds in configurations:
         here = options.merged(type(options)(defines=tuple(macros.items())))

@@ -58,6 +58,7 @@ CODES: dict[str, tuple[str, str]] = {
 }
 
 _DIRECTIVE_LINE = re.compile(r"^[ \t]*#", re.M)
+_VERSION_LINE = re.compile(r"^[ \t]*#[ \t]*version\b[^\n]*\n", re.M)
 
 
 @dataclass
@@ -187,19 +188,51 @@ def translate_configurations(sources, target, configurations, *, options=None, f
         text, found = merge_file(file)
         diagnostics += found
         out[file.name] = _line_ends_like(file.text, text)
+    defines_of = {config.name: config.defines for config, _, ok in per_config if ok}
     for name, texts in generated.items():
-        distinct = set(texts.values())
-        if len(distinct) > 1:
-            diagnostics.append(Diagnostic(
-                "M050", Severity.ERROR, f"the generated stage {name} differs between configurations "
-                f"({', '.join(texts)}); give that stage's shader", Span(0, 0), SourceFile(name, "")))
-        out[name] = next(iter(distinct))
+        text, error = _generated(name, texts, defines_of)
+        if error is not None:
+            diagnostics.append(error)
+        out[name] = text
     if not any(d.is_error for d in diagnostics):
         diagnostics += _check_every_configuration(out, items, convention, variants, per_config, options_of, tgt)
     ok = not any(d.is_error for d in diagnostics)
     manifest = _manifest(manifests)
     stages = {names_of.get(n, n) for n, _, _ in items}
     return Translation(out if ok else {}, manifest, diagnostics, [n for n in out if n not in stages and n in generated])
+
+
+def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict]) -> tuple[str, Diagnostic | None]:
+    """A generated stage (:mod:`glslx.translate.synthesize`) of every
+    configuration: one text, or each configuration's under its guard after
+    the one ``#version`` line."""
+    distinct: dict[str, list[str]] = {}
+    for label, text in texts.items():
+        distinct.setdefault(text, []).append(label)
+    if len(distinct) == 1:
+        return next(iter(distinct)), None
+    def split(text: str) -> tuple[str, str]:
+        match = _VERSION_LINE.search(text)
+        return (text[:match.end()], text[match.end():]) if match else ("", text)
+
+    heads = {split(text)[0] for text in distinct}
+    if len(heads) != 1 or not next(iter(heads)):
+        return next(iter(distinct)), Diagnostic(
+            "M050", Severity.ERROR, f"the generated stage {name} differs between configurations "
+            f"({', '.join(texts)}) in its #version; give that stage's shader", Span(0, 0), SourceFile(name, ""))
+    out = [next(iter(heads))]
+    groups = list(distinct.items())
+    for number, (text, labels) in enumerate(groups):
+        body = split(text)[1]
+        body = body if body.endswith("\n") else body + "\n"
+        if number == len(groups) - 1 and number > 0:
+            out.append(f"#else\n{body}")
+            continue
+        inside = [defines_of[label] for label in labels]
+        outside = [defines_of[label] for t, others in groups if t != text for label in others]
+        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside)}\n{body}")
+    out.append("#endif\n")
+    return "".join(out), None
 
 
 def _manifest(manifests: list) -> dict:
@@ -281,8 +314,13 @@ def _merged_diagnostics(per_config, names_of, items, files, failed_active=None) 
     for config, found, ok in per_config:
         if ok:
             continue
-        if not compiled:
-            out += [_relabel(d, names_of, items) for d in found]
+        if not compiled:  # no configuration compiles: every one's errors, once
+            for diagnostic in (_relabel(d, names_of, items) for d in found):
+                key = (diagnostic.code, diagnostic.source.path if diagnostic.source else "", diagnostic.span.start,
+                       diagnostic.message)
+                if key not in table:
+                    table[key] = (diagnostic, [])
+                    out.append(diagnostic)
             continue
         first = next((_relabel(d, names_of, items) for d in found if d.is_error and d.code != "M001"), None)
         where = first if first is not None else _relabel(found[0], names_of, items) if found else None

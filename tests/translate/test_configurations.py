@@ -187,3 +187,20 @@ def test_shaders_of_a_stage_that_merge_differently_per_configuration_are_M050():
                        configurations="all")
     assert not result.ok
     assert any(d.code == "M050" and "merge into a different text" in d.message for d in result.diagnostics)
+
+
+@needs_glslang
+def test_a_generated_stage_that_differs_per_configuration_is_written_under_guards():
+    frag = ("#version 120\nuniform sampler2D map;\nvoid main() {\n    vec4 c = gl_Color;\n#ifdef USE_MAP\n"
+            "    c *= texture2D(map, gl_TexCoord[0].st);\n#endif\n    gl_FragColor = c;\n}\n")
+    result = translate({"m.frag": frag}, "330 core", configurations="all")
+    assert result.ok, [d.message for d in result.diagnostics]
+    assert result.generated == ["m.vert"] and "#if !defined(USE_MAP)\n" in result.sources["m.vert"]
+    _each_configuration_compiles(result.sources, [{}, {"USE_MAP": "1"}])
+
+
+def test_when_no_configuration_compiles_each_error_is_reported_once():
+    frag = "#version 120\nvoid main() {\n#ifdef USE_X\n#endif\n    gl_FragColor = undeclared;\n}\n"
+    result = translate({"m.frag": frag}, "330 core", configurations="all")
+    errors = [d for d in result.diagnostics if d.code == "E001"]
+    assert len(errors) == 1 and not result.ok

@@ -126,6 +126,8 @@ def _validate_translation(command: str, out_dir: Path) -> int:
     checked = 0
     for name, macros, builds in configurations:
         here = options.merged(type(options)(defines=tuple(macros.items())))
+        if not _compiles_before(command, here, builds):
+            continue  # the contract covers the configurations that compile before translation (note M051)
         sources = []
         for path in sorted(out_dir.iterdir()):
             stage = stage_from_filename(path.name)
@@ -145,6 +147,24 @@ def _validate_translation(command: str, out_dir: Path) -> int:
             link_on_context(context, stages["vertex"], stages["fragment"])  # raises with the driver's log
         checked += 1
     return checked
+
+
+def _compiles_before(command: str, options, builds) -> bool:
+    """Whether glslx compiles the inputs of ``command`` under ``options``
+    (a one-file program: under each stage build's macros too)."""
+    from glslx.frontend import run_front_end
+    from glslx.source import SourceFile
+
+    for path in _inputs_of(command):
+        text = path.read_text()
+        stage = stage_from_filename(path.name)
+        runs = [(stage, options)] if stage else [
+            (b.stage, options.merged(type(options)(defines=b.defines))) for b in builds]
+        for stage_name, here in runs:
+            front = run_front_end(SourceFile(str(path), text), stage_name, options=here)
+            if front.has_errors:
+                return False
+    return True
 
 
 def _gl_context():

@@ -185,7 +185,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
         return Translation({}, {}, diagnostics)
     out: dict[str, str] = {}
     for file in files.values():
-        text, found = merge_file(file)
+        text, found = merge_file(file, failed_active.get(file.name))
         diagnostics += found
         out[file.name] = _line_ends_like(file.text, text)
     defines_of = {config.name: config.defines for config, _, ok in per_config if ok}
@@ -311,6 +311,7 @@ def _merged_diagnostics(per_config, names_of, items, files, failed_active=None) 
                                     diagnostic.span, diagnostic.source, diagnostic.labels, diagnostic.help,
                                     diagnostic.fix)
         out.append(diagnostic)
+    notes: dict[tuple, tuple[Diagnostic | None, list[str]]] = {}
     for config, found, ok in per_config:
         if ok:
             continue
@@ -324,10 +325,17 @@ def _merged_diagnostics(per_config, names_of, items, files, failed_active=None) 
             continue
         first = next((_relabel(d, names_of, items) for d in found if d.is_error and d.code != "M001"), None)
         where = first if first is not None else _relabel(found[0], names_of, items) if found else None
-        detail = f": {first.code} {first.message}" if first is not None else ""
+        key = (where.source.path if where is not None and where.source else "",
+               where.span.start if where is not None else 0, first.message if first is not None else "")
+        notes.setdefault(key, (first, []))[1].append(config.name)
+        notes[key] = (where, notes[key][1]) if first is None else (first, notes[key][1])
+    for (_, _, _), (where, names) in notes.items():
+        detail = f": {where.code} {where.message}" if where is not None and where.is_error else ""
+        shown = ", ".join(names[:4]) + (f", +{len(names) - 4} more" if len(names) > 4 else "")
+        what = f"configuration {shown} does" if len(names) == 1 else f"configurations {shown} do"
         out.append(Diagnostic(
-            "M051", Severity.NOTE, f"configuration {config.name} does not compile before translation{detail}; "
-            "the text only it makes active is left as it is",
+            "M051", Severity.NOTE, f"{what} not compile before translation{detail}; "
+            "the text only they make active is left as it is",
             where.span if where is not None else Span(0, 0), where.source if where is not None else None,
             help="check it with `glslx check --all-configurations`; name the configurations that matter "
                  "with --variant NAME=MACRO,..."))
@@ -367,8 +375,10 @@ def _overlap(a: tuple[int, int, str], b: tuple[int, int, str]) -> bool:
     return a[0] < b[1] and b[0] < a[1]
 
 
-def merge_file(file: _File) -> tuple[str, list[Diagnostic]]:
-    """The text of ``file`` with every configuration's edits (see the module)."""
+def merge_file(file: _File, failed_skipped: list | None = None) -> tuple[str, list[Diagnostic]]:
+    """The text of ``file`` with every configuration's edits (see the module).
+    ``failed_skipped``: the skipped ranges of each configuration that does
+    not compile; text one of them makes active is left as it is."""
     from ..variants import intersect
 
     text, entries = file.text, file.entries
@@ -383,8 +393,12 @@ def merge_file(file: _File) -> tuple[str, list[Diagnostic]]:
         for edit in normalise([e for e in entry.stage.body_edits if e.span.end <= limit]):
             at = edit.span.start
             if _inside(never, at):
-                if index != 0:
-                    continue  # text no configuration makes active: the first one's respelling
+                if index != 0 or any(not _inside(skipped_there, at) for skipped_there in failed_skipped or ()):
+                    continue  # no configuration that compiles makes it active: the first one's respelling,
+                    # unless a configuration that does not compile makes it active (left as it is)
+                kept.append(_key(edit))
+                owners.setdefault(_key(edit), set()).update(range(len(entries)))
+                continue
             elif _inside(skipped[index], at):
                 continue
             kept.append(_key(edit))
@@ -518,6 +532,8 @@ def _guarded(text: str, start: int, end: int, members: set, entries, per_entry, 
         mine = [k for k in per_entry[index] if k in members]
         version = apply_edits(original, [Edit(Span(k[0] - start, k[1] - start), k[2]) for k in mine])
         versions.setdefault(version, []).append(index)
+    if not versions:
+        return original, None  # active in no configuration translated: left as it is
     if len(versions) == 1 and len(next(iter(versions.values()))) == len(entries):
         return next(iter(versions)), None
     groups = [(v, g) for v, g in versions.items() if v != original]

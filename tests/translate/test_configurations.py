@@ -114,7 +114,7 @@ def test_a_configuration_that_does_not_compile_is_a_note_and_its_branch_is_left_
     notes = [d for d in result.diagnostics if d.code == "M051"]
     assert result.ok and notes and all(d.severity == Severity.NOTE for d in notes)
     assert "color.rgb = undeclared;" in result.sources["s.frag"]
-    assert "configuration BROKEN does not compile" in notes[0].message
+    assert notes[0].message.startswith("configurations BROKEN, USE_MAP+BROKEN, BROKEN+USE_FOG, USE_MAP+BROKEN+USE_FOG do not compile")
 
 
 def test_legacy_code_no_configuration_makes_active_is_still_M002():
@@ -204,3 +204,13 @@ def test_when_no_configuration_compiles_each_error_is_reported_once():
     result = translate({"m.frag": frag}, "330 core", configurations="all")
     errors = [d for d in result.diagnostics if d.code == "E001"]
     assert len(errors) == 1 and not result.ok
+
+
+def test_a_declaration_only_a_configuration_that_does_not_compile_makes_active_is_left_whole():
+    vert = VERT.replace("void main() {", "#ifdef USE_FOG\nvarying float v_fog;\n#endif\nvoid main() {")
+    frag = FRAG.replace("gl_Fog.color.rgb, 0.5)", "gl_Fog.color.rgb, fogAmount)")  # fog: a misspelt name
+    result = translate({"s.vert": vert, "s.frag": frag}, "330 core", configurations="all")
+    assert result.ok, [d.message for d in result.diagnostics if d.is_error]  # no M014 `#endif without #if`
+    assert "#ifdef USE_FOG\nvarying float v_fog;\n#endif\n" in result.sources["s.vert"]
+    notes = [d for d in result.diagnostics if d.code == "M051"]
+    assert len(notes) == 1 and notes[0].message.startswith("configurations USE_FOG, USE_MAP+USE_FOG do not")

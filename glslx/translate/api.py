@@ -70,7 +70,7 @@ def _items(sources) -> list[tuple[str, str, str | None]]:
 def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, clamp_colors: bool = True,
               synthesize: bool = True, format: bool = False, pipeline=None, merge_stages: bool | None = None,
               textures_1d_as_2d: bool = False, options=None, configurations=None,
-              _contexts: list | None = None) -> Translation:
+              _contexts: list | None = None, _facts: dict | None = None) -> Translation:
     """Translate a program: ``sources`` is a dict name -> text or a list of
     ``(name, text[, stage])``; the stage comes from the name when not given.
 
@@ -103,6 +103,8 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
     tgt = Target.named(target) if isinstance(target, str) else target
     program = ProgramContext(tgt, clamp_colors=clamp_colors,
                              textures_1d_as_2d=textures_1d_as_2d or not tgt.HAS_TEXTURE_1D)
+    if _facts:  # facts a caller fixes in advance (the configurations' shared attribute locations)
+        program.facts.update(_facts)
     merge = tgt.is_es if merge_stages is None else merge_stages
     items = _items(sources)
     options_of = options if callable(options) else (lambda name: options)

@@ -9,7 +9,10 @@ edits are merged on the one original text:
 
 * an edit a configuration makes in text its preprocessor skipped is
   dropped (the configurations that make the text active translate it);
-* identical edits of several configurations are one edit;
+* identical edits of several configurations are one edit; the vertex
+  inputs get one location each over every configuration (the built-ins
+  keep theirs), so an application binds them once whatever the
+  configuration, when they fit in the 16 every core context has;
 * an edit that every configuration in which its text is active makes goes
   in as it is; otherwise (an edit only some of them make, or two that
   differ, such as the locations ``layout(location = N)`` given in each) the
@@ -126,49 +129,61 @@ def translate_configurations(sources, target, configurations, *, options=None, f
     names_of: dict[str, str] = {}  # a build's name -> the file's
     mismatched: list[tuple[str, str]] = []  # (file, configuration) whose text to edit differs
     failed_active: dict[str, list] = {}  # file -> skipped ranges of each configuration that does not compile
-    for variant in variants:
-        extra = SourceOptions(defines=variant.defines)
-        if convention is None:
-            program = list(items)
-            build_of = {name: None for name, _, _ in items}
-        else:
-            path, text, _ = items[0]
-            program, build_of = [], {}
-            for build in builds:
-                name = f"{path} [{build.label}]"
-                program.append((name, text, build.stage))
-                build_of[name] = build
-                names_of[name] = path
 
-        def options_for(name, extra=extra, build_of=build_of):
-            base = (options_of(names_of.get(name, name)) or SourceOptions()).merged(extra)
-            build = build_of.get(name)
-            return base.merged(SourceOptions(defines=build.defines)) if build is not None else base
+    def translate_each(facts):
+        for table in (files, per_config, generated, manifests, mismatched, failed_active):
+            table.clear()
+        locations = []
+        for variant in variants:
+            extra = SourceOptions(defines=variant.defines)
+            if convention is None:
+                program = list(items)
+                build_of = {name: None for name, _, _ in items}
+            else:
+                path, text, _ = items[0]
+                program, build_of = [], {}
+                for build in builds:
+                    name = f"{path} [{build.label}]"
+                    program.append((name, text, build.stage))
+                    build_of[name] = build
+                    names_of[name] = path
 
-        contexts: list = []
-        result = translate(program, tgt, options=options_for, _contexts=contexts, **keywords)
-        compiled = bool(contexts) and not any(d.code in ("M001", "M012") for d in result.diagnostics)
-        label = variant.name
-        config = _Config(label, dict(variant.defines))
-        per_config.append((config, result.diagnostics, compiled))
-        if not compiled:
-            _active_in_failed(program, options_for, names_of, failed_active)
-            continue
-        manifests.append((config, result.manifest))
-        for stage in contexts[0].stages:
-            real = names_of.get(stage.name, stage.name)
-            build = build_of.get(stage.name)
-            stage_config = config if build is None else _Config(
-                f"{build.label}" + ("" if variant.name == "default" else f"+{variant.name}"),
-                {**dict(build.defines), **config.defines})
-            if stage.generated:
-                generated.setdefault(stage.name, {})[label] = result.sources.get(stage.name, "")
+            def options_for(name, extra=extra, build_of=build_of):
+                base = (options_of(names_of.get(name, name)) or SourceOptions()).merged(extra)
+                build = build_of.get(name)
+                return base.merged(SourceOptions(defines=build.defines)) if build is not None else base
+
+            contexts: list = []
+            result = translate(program, tgt, options=options_for, _contexts=contexts, _facts=facts, **keywords)
+            compiled = bool(contexts) and not any(d.code in ("M001", "M012") for d in result.diagnostics)
+            label = variant.name
+            config = _Config(label, dict(variant.defines))
+            per_config.append((config, result.diagnostics, compiled))
+            if not compiled:
+                _active_in_failed(program, options_for, names_of, failed_active)
                 continue
-            file = files.setdefault(real, _File(real, stage.text))
-            if stage.text != file.text:  # the shaders of a stage merged differently (merge_stages)
-                mismatched.append((real, label))
-                continue
-            file.entries.append(_FileEntry(stage_config, stage))
+            manifests.append((config, result.manifest))
+            locations.append(_locations(contexts[0]))
+            for stage in contexts[0].stages:
+                real = names_of.get(stage.name, stage.name)
+                build = build_of.get(stage.name)
+                stage_config = config if build is None else _Config(
+                    f"{build.label}" + ("" if variant.name == "default" else f"+{variant.name}"),
+                    {**dict(build.defines), **config.defines})
+                if stage.generated:
+                    generated.setdefault(stage.name, {})[label] = result.sources.get(stage.name, "")
+                    continue
+                file = files.setdefault(real, _File(real, stage.text))
+                if stage.text != file.text:  # the shaders of a stage merged differently (merge_stages)
+                    mismatched.append((real, label))
+                    continue
+                file.entries.append(_FileEntry(stage_config, stage))
+        return locations
+
+    locations = translate_each(None)
+    shared = _shared_locations(locations)
+    if shared is not None and any(table != shared for table, _ in locations):
+        translate_each({"locations": shared})  # once more, every configuration with the same locations
     diagnostics = _merged_diagnostics(per_config, names_of, items, files, failed_active)
     if cut:
         diagnostics.append(Diagnostic(
@@ -233,6 +248,59 @@ def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict]) ->
         out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside)}\n{body}")
     out.append("#endif\n")
     return "".join(out), None
+
+
+def _locations(program) -> tuple[dict[str, int], dict[str, int]]:
+    """The vertex input locations one configuration chose (by legacy name)
+    and how many slots each input takes."""
+    from .rewrite.attributes import SLOTS, _attribute_declarations, _slots
+
+    table = dict(program.facts.get("locations") or {})
+    widths = {name: 1 for name in table if name in SLOTS}
+    for stage in program.of("vertex"):
+        for decl in _attribute_declarations(stage):
+            for declarator in decl.declarators:
+                symbol = stage.analysis.symbol_of.get(declarator)
+                widths[declarator.name] = _slots(symbol.type) if symbol is not None else 1
+    return table, widths
+
+
+#: GL 3.3 core: GL_MAX_VERTEX_ATTRIBS is at least 16
+_MAX_LOCATIONS = 16
+
+
+def _shared_locations(per_config: list) -> dict[str, int] | None:
+    """One location per vertex input over every configuration, so that the
+    application binds an input at the same location whatever the
+    configuration (the built-ins keep theirs; a user input keeps the first
+    configuration's slot when it is free); None when they do not fit in
+    the slots every core context has or one input's width differs."""
+    shared: dict[str, int] = {}
+    width_of: dict[str, int] = {}
+    used: set[int] = set()
+    for table, widths in per_config:
+        for name, width in widths.items():
+            if width_of.setdefault(name, width) != width:
+                return None
+    for table, _ in per_config:  # the fixed slots first
+        for name, slot in table.items():
+            if name.startswith("gl_") and name not in shared:
+                shared[name] = slot
+                used.update(range(slot, slot + width_of.get(name, 1)))
+    for table, _ in per_config:
+        for name, slot in sorted(table.items(), key=lambda item: item[1]):
+            if name in shared:
+                continue
+            width = width_of.get(name, 1)
+            if any(s in used for s in range(slot, slot + width)):
+                slot = 0
+                while any(s in used for s in range(slot, slot + width)):
+                    slot += 1
+            shared[name] = slot
+            used.update(range(slot, slot + width))
+    if used and max(used) >= _MAX_LOCATIONS:
+        return None
+    return shared
 
 
 def _manifest(manifests: list) -> dict:

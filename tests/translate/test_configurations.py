@@ -92,20 +92,58 @@ def test_a_declaration_only_some_configurations_need_goes_under_their_guard():
     assert "uniform" in frag[guard:frag.index("#endif", guard)]  # the fog state, for the fog configurations only
 
 
-def test_edits_that_differ_between_configurations_are_written_under_guards():
-    vert = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core", configurations="all").sources["s.vert"]
-    # a_color is location 1 without the map and 2 with it
-    assert "#if !defined(USE_MAP)\nlayout(location = 1) in vec4 a_color;\n#else\nlayout(location = 2) in vec4 a_color;\n#endif\n" in vert
-    assert vert.count("#if") >= 2
+def test_a_vertex_input_has_one_location_in_every_configuration():
+    result = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core", configurations="all")
+    vert = result.sources["s.vert"]
+    # translated one configuration at a time, a_color is location 1 without the map and 2 with it
+    assert vert.count("in vec4 a_color;") == 1 and "#if" not in vert.split("void main")[0].replace("#ifdef", "")
+    seen = {}
+    for configuration in result.manifest["configurations"]:
+        for entry in configuration["interface"]["stages"]["vertex"]["inputs"]:
+            assert seen.setdefault(entry["name"], entry["location"]) == entry["location"]
+    assert seen["a_color"] != seen["a_uv"] and len(set(seen.values())) == len(seen)
+
+
+COLORED_VERT = """#version 110
+varying vec3 n;
+void main() {{{comment}
+#ifdef USE_COLOR
+    gl_FrontColor = gl_Color;
+#endif
+    n = gl_NormalMatrix * gl_Normal;
+    gl_Position = ftransform();
+}}
+"""
+COLORED_FRAG = """#version 110
+varying vec3 n;
+void main() {
+    vec4 c = vec4(normalize(n), 1.0);
+#ifdef USE_COLOR
+    c *= gl_Color;
+#endif
+    gl_FragColor = c;
+}
+"""
+
+
+@needs_glslang
+def test_edits_only_some_configurations_make_are_written_under_their_guard():
+    result = translate({"c.vert": COLORED_VERT.format(comment=""), "c.frag": COLORED_FRAG}, "330 core",
+                       configurations="all")
+    vert = result.sources["c.vert"]
+    # only the configuration with colour clamps gl_FrontColor after main, so only it renames main
+    assert "#if defined(USE_COLOR)\nvoid glx_main() {\n#else\nvoid main() {\n#endif\n" in vert
+    assert "#if defined(USE_COLOR)\n\nvoid main()\n{\n    glx_main();\n" in vert
+    _each_configuration_compiles(result.sources, [{}, {"USE_COLOR": "1"}])
 
 
 def test_differing_edits_on_lines_a_comment_runs_past_are_M050_naming_both_spans():
-    vert = VERT.replace("attribute vec4 a_color;\n", "attribute vec4 a_color; /* the tint:\n   per vertex */\n")
-    result = translate({"s.vert": vert, "s.frag": FRAG}, "330 core", configurations="all")
+    vert = COLORED_VERT.format(comment=" /* the body:\n   colour, normal, position */")
+    result = translate({"c.vert": vert, "c.frag": COLORED_FRAG}, "330 core", configurations="all")
     conflicts = [d for d in result.diagnostics if d.code == "M050"]
     assert conflicts and not result.ok and result.sources == {}
-    assert conflicts[0].labels and conflicts[0].source.path == "s.vert"
-    assert vert[conflicts[0].span.start:conflicts[0].span.end] == "attribute"
+    assert conflicts[0].labels and conflicts[0].source.path == "c.vert"
+    assert vert[conflicts[0].span.start:conflicts[0].span.end] == "main"
 
 
 def test_a_configuration_that_does_not_compile_is_a_note_and_its_branch_is_left_as_is():

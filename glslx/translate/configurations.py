@@ -58,6 +58,8 @@ CODES: dict[str, tuple[str, str]] = {
              "two configurations translate the same text differently, and the text cannot be put under #if guards"),
     "M051": ("configuration-does-not-compile",
              "note: a configuration does not compile before translation; the text only it makes active is left as it is"),
+    "M052": ("format-of-several-configurations",
+             "note: the merged translation of several configurations is not normalised (--format)"),
 }
 
 _DIRECTIVE_LINE = re.compile(r"^[ \t]*#", re.M)
@@ -211,6 +213,12 @@ def translate_configurations(sources, target, configurations, *, options=None, f
         out[name] = text
     if not any(d.is_error for d in diagnostics):
         diagnostics += _check_every_configuration(out, items, convention, variants, per_config, options_of, tgt)
+    if format:
+        diagnostics.append(Diagnostic(
+            "M052", Severity.NOTE, "--format normalises the text of one configuration; the merge of "
+            f"{len(variants) * len(builds)} keeps the original layout", Span(0, 0),
+            SourceFile(items[0][0], items[0][1]),
+            help="add --one-configuration (with -D for the configuration) to print one normalised"))
     ok = not any(d.is_error for d in diagnostics)
     manifest = _manifest(manifests)
     stages = {names_of.get(n, n) for n, _, _ in items}

@@ -252,3 +252,9 @@ def test_a_declaration_only_a_configuration_that_does_not_compile_makes_active_i
     assert "#ifdef USE_FOG\nvarying float v_fog;\n#endif\n" in result.sources["s.vert"]
     notes = [d for d in result.diagnostics if d.code == "M051"]
     assert len(notes) == 1 and notes[0].message.startswith("configurations USE_FOG, USE_MAP+USE_FOG do not")
+
+
+def test_format_of_several_configurations_is_a_note_and_keeps_the_layout():
+    result = translate({"s.vert": VERT, "s.frag": FRAG}, "330 core", configurations="all", format=True)
+    assert result.ok and any(d.code == "M052" for d in result.diagnostics)
+    assert "#ifdef USE_MAP" in result.sources["s.frag"]

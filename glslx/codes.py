@@ -50,6 +50,7 @@ PHASES = (
     "glslx.translate.codes",
     "glslx.source_options",
     "glslx.variants",
+    "glslx.translate.configurations",
 )
 
 

@@ -95,7 +95,7 @@ class Program:
     @classmethod
     def from_sources(cls, sources, stages=None, options=None, *, name: str | None = None,
                      later_builtins: Version | None = None, semantic: bool = True,
-                     align: bool = True) -> "Program":
+                     align: bool = True, stage_defines: Mapping[str, tuple] | None = None) -> "Program":
         """Preprocess, parse and analyse every source of a program, once.
 
         ``sources``: a mapping name -> text, or ``(name, text[, stage])``
@@ -105,19 +105,36 @@ class Program:
         :class:`~glslx.source_options.SourceOptions` or a callable name ->
         options; ``later_builtins``: see :func:`glslx.semantic.analyze`;
         ``align``: read shaders without ``#version`` as ES 1.00 when another
-        shader of the program is ES (note P080)."""
-        options_of = _options_of(options)
+        shader of the program is ES (note P080); ``stage_defines``: stage ->
+        ``(name, value)`` macros added to that stage's shaders (a one-file
+        program, :mod:`glslx.conventions`, read once per stage build)."""
+        given_options_of = _options_of(options)
+        options_of = given_options_of
+        if stage_defines:
+            from .source_options import SourceOptions
+
+            def options_of(path, stage=None):
+                base = given_options_of(path)
+                if stage not in stage_defines:
+                    return base
+                return (base or SourceOptions()).merged(SourceOptions(defines=tuple(stage_defines[stage])))
         shaders = []
         for path, text, stage in _items(sources, stages):
+            options_here = options_of(path, stage) if stage_defines else options_of(path)
             if isinstance(text, bytes):
-                shaders.append(front_end_bytes(path, text, stage, options_of(path)))
+                shaders.append(front_end_bytes(path, text, stage, options_here))
             else:
                 source = text if isinstance(text, SourceFile) else SourceFile(path, text)
                 shaders.append(run_front_end(source, stage, semantic=semantic, later_builtins=later_builtins,
-                                             options=options_of(path)))
+                                             options=options_here))
         if align and semantic:
-            shaders = align_program_dialect(shaders, lambda front: options_of(front.source.path),
-                                            later_builtins=later_builtins)
+            if stage_defines:
+                def shader_options(front):
+                    return options_of(front.source.path, front.stage)
+            else:
+                def shader_options(front):
+                    return options_of(front.source.path)
+            shaders = align_program_dialect(shaders, shader_options, later_builtins=later_builtins)
         return cls(shaders, name=name, options=options)
 
     @classmethod

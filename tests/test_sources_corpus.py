@@ -10,6 +10,11 @@ linked, by glslangValidator (the driver's text: ``-D`` macros and
     <standard output>
     [exit 0]
 
+Every configuration of a translation (each combination of the macros its
+inputs test and never define, each stage build of a one-file program) is
+compiled and linked by glslangValidator and by the GL core context's driver
+(Mesa llvmpipe through EGL here; it takes `#version 300 es` too).
+
 ``{out}`` in a command is a fresh directory; ``pytest --update-goldens``
 rewrites the outputs and exit statuses.
 """
@@ -61,8 +66,39 @@ def _run(command: str, out_dir: Path) -> tuple[str, int]:
     return output.replace(str(out_dir), "{out}"), code
 
 
-def _validate_translation(command: str, out_dir: Path) -> None:
-    """glslangValidator compiles and links the translation in ``out_dir``."""
+def _inputs_of(command: str) -> list[Path]:
+    return [ROOT / a for a in shlex.split(command)[1:] if (ROOT / a).is_file() and not a.endswith(".toml")
+            and a.endswith((".vert", ".frag", ".glsl"))]
+
+
+def _configurations(command: str, given: set[str]) -> list[tuple[str, dict, list]]:
+    """(name, macros, builds) of every configuration the translation must
+    compile in: each combination of the macros the inputs test and never
+    define (``--variant`` ones when given), a one-file program's stage
+    builds in each."""
+    from glslx.conventions import convention_for
+    from glslx.variants import derive, parse_variant
+
+    inputs = _inputs_of(command)
+    texts = [p.read_text() for p in inputs]
+    convention = convention_for(str(inputs[0]), texts[0]) if len(inputs) == 1 and \
+        stage_from_filename(inputs[0].name) is None else None
+    builds = list(convention.builds) if convention else []
+    given = given | {n for b in builds for n, _ in b.defines}
+    words = shlex.split(command)
+    variants = [parse_variant(words[i + 1]) for i, w in enumerate(words) if w == "--variant"]
+    if not variants and "--one-configuration" not in words:
+        variants = derive(texts, given)[0]
+    if not variants:
+        variants = derive([], given)[0]
+    return [(v.name, dict(v.defines), builds) for v in variants]
+
+
+def _validate_translation(command: str, out_dir: Path) -> int:
+    """glslangValidator (strict, the target version) compiles and links the
+    translation in ``out_dir`` under every configuration, and so does the
+    driver of a GL core context (Mesa llvmpipe here); the number of
+    configurations checked."""
     from glslx.translate.validate import validate
 
     if shutil.which("glslangValidator") is None:
@@ -78,18 +114,63 @@ def _validate_translation(command: str, out_dir: Path) -> None:
     os.chdir(ROOT)
     try:
         options = SourceOptionsFor(known).for_path("x")
+        # an #include "lib/x.glsl" relative to the input is found next to it
+        # (the translation is written elsewhere, {out})
+        beside = tuple(sorted({str(p.parent) for p in _inputs_of(command)}))
         options = type(options)(options.default_version, options.defines,
-                                tuple(os.path.abspath(d) for d in options.include_dirs), options.preludes)
+                                tuple(os.path.abspath(d) for d in options.include_dirs) + beside, options.preludes)
     finally:
         os.chdir(cwd)
-    sources = []
-    for path in sorted(out_dir.iterdir()):
+    configurations = _configurations(command, {n for n, _ in options.defines})
+    context = _gl_context()  # Mesa takes `#version 300 es` in a core context too (ARB_ES3_compatibility)
+    checked = 0
+    for name, macros, builds in configurations:
+        here = options.merged(type(options)(defines=tuple(macros.items())))
+        if not _compiles_before(command, here, builds):
+            continue  # the contract covers the configurations that compile before translation (note M051)
+        sources = []
+        for path in sorted(out_dir.iterdir()):
+            stage = stage_from_filename(path.name)
+            if stage is not None:
+                sources.append((stage, for_driver(path.read_text(), str(path), here)))
+            elif builds and path.suffix == ".glsl":
+                for build in builds:
+                    built = here.merged(type(options)(defines=build.defines))
+                    sources.append((build.stage, for_driver(path.read_text(), str(path), built)))
+        assert sources, "the translation wrote no shaders"
+        verdict = validate(sources)
+        assert verdict.ok, f"configuration {name}: {verdict.detail}"
+        if context is not None:
+            from glslx.gl.backend import link_on_context
+
+            stages = dict(sources)
+            link_on_context(context, stages["vertex"], stages["fragment"])  # raises with the driver's log
+        checked += 1
+    return checked
+
+
+def _compiles_before(command: str, options, builds) -> bool:
+    """Whether glslx compiles the inputs of ``command`` under ``options``
+    (a one-file program: under each stage build's macros too)."""
+    from glslx.frontend import run_front_end
+    from glslx.source import SourceFile
+
+    for path in _inputs_of(command):
+        text = path.read_text()
         stage = stage_from_filename(path.name)
-        if stage is not None:
-            sources.append((stage, for_driver(path.read_text(), str(path), options)))
-    assert sources, "the translation wrote no shaders"
-    verdict = validate(sources)
-    assert verdict.ok, verdict.detail
+        runs = [(stage, options)] if stage else [
+            (b.stage, options.merged(type(options)(defines=b.defines))) for b in builds]
+        for stage_name, here in runs:
+            front = run_front_end(SourceFile(str(path), text), stage_name, options=here)
+            if front.has_errors:
+                return False
+    return True
+
+
+def _gl_context():
+    from glslx.gl.context import shared_context
+
+    return shared_context()
 
 
 @pytest.mark.parametrize("program", PROGRAMS)
@@ -115,3 +196,42 @@ def test_corpus_program_gives_its_expected_results(program, tmp_path, request):
 def test_every_corpus_program_has_expected_results():
     programs = [p.name for p in CORPUS.iterdir() if p.is_dir()]
     assert sorted(programs) == PROGRAMS
+
+
+#: a configuration of each corpus program that renders something with the
+#: verify scenes' fixed-function state (the programs of user attributes
+#: only, such as the WebGL ones, draw nothing without an engine to feed them)
+RENDERED = {
+    "forward-uber": ["-D", "USE_SPECULAR", "-D", "USE_DIFFUSE_MAP", "-D", "USE_VERTEX_COLOR", "-D", "USE_RIM",
+                     "corpus/sources/forward-uber/forward.vert", "corpus/sources/forward-uber/forward.frag"],
+    "forward-uber (default)": ["corpus/sources/forward-uber/forward.vert", "corpus/sources/forward-uber/forward.frag"],
+    "pbr-include": ["-D", "USE_OCCLUSION_MAP", "corpus/sources/pbr-include/material.vert",
+                    "corpus/sources/pbr-include/material.frag"],
+    "crt-legacy": ["corpus/sources/crt-legacy/crt-aperture.glsl"],
+}
+
+
+@pytest.mark.parametrize("program", sorted(RENDERED))
+def test_verify_passes_on_a_configuration_of_each_program_that_renders(program, tmp_path):
+    """The original on the interpreter against the merged translation of
+    every configuration, linked in this one, on GL; the picture is not
+    empty (a blank image on both sides would pass and prove nothing)."""
+    import json
+
+    import numpy as np
+    from PIL import Image
+
+    args = ["verify", *RENDERED[program], "--size", "48x48", "--sets", "1", "--quiet", "--json",
+            "--out", str(tmp_path)]
+    stdout = io.StringIO()
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        with redirect_stdout(stdout):
+            code = main(args)
+    finally:
+        os.chdir(cwd)
+    result = json.loads(stdout.getvalue().splitlines()[-1])
+    assert code == 0 and result["verdict"] == "pass", result
+    image = np.asarray(Image.open(result["images"]["original"]))
+    assert len(np.unique(image.reshape(-1, 4), axis=0)) > 10, "the original renders (next to) nothing"

@@ -13,12 +13,16 @@ from ..render.uniforms import same_uniforms
 
 
 class GLRenderer:
-    """``ctx``: the moderngl context (default: the process's shared one)."""
+    """``ctx``: the moderngl context (default: the process's shared one);
+    ``configurations``: as :func:`glslx.translate.translate` takes them
+    (``"auto"``: every configuration translated and merged, rendered in the
+    one the source options give)."""
 
-    def __init__(self, ctx=None):
+    def __init__(self, ctx=None, configurations=None):
         from .context import renderer, shared_context
 
         self.ctx = ctx or shared_context()
+        self.configurations = configurations
         self.name = renderer(self.ctx)
         self.source = None  # the glslx.program.Program built
         self.program = None  # its glslx.gl.backend.GLProgram
@@ -34,7 +38,7 @@ class GLRenderer:
         if program is self.source:
             return
         self.program = GLProgram(self.ctx, [(s.source.path, s.source.text, s.stage) for s in program.shaders],
-                                 options=program.options)
+                                 options=program.options, configurations=self.configurations)
         self.source = program
         self._uniforms = None
 

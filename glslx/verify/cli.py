@@ -40,7 +40,9 @@ EXIT_PASS, EXIT_FAIL, EXIT_USAGE, EXIT_INCONCLUSIVE = 0, 1, 2, 3
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("verify", help="render a program on the interpreter and its translation on GL")
     parser.add_argument("vertex", metavar="VERT", help="vertex shader of the legacy program")
-    parser.add_argument("fragment", metavar="FRAG", help="fragment shader of the legacy program")
+    parser.add_argument("fragment", metavar="FRAG", nargs="?",
+                        help="fragment shader of the legacy program (left out: VERT is a one-file program, "
+                             "libretro style, built once per stage)")
     parser.add_argument("--scene", metavar="FILE", action="append",
                         help="scene TOML (default: the lecture's four objects); repeat for several scenes")
     parser.add_argument("--out", metavar="DIR", default="verify-out", help="where the PNGs go (default verify-out)")
@@ -81,6 +83,12 @@ def _order_by_extension(args) -> str | None:
     return None
 
 
+def _stage_macros(path: str, text: str) -> dict:
+    from ..conventions import convention_for
+
+    return {b.stage: b.defines for b in convention_for(path, text).builds}
+
+
 def _compile_errors(program) -> list[str]:
     """The errors of the program's shaders as ``glslx check`` words them
     (concise), so a program that does not compile is reported, not a
@@ -90,14 +98,40 @@ def _compile_errors(program) -> list[str]:
     return [render_concise(relocate(d)) for front in program.shaders for d in front.diagnostics if d.is_error]
 
 
+def _one_file_program(args) -> tuple[list[str], tuple[str, str]] | str:
+    """A one-file program (:mod:`glslx.conventions`) as the texts and names
+    of the two stages (the same file twice); or a message when the file is
+    not one."""
+    from ..conventions import convention_for
+
+    path = args.vertex
+    try:
+        text = Path(path).read_text()
+    except OSError as error:
+        return f"cannot read {path}: {error.strerror}"
+    convention = convention_for(path, text)
+    if convention is None:
+        return (f"{path} is not a one-file program (no `#if defined(VERTEX)` ... `defined(FRAGMENT)`); "
+                "give a vertex and a fragment shader")
+    # the same file and text as both stages: the interpreter reads it once per stage build, the GL back end
+    # translates it as one file (glslx.gl.backend.one_file_program)
+    return [text, text], (path, path)
+
+
 def run(args, out=None) -> int:
     out = out or sys.stdout
-    wrong = _order_by_extension(args)
+    one_file = None
+    if args.fragment is None:
+        one_file = _one_file_program(args)
+        if isinstance(one_file, str):
+            print(f"glslx: error: {one_file}", file=sys.stderr)
+            return EXIT_USAGE
+    wrong = None if one_file else _order_by_extension(args)
     if wrong:
         print(f"glslx: error: {wrong}", file=sys.stderr)
         return EXIT_USAGE
     try:
-        texts = [Path(p).read_text() for p in (args.vertex, args.fragment)]
+        texts = one_file[0] if one_file else [Path(p).read_text() for p in (args.vertex, args.fragment)]
     except OSError as error:
         print(f"glslx: error: cannot read {error.filename}: {error.strerror}", file=sys.stderr)
         return EXIT_USAGE
@@ -106,16 +140,19 @@ def run(args, out=None) -> int:
     from ..program import Program
 
     source_options = options_for_args(args)
-    # read once, with the source options (-D, -I ...) verify renders with; the
-    # interpreter renders this program and the GL back end translates its sources
+    # the paths as given: #include "file" is found next to them; read once, with
+    # the source options (-D, -I ...) verify renders with; the interpreter
+    # renders this program and the GL back end translates its sources
+    names = one_file[1] if one_file else (args.vertex, args.fragment)
     options = source_options.for_path(args.vertex)
-    same = options == source_options.for_path(args.fragment)
-    program = Program.from_sources(list(zip((args.vertex, args.fragment), texts, ("vertex", "fragment"))),
-                                   options=options if same else source_options.for_path)
+    same = options == source_options.for_path(args.fragment or args.vertex)
+    program = Program.from_sources(list(zip(names, texts, ("vertex", "fragment"))),
+                                   options=options if same else source_options.for_path,
+                                   stage_defines=_stage_macros(args.vertex, texts[0]) if one_file else None)
     errors = _compile_errors(program)
     if errors:
         print("\n".join(errors), file=sys.stderr)
-        print(f"glslx: error: {args.vertex} + {args.fragment} does not compile; nothing to verify", file=sys.stderr)
+        print(f"glslx: error: {' + '.join(names)} does not compile; nothing to verify", file=sys.stderr)
         return EXIT_FAIL
     from .compare import Tolerance
     from .scene import SceneError, default_scene, load_scene
@@ -129,14 +166,16 @@ def run(args, out=None) -> int:
     except (ValueError, SceneError) as error:
         print(f"glslx: error: {error}", file=sys.stderr)
         return EXIT_USAGE
+    from ..conventions import parameters
     from .run import stderr_progress, verify
 
-    # the paths as given: #include "file" is found next to them
-    names = (args.vertex, args.fragment)
     shared = program if same else None  # verify reads both with the vertex shader's options
     several = len(scenes) > 1
     verdicts = []
     for number, (stem, scene) in enumerate(scenes, 1):
+        if one_file:  # the `#pragma parameter` values the frontend starts with, unless the scene sets them
+            for parameter in parameters(texts[0]):
+                scene.uniforms.setdefault(parameter.name, [parameter.initial])
         if size:
             scene.width, scene.height = size
         progress = None
@@ -172,7 +211,8 @@ def _write_result(out, args, scene, result) -> None:
                    "seconds": {k: round(v, 3) for k, v in result.seconds.items()}}
         out.write(json.dumps(payload) + "\n")
     else:
-        out.write(f"{args.vertex} + {args.fragment} on {scene.name} ({scene.width}x{scene.height}), "
+        program = args.vertex if args.fragment is None else f"{args.vertex} + {args.fragment}"
+        out.write(f"{program} on {scene.name} ({scene.width}x{scene.height}), "
                   f"GL: {result.renderer or 'n/a'}\n")
         for uset in result.uniform_sets:
             out.write(f"uniform set {uset.index} (--seed {uset.seed}): {uset.describe()}\n")

@@ -73,12 +73,16 @@ def _progress(callback, text):
 
 def verify_program(vertex_text: str, fragment_text: str, names=("program.vert", "program.frag"), options=None):
     """The :class:`glslx.program.Program` of a vertex and a fragment shader,
-    built once for both back ends; ``ValueError`` when a shader does not
-    compile."""
+    built once for both back ends; the same one-file program
+    (:mod:`glslx.conventions`) as both stages is read once per stage build.
+    ``ValueError`` when a shader does not compile."""
+    from ..gl.backend import one_file_program
     from ..program import Program
 
-    program = Program.from_sources([(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")],
-                                   options=options)
+    items = [(names[0], vertex_text, "vertex"), (names[1], fragment_text, "fragment")]
+    one_file = one_file_program(items)
+    builds = {b.stage: b.defines for b in one_file[2].builds} if one_file else None
+    program = Program.from_sources(items, options=options, stage_defines=builds)
     for fe in program.shaders:
         errors = [d for d in fe.diagnostics if d.is_error]
         if errors or fe.analysis is None:
@@ -173,7 +177,8 @@ class GLRenderer:
         from ..gl.renderer import GLRenderer as Backend
         from ..program import Program
 
-        self.backend = Backend(ctx)
+        # every configuration translated and merged; rendered in the one the options give
+        self.backend = Backend(ctx, configurations="auto")
         self.ctx = self.backend.ctx
         # the translator reads the sources itself: no front end runs here
         self.source = program or Program.from_sources(

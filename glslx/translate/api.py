@@ -32,39 +32,11 @@ from .context import ProgramContext, StageContext
 from .edits import OverlappingEdits
 from .selfcheck import already_modern, self_check
 from .target import TARGET_NAMES, Target
+from .translation import Translation, line_ends_like as _line_ends_like, source_items as _items
 
 __all__ = ["translate", "Translation", "Target", "TARGET_NAMES"]
 
 SourceList = Union[Mapping[str, str], Iterable[tuple]]
-
-
-@record
-class Translation:
-    sources: dict[str, str]
-    manifest: dict
-    diagnostics: list[Diagnostic] = field(default_factory=list)
-    #: names of the stages this translation generated
-    generated: list[str] = field(default_factory=list)
-    #: output name -> the input shaders merged into it
-    merged: dict[str, list[str]] = field(default_factory=dict)
-
-    @property
-    def ok(self) -> bool:
-        return not any(d.is_error for d in self.diagnostics)
-
-
-def _items(sources) -> list[tuple[str, str, str | None]]:
-    """``(name, text, stage)`` of a dict, a list of tuples or a linked
-    :class:`glslx.program.Program` (its shaders' sources)."""
-    if hasattr(sources, "shaders"):
-        return [(s.source.path, s.source.text, s.stage) for s in sources.shaders]
-    items = sources.items() if isinstance(sources, Mapping) else sources
-    out = []
-    for item in items:
-        name, text, *rest = item
-        stage = rest[0] if rest and rest[0] else stage_from_filename(name)
-        out.append((name, text, stage))
-    return out
 
 
 def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, clamp_colors: bool = True,
@@ -91,7 +63,7 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
         from .configurations import translate_configurations
 
         return translate_configurations(
-            sources, target, configurations, options=options, format=format,
+            sources, target, configurations, translate_one=translate, options=options, format=format,
             keywords=dict(clamp_colors=clamp_colors, synthesize=synthesize, pipeline=pipeline,
                           merge_stages=merge_stages, textures_1d_as_2d=textures_1d_as_2d))
     from ..program import Program, read_shader
@@ -188,15 +160,6 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
             options_of if options is not None else None))
     return Translation(out, manifest_module.build(program), _remapped(program.diagnostics, merges), generated,
                        {m.name: list(m.inputs) for m in merges})
-
-
-def _line_ends_like(original: str, text: str) -> str:
-    """``text`` with CRLF line ends when every line of ``original`` ends
-    with CRLF, so the lines the translation inserts match the file's."""
-    newlines = original.count("\n")
-    if not newlines or original.count("\r\n") != newlines:
-        return text
-    return text.replace("\r\n", "\n").replace("\n", "\r\n")
 
 
 def _remapped(diagnostics: list[Diagnostic], merges: list) -> list[Diagnostic]:

@@ -92,12 +92,13 @@ class _File:
 
 
 def _items(sources):
-    from .api import _items as items
+    from .translation import source_items as items
 
     return items(sources)
 
 
-def translate_configurations(sources, target, configurations, *, options=None, format=False, keywords=None):
+def translate_configurations(sources, target, configurations, *, translate_one, options=None, format=False,
+                             keywords=None):
     """:func:`glslx.translate.translate` of every configuration, merged
     (see the module).  ``configurations``: ``"all"``, ``"auto"`` (all, when
     the sources test macros they never define; else one plain
@@ -105,7 +106,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
     from ..conventions import convention_for
     from ..source_options import SourceOptions
     from ..variants import Variant, derive
-    from .api import Translation, translate
+    from .translation import Translation
     from .target import Target
 
     keywords = dict(keywords or {})
@@ -121,7 +122,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
     if configurations in ("all", "auto"):
         variants, cut = derive([text for _, text, _ in items], given)
         if configurations == "auto" and len(variants) == 1 and convention is None:
-            return translate(sources, target, format=format, options=options, **keywords)
+            return translate_one(sources, target, format=format, options=options, **keywords)
     else:
         variants = list(configurations) or [Variant("default", ())]
     tgt = Target.named(target) if isinstance(target, str) else target
@@ -157,7 +158,7 @@ def translate_configurations(sources, target, configurations, *, options=None, f
                 return base.merged(SourceOptions(defines=build.defines)) if build is not None else base
 
             contexts: list = []
-            result = translate(program, tgt, options=options_for, _contexts=contexts, _locations=facts, **keywords)
+            result = translate_one(program, tgt, options=options_for, _contexts=contexts, _locations=facts, **keywords)
             compiled = bool(contexts) and not any(d.code in ("M001", "M012") for d in result.diagnostics)
             label = variant.name
             config = _Config(label, dict(variant.defines))
@@ -327,7 +328,7 @@ def _manifest(manifests: list) -> dict:
 
 
 def _line_ends_like(original: str, text: str) -> str:
-    from .api import _line_ends_like as like
+    from .translation import line_ends_like as like
 
     return like(original, text)
 
@@ -348,11 +349,12 @@ def _active_in_failed(program, options_for, names_of, failed_active) -> None:
     """The text each file of a configuration that does not compile makes
     active (its skipped ranges): legacy code there is that configuration's,
     left as it is under note M051, not M002."""
-    from ..frontend import preprocess_with
+    from ..program import Program
 
-    for name, text, stage in program:
-        pp = preprocess_with(SourceFile(name, text), stage, options_for(name))
-        failed_active.setdefault(names_of.get(name, name), []).append(pp.skipped)
+    read = Program.from_sources(list(program), options=options_for, semantic=False, align=False)
+    for (name, _, _), shader in zip(program, read.shaders):
+        pp = shader.preprocessed
+        failed_active.setdefault(names_of.get(name, name), []).append(pp.skipped if pp is not None else [])
 
 
 def _merged_diagnostics(per_config, names_of, items, files, failed_active=None) -> list[Diagnostic]:

@@ -104,6 +104,7 @@ _EXT_LOD = dict(since=None, es_since=100, es_until=300, stages=FRAGMENT,
                 extension="GL_EXT_shader_texture_lod")
 _OES_3D = dict(since=None, es_since=100, es_until=300, extension="GL_OES_texture_3D")
 _OES_EXT = dict(since=None, es_since=100, es_until=300, extension="GL_OES_EGL_image_external")
+_OES_EXT3 = dict(since=None, es_since=300, extension="GL_OES_EGL_image_external_essl3")
 _RECT = dict(until=140, extension="GL_ARB_texture_rectangle")
 _ARRAY = dict(until=130, extension="GL_EXT_texture_array")
 EXTENSIONS = (
@@ -175,6 +176,11 @@ EXTENSIONS = (
     T("vec4 texture2D(samplerExternalOES, vec2)", **_OES_EXT),
     T("vec4 texture2DProj(samplerExternalOES, vec3)", **_OES_EXT),
     T("vec4 texture2DProj(samplerExternalOES, vec4)", **_OES_EXT),
+    # GL_OES_EGL_image_external_essl3 (ES 3.00): "texture ... textureProj"
+    # overloads on samplerExternalOES.
+    T("vec4 texture(samplerExternalOES, vec2)", **_OES_EXT3),
+    T("vec4 textureProj(samplerExternalOES, vec3)", **_OES_EXT3),
+    T("vec4 textureProj(samplerExternalOES, vec4)", **_OES_EXT3),
 )
 
 # -- GLSL 1.30+ overloaded lookups ---------------------------------------------------

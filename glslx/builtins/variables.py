@@ -228,6 +228,10 @@ SPECIAL = (
       redeclare=(INVARIANT, LAYOUT), **_F_OUT),
     V("vec2 gl_PointCoord", since=120, es_since=100, legacy="point sprite coordinate",
       redeclare=_INV, **_F_IN),
+    # GL_EXT_frag_depth (ES 1.00): "a new built-in fragment shader output
+    # ... gl_FragDepthEXT" of type float; core as gl_FragDepth in ES 3.00.
+    V("float gl_FragDepthEXT", since=None, es_since=100, es_until=300, extension="GL_EXT_frag_depth",
+      legacy="window depth (GL_EXT_frag_depth)", **_F_OUT),
     # GLSL 1.30+ (names a translator must know; ES 3.00 where given)
     V("int gl_VertexID", since=130, es_since=300, stages=VERTEX, legacy="vertex index"),
     V("int gl_InstanceID", since=140, es_since=300, stages=VERTEX, legacy="instance index"),
@@ -352,12 +356,14 @@ def _index() -> dict[str, tuple[BuiltinVariable, ...]]:
 _BY_NAME = _index()
 
 
-def lookup_variable(name: str, version: Version, stage: "Stage | str") -> Optional[BuiltinVariable]:
+def lookup_variable(name: str, version: Version, stage: "Stage | str",
+                    extensions: frozenset = frozenset()) -> Optional[BuiltinVariable]:
     """The row of built-in variable ``name`` in ``version`` and ``stage``
-    (``gl_Color`` is an attribute in vertex and a varying in fragment)."""
+    (``gl_Color`` is an attribute in vertex and a varying in fragment); a
+    row behind an extension only while that extension is in ``extensions``."""
     st = as_stage(stage)
     for row in _BY_NAME.get(name, ()):
-        if st in row.stages and row.in_version(version):
+        if st in row.stages and row.in_version(version) and (row.extension is None or row.extension in extensions):
             return row
     return None
 
@@ -370,7 +376,7 @@ def variable_rows(name: str) -> tuple[BuiltinVariable, ...]:
 
 def variables_for(version: Version, stage: "Stage | str") -> dict[str, BuiltinVariable]:
     st = as_stage(stage)
-    return {r.name: r for r in VARIABLE_ROWS if st in r.stages and r.in_version(version)}
+    return {r.name: r for r in VARIABLE_ROWS if st in r.stages and r.in_version(version) and r.extension is None}
 
 
 def is_builtin_variable_name(name: str, version: Version) -> bool:

@@ -135,7 +135,7 @@ class ExpressionChecks:
             value = self.symbol_values.get(symbol)
             if value is None and symbol.kind == "builtin" and _constant is not None:
                 from .scope import constant_limit
-                limit = constant_limit(node.name, self.version)
+                limit = constant_limit(node.name, self.version, self.extensions)
                 if limit is not None:
                     value = _constant.from_literal(limit, INT)
                     self.symbol_values[symbol] = value

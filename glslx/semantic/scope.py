@@ -50,11 +50,21 @@ DESKTOP_LIMITS: dict[str, int] = {
 }
 
 
-def constant_limit(name: str, version: Version) -> Optional[int]:
+#: Built-in constants an extension raises: EXT_draw_buffers makes
+#: gl_MaxDrawBuffers in ES 1.00 "the value of MAX_DRAW_BUFFERS_EXT", which
+#: the implementation chooses; glslx takes 4, the minimum of ES 3.00 whose
+#: API the extension follows ("restrictions informed by the OpenGL ES 3.0 API").
+EXTENSION_CONSTANTS = {("GL_EXT_draw_buffers", "gl_MaxDrawBuffers"): 4}
+
+
+def constant_limit(name: str, version: Version, extensions: frozenset = frozenset()) -> Optional[int]:
     """The value the checker gives built-in constant ``name``."""
     row = lookup_constant(name, version)
     if row is None:
         return None
+    raised = [v for (ext, const), v in EXTENSION_CONSTANTS.items() if const == name and ext in extensions]
+    if raised:
+        return max([row.value, *raised])
     if version.is_desktop:
         return max(row.value, DESKTOP_LIMITS.get(name, row.value))
     return row.value
@@ -149,7 +159,7 @@ class BuiltinScope(Scope):
             return
         made = False
         if name.startswith("gl_"):
-            info = builtin_variable_info(name, self.version, self.stage)
+            info = builtin_variable_info(name, self.version, self.stage, self.extensions)
             if info is not None:
                 type_, qualifiers, writable, row = info
                 self.names[name] = Symbol(name, BUILTIN, type_, qualifiers, None, None, row=row,
@@ -179,11 +189,11 @@ def builtin_signatures(name: str, version: Version, stage: str, extensions: froz
 
 
 @lru_cache(maxsize=4096)
-def builtin_variable_info(name: str, version: Version, stage: str):
+def builtin_variable_info(name: str, version: Version, stage: str, extensions: frozenset = frozenset()):
     """``(type, qualifiers, writable, row)`` of a built-in variable or
-    constant in ``version`` and ``stage``, or ``None``."""
+    constant in ``version`` and ``stage`` with ``extensions`` enabled, or ``None``."""
     try:
-        row: Optional[BuiltinVariable] = lookup_variable(name, version, stage)
+        row: Optional[BuiltinVariable] = lookup_variable(name, version, stage, extensions)
     except ValueError:
         row = None
     if row is not None:
@@ -191,7 +201,7 @@ def builtin_variable_info(name: str, version: Version, stage: str):
         if isinstance(type_, ArrayType) and row.is_array:
             size_word = row.decl.split("[", 1)[1].rstrip("]")
             if size_word and not size_word.isdigit():
-                type_ = ArrayType(type_.element, constant_limit(size_word, version))
+                type_ = ArrayType(type_.element, constant_limit(size_word, version, extensions))
         writable = row.access is not Access.READ_ONLY
         return type_, (row.storage,), writable, row
     const = lookup_constant(name, version)

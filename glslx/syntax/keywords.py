@@ -66,6 +66,7 @@ _EXTENSION_TYPES = {
     "GL_ARB_texture_rectangle": "sampler2DRect sampler2DRectShadow",
     "GL_OES_texture_3D": "sampler3D",
     "GL_OES_EGL_image_external": "samplerExternalOES",
+    "GL_OES_EGL_image_external_essl3": "samplerExternalOES",
     "GL_EXT_shadow_samplers": "sampler2DShadow",
     "GL_EXT_texture_array": "sampler1DArray sampler2DArray sampler1DArrayShadow sampler2DArrayShadow",
 }

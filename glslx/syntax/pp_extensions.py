@@ -31,6 +31,7 @@ KNOWN_EXTENSIONS: dict[str, tuple[bool, bool]] = {
     "GL_OES_standard_derivatives": (False, True),
     "GL_OES_texture_3D": (False, True),
     "GL_OES_EGL_image_external": (False, True),
+    "GL_OES_EGL_image_external_essl3": (False, True),
     "GL_EXT_shader_texture_lod": (False, True),
     "GL_EXT_frag_depth": (False, True),
     "GL_EXT_draw_buffers": (False, True),

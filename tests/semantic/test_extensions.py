@@ -85,3 +85,47 @@ def test_derivatives_need_their_extension_in_es_100():
     head = "#version 100\nprecision mediump float;\n"
     assert "E076" in all_errors(head + body)
     assert_clean(head.replace("\n", "\n#extension GL_OES_standard_derivatives : enable\n", 1) + body)
+
+
+# -- built-in variables and constants behind an extension ---------------------------
+
+ES_HEAD = "#version 100\nprecision mediump float;\n"
+
+
+def _with(ext: str) -> str:
+    return f"#version 100\n#extension {ext} : enable\nprecision mediump float;\n"
+
+
+def test_frag_depth_ext_exists_only_with_its_extension_and_in_fragment_shaders():
+    # EXT_frag_depth: "gl_FragDepthEXT" is a fragment-shader output of the extension.
+    body = "void main() { gl_FragDepthEXT = 0.5; gl_FragColor = vec4(1.0); }\n"
+    assert all_errors(ES_HEAD + body)
+    assert all_errors(_with("GL_EXT_frag_depth") + body) == []
+    assert all_errors(_with("GL_EXT_frag_depth") + "void main() { gl_FragDepthEXT = 0.5; gl_Position = vec4(0.0); }\n",
+                      stage="vertex")
+
+
+def test_ext_draw_buffers_raises_gl_max_draw_buffers_in_es_100():
+    # ES 1.00: gl_MaxDrawBuffers is 1; EXT_draw_buffers makes it MAX_DRAW_BUFFERS_EXT (4 taken).
+    body = "void main() { gl_FragData[3] = vec4(1.0); }\n"
+    assert "E112" in all_errors(ES_HEAD + body)
+    assert all_errors(_with("GL_EXT_draw_buffers") + body) == []
+
+
+def test_external_image_sampler_needs_its_extension():
+    body = "uniform samplerExternalOES v;\nvoid main() { gl_FragColor = texture2D(v, vec2(0.5)); }\n"
+    assert all_errors(ES_HEAD + body)
+    assert all_errors(_with("GL_OES_EGL_image_external") + body) == []
+
+
+def test_texture_array_types_and_lookups_need_their_extension_in_110():
+    body = "uniform sampler2DArray a;\nvoid main() { gl_FragColor = texture2DArray(a, vec3(0.5)); }\n"
+    assert all_errors("#version 110\n" + body)
+    assert all_errors("#version 110\n#extension GL_EXT_texture_array : enable\n" + body) == []
+
+
+def test_rectangle_gradient_lookups_come_with_shader_texture_lod():
+    body = ("uniform sampler2DRect r;\nvoid main() { gl_FragColor = "
+            "texture2DRectGradARB(r, vec2(1.0), vec2(1.0), vec2(1.0)); }\n")
+    assert all_errors("#version 110\n" + body)
+    assert all_errors("#version 110\n#extension GL_ARB_shader_texture_lod : require\n" + body) == []

@@ -45,6 +45,28 @@ def _line_end(text: str, offset: int) -> int:
 
 
 def set_version(stage: StageContext, program: ProgramContext) -> None:
+    _set_version(stage, program)
+    _past_extension_directives(stage)
+
+
+def _past_extension_directives(stage: StageContext) -> None:
+    """Generated declarations go after the ``#extension`` lines that open the
+    shader: GLSL ES 3.00 §3.4 "extension directives must occur before any
+    non-preprocessor tokens" (GLSL 1.10 §3.3 likewise expects them first),
+    so a directive the translation keeps must stay above them."""
+    text = stage.text
+    for directive in sorted(stage.pp.extensions, key=lambda d: d.span.start):
+        start = directive.span.start
+        if start < stage.header_at:
+            continue
+        between = [ln.strip() for ln in text[stage.header_at:start].splitlines()]
+        if any(ln and not ln.startswith(("#", "//")) for ln in between):
+            return
+        end = _line_end(text, start)
+        stage.header_at = len(text) if end < 0 else end + 1
+
+
+def _set_version(stage: StageContext, program: ProgramContext) -> None:
     line = program.target.version_line
     span = stage.pp.version_span
     text = stage.text

@@ -3,7 +3,6 @@
 in vec4 glx_TexCoord[1];
 layout(location = 0) out vec4 glx_FragColor;
 
-
 uniform sampler2DRect frame;
 
 void main()

@@ -85,6 +85,8 @@ class CallChecks:
             return ERROR_TYPE
         target, params, qualifiers, return_type = chosen
         self.analysis.callee_of[node] = target
+        row = getattr(target, "row", None)
+        self.extension_used(getattr(row, "extension", None), node.callee.span, f"`{name}`")
         self.analysis.call_sites[node] = self.function
         for arg, qualifier in zip(node.arguments, qualifiers):
             if qualifier in ("out", "inout"):

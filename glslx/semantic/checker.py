@@ -30,7 +30,7 @@ from .exprs import ExpressionChecks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
 from .stmts import StatementChecks
-from ..syntax.pp_extensions import enabled_extensions
+from ..syntax.pp_extensions import enabled_extensions, warned_extensions
 
 #: Extension behaviours that make an extension's features available.
 
@@ -48,6 +48,10 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         self.es = version.is_es
         self.number = version.number
         enabled = set(enabled_extensions(extensions, version))
+        #: Extensions under ``warn``: GLSL 1.10 §3.3 "warn: Behave as
+        #: specified by the extension extension_name, except issue warnings
+        #: on any detectable use of that extension" (E400 at each use).
+        self.warned_extensions = warned_extensions(extensions, version)
         self.extensions = frozenset(enabled)
         self.sink = DiagnosticSink(source)
         self.source = source
@@ -99,6 +103,12 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
 
     def warning(self, code: str, span: Span, message: str, help: str, labels: Optional[list[Label]] = None):
         self.sink.warning(code, span, message, help=help, labels=labels)
+
+    def extension_used(self, extension: Optional[str], span: Span, what: str) -> None:
+        """E400 where ``what`` comes from an extension under ``warn``."""
+        if extension is not None and extension in self.warned_extensions:
+            self.warning("E400", span, f"{what} is a feature of {extension}, enabled with `warn`",
+                         help=f"write `#extension {extension} : enable` to use it without warnings")
 
     # -- scopes ------------------------------------------------------------
     def push_scope(self) -> Scope:
@@ -172,6 +182,8 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         symbol.uses.append(use)
         self.analysis.symbol_of[node] = symbol
         self.use_of[node] = use
+        if symbol.kind == "builtin":
+            self.extension_used(getattr(symbol.row, "extension", None), node.span, f"`{node.name}`")
         if symbol.kind == "builtin" and symbol not in self._builtin_symbols_seen:
             self._builtin_symbols_seen.add(symbol)
             self.analysis.symbols.append(symbol)

@@ -65,6 +65,9 @@ class DeclarationChecks:
                 self.error("E008", span, f"type `{name}` is not available in GLSL {self.version}", help=help,
                            fix=fix)
                 return ERROR_TYPE
+            core = type_available(name, self.version)
+            if not core:
+                self.extension_used(type_extension(name, self.version), span, f"type `{name}`")
             return builtin
         symbol = self.lookup(name)
         if symbol is not None and symbol.kind == STRUCT:

@@ -49,7 +49,7 @@ def test_codes_are_semantic_kebab_case_and_unique():
     names = [name for name, _ in CODES.values()]
     assert len(names) == len(set(names))
     for code, (name, summary) in CODES.items():
-        assert re.fullmatch(r"E(0\d\d|1\d\d|2\d\d)", code) and code != "E000"
+        assert re.fullmatch(r"E\d{3}", code) and code != "E000"  # ranges per phase: glslx/codes.py
         assert re.fullmatch(r"[a-z]+(-[a-z0-9]+)*", name)
         assert summary
 

@@ -129,3 +129,24 @@ def test_rectangle_gradient_lookups_come_with_shader_texture_lod():
             "texture2DRectGradARB(r, vec2(1.0), vec2(1.0), vec2(1.0)); }\n")
     assert all_errors("#version 110\n" + body)
     assert all_errors("#version 110\n#extension GL_ARB_shader_texture_lod : require\n" + body) == []
+
+
+def _warnings(text: str, stage: str = "fragment") -> list[str]:
+    front = run_front_end(SourceFile("t.frag", text), stage)
+    return [d.code for d in front.diagnostics if not d.is_error]
+
+
+def test_warn_behaves_as_enable_and_warns_at_each_use():
+    # GLSL 1.10 §3.3 "warn: ... except issue warnings on any detectable use".
+    text = ("#version 100\n#extension GL_OES_standard_derivatives : warn\nprecision mediump float;\n"
+            "varying vec2 v;\nvoid main() { gl_FragColor = vec4(dFdx(v.x), dFdy(v.y), 0.0, 1.0); }\n")
+    assert all_errors(text) == []
+    assert _warnings(text).count("E400") == 2
+    assert "E400" not in _warnings(text.replace(": warn", ": enable"))
+
+
+def test_warn_on_an_extension_type_and_variable():
+    text = ("#version 100\n#extension all : warn\nprecision mediump float;\nuniform samplerExternalOES v;\n"
+            "void main() { gl_FragDepthEXT = 0.5; gl_FragColor = texture2D(v, vec2(0.5)); }\n")
+    assert all_errors(text) == []
+    assert _warnings(text).count("E400") == 3

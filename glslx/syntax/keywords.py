@@ -71,6 +71,12 @@ _EXTENSION_TYPES = {
     "GL_EXT_texture_array": "sampler1DArray sampler2DArray sampler1DArrayShadow sampler2DArrayShadow",
 }
 
+def extension_of_type_word(word: str) -> str | None:
+    """The extension that makes the reserved ``word`` a type (``sampler2DRect``
+    -> GL_ARB_texture_rectangle), or None."""
+    return next((ext for ext, words in _EXTENSION_TYPES.items() if word in words.split()), None)
+
+
 # GLSL 1.30-4.60: (desktop version introducing it, terminal, words).
 _MODERN = [
     (130, "SWITCH", "switch"),

@@ -35,7 +35,7 @@ from ..diagnostics import Diagnostic, DiagnosticSink
 from ..resources import grammar_bytes
 from ..source import SourceFile, Span
 from ..version import Version
-from .keywords import RESERVED, keyword_table
+from .keywords import RESERVED, extension_of_type_word, keyword_table
 from .pp_extensions import enabled_extensions
 from .lalr_runtime import END, GiveUp, Tables, load_tables, run
 from .preprocessed import Piece, Preprocessed
@@ -162,6 +162,9 @@ class _Session:
     def reserved_word(self, word: str, start: int, end: int) -> None:
         help, fix = precision_statement_help(self.pp, start) if word in ("precision", "lowp", "mediump", "highp") \
             else (None, None)
+        extension = extension_of_type_word(word)
+        if extension is not None and help is None:
+            help = f"`{word}` is a type of {extension}: add `#extension {extension} : enable` (not `disable`)"
         self.sink.error("S003", self.pp.span(start, end), f"`{word}` is a reserved word in GLSL {self.pp.version}",
                         help=help, fix=fix)
 

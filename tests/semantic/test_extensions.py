@@ -40,6 +40,13 @@ def test_rectangle_textures_disabled_by_their_directive_are_rejected():
     assert errors, "sampler2DRect after `disable` must be an error"
 
 
+def test_a_disabled_rectangle_type_says_which_extension_to_enable():
+    front = run_front_end(SourceFile("t.frag", "#version 110\n#extension GL_ARB_texture_rectangle : disable\n" + RECT),
+                          "fragment")
+    reserved = [d for d in front.diagnostics if d.code == "S003"]
+    assert reserved and "#extension GL_ARB_texture_rectangle : enable" in (reserved[0].help or "")
+
+
 def test_rectangle_textures_disabled_by_all_disable_are_rejected():
     # piglit glsl-1.10 compiler test: `#extension all: disable` then sampler2DRect fails.
     assert all_errors("#version 110\n#extension all : disable\n" + RECT)

@@ -9,7 +9,12 @@
   stage rules.  Extensions: GL_OES_texture_3D (``texture3D*``),
   GL_EXT_shader_texture_lod (``*LodEXT``, ``*GradEXT`` in fragment shaders),
   GL_EXT_shadow_samplers (``shadow2DEXT``), GL_OES_EGL_image_external
-  (``texture2D*`` on samplerExternalOES).
+  (``texture2D*`` on samplerExternalOES; ``texture*`` with the ES 3.00
+  GL_OES_EGL_image_external_essl3).  Desktop extensions before their core
+  versions: GL_ARB_texture_rectangle (``texture2DRect*``, ``shadow2DRect*``),
+  GL_ARB_shader_texture_lod (``*Lod`` in fragment shaders, ``*GradARB``),
+  GL_EXT_texture_array (``texture1DArray*``, ``texture2DArray*``,
+  ``shadow1DArray*``, ``shadow2DArray``).
 * GLSL 1.30 §8.7: the overloaded ``texture textureProj textureLod
   textureOffset texelFetch texelFetchOffset textureProjOffset
   textureLodOffset textureProjLod textureProjLodOffset textureGrad

@@ -30,7 +30,7 @@ from .exprs import ExpressionChecks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
 from .stmts import StatementChecks
-from ..syntax.pp_extensions import enabled_extensions, warned_extensions
+from ..syntax.pp_extensions import FEATURES_NOT_IMPLEMENTED, enabled_extensions, warned_extensions
 
 #: Extension behaviours that make an extension's features available.
 
@@ -54,6 +54,12 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         self.warned_extensions = warned_extensions(extensions, version)
         self.extensions = frozenset(enabled)
         self.sink = DiagnosticSink(source)
+        for directive in extensions or ():
+            missing = FEATURES_NOT_IMPLEMENTED.get(getattr(directive, "name", None))
+            span = getattr(directive, "span", None)
+            if missing and span is not None and directive.behavior != "disable":
+                self.warning("E401", span, f"glslx does not check {directive.name}'s additions ({missing})",
+                             help="uses of them are reported as errors; check this shader with a driver")
         self.source = source
         self.unit: Optional[ast.TranslationUnit] = None
         #: The statement being checked (where a fix may insert a line) and

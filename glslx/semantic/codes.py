@@ -95,6 +95,7 @@ CODES: dict[str, tuple[str, str]] = {
     "E154": ("switch-not-available", "`switch` before GLSL 1.30"),
     "E155": ("statement-not-allowed", "a statement that this version does not have"),
     "E156": ("missing-return", "a non-void function can end without returning a value (warning)"),
+    "E401": ("extension-not-implemented", "glslx knows the extension's directive but does not check its additions (warning)"),
     "E400": ("extension-use-warned", "a feature of an extension under `#extension NAME : warn` is used (warning)"),
     "E158": ("no-return-statement", "a non-void function has no return statement at all"),
     "E157": ("builtin-from-later-version", "a call resolves only to a built-in overload of the translation target's later version"),

@@ -157,3 +157,9 @@ def test_warn_on_an_extension_type_and_variable():
             "void main() { gl_FragDepthEXT = 0.5; gl_FragColor = texture2D(v, vec2(0.5)); }\n")
     assert all_errors(text) == []
     assert _warnings(text).count("E400") == 3
+
+
+def test_an_extension_whose_additions_are_not_checked_is_said_at_its_directive():
+    text = "#extension GL_EXT_gpu_shader4 : require\nvoid main() { gl_Position = vec4(0.0); }\n"
+    assert "E401" in _warnings(text, "vertex")
+    assert "E401" not in _warnings(text.replace("require", "disable"), "vertex")

@@ -31,9 +31,19 @@ KNOWN_EXTENSIONS: dict[str, tuple[bool, bool]] = {
     "GL_OES_standard_derivatives": (False, True),
     "GL_OES_texture_3D": (False, True),
     "GL_OES_EGL_image_external": (False, True),
+    "GL_OES_EGL_image_external_essl3": (False, True),
     "GL_EXT_shader_texture_lod": (False, True),
     "GL_EXT_frag_depth": (False, True),
     "GL_EXT_draw_buffers": (False, True),
+}
+
+
+#: Extensions whose directive and macro glslx knows but whose language
+#: additions it does not check: a shader using them gets false errors, and
+#: E401 says so at the directive.
+FEATURES_NOT_IMPLEMENTED = {
+    "GL_EXT_gpu_shader4": "`unsigned int`, `flat`/`noperspective varying`, `varying out`, integer "
+                          "operators, samplers and built-ins",
 }
 
 

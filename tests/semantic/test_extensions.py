@@ -40,6 +40,13 @@ def test_rectangle_textures_disabled_by_their_directive_are_rejected():
     assert errors, "sampler2DRect after `disable` must be an error"
 
 
+def test_a_disabled_rectangle_type_says_which_extension_to_enable():
+    front = run_front_end(SourceFile("t.frag", "#version 110\n#extension GL_ARB_texture_rectangle : disable\n" + RECT),
+                          "fragment")
+    reserved = [d for d in front.diagnostics if d.code == "S003"]
+    assert reserved and "#extension GL_ARB_texture_rectangle : enable" in (reserved[0].help or "")
+
+
 def test_rectangle_textures_disabled_by_all_disable_are_rejected():
     # piglit glsl-1.10 compiler test: `#extension all: disable` then sampler2DRect fails.
     assert all_errors("#version 110\n#extension all : disable\n" + RECT)
@@ -85,3 +92,74 @@ def test_derivatives_need_their_extension_in_es_100():
     head = "#version 100\nprecision mediump float;\n"
     assert "E076" in all_errors(head + body)
     assert_clean(head.replace("\n", "\n#extension GL_OES_standard_derivatives : enable\n", 1) + body)
+
+
+# -- built-in variables and constants behind an extension ---------------------------
+
+ES_HEAD = "#version 100\nprecision mediump float;\n"
+
+
+def _with(ext: str) -> str:
+    return f"#version 100\n#extension {ext} : enable\nprecision mediump float;\n"
+
+
+def test_frag_depth_ext_exists_only_with_its_extension_and_in_fragment_shaders():
+    # EXT_frag_depth: "gl_FragDepthEXT" is a fragment-shader output of the extension.
+    body = "void main() { gl_FragDepthEXT = 0.5; gl_FragColor = vec4(1.0); }\n"
+    assert all_errors(ES_HEAD + body)
+    assert all_errors(_with("GL_EXT_frag_depth") + body) == []
+    assert all_errors(_with("GL_EXT_frag_depth") + "void main() { gl_FragDepthEXT = 0.5; gl_Position = vec4(0.0); }\n",
+                      stage="vertex")
+
+
+def test_ext_draw_buffers_raises_gl_max_draw_buffers_in_es_100():
+    # ES 1.00: gl_MaxDrawBuffers is 1; EXT_draw_buffers makes it MAX_DRAW_BUFFERS_EXT (4 taken).
+    body = "void main() { gl_FragData[3] = vec4(1.0); }\n"
+    assert "E112" in all_errors(ES_HEAD + body)
+    assert all_errors(_with("GL_EXT_draw_buffers") + body) == []
+
+
+def test_external_image_sampler_needs_its_extension():
+    body = "uniform samplerExternalOES v;\nvoid main() { gl_FragColor = texture2D(v, vec2(0.5)); }\n"
+    assert all_errors(ES_HEAD + body)
+    assert all_errors(_with("GL_OES_EGL_image_external") + body) == []
+
+
+def test_texture_array_types_and_lookups_need_their_extension_in_110():
+    body = "uniform sampler2DArray a;\nvoid main() { gl_FragColor = texture2DArray(a, vec3(0.5)); }\n"
+    assert all_errors("#version 110\n" + body)
+    assert all_errors("#version 110\n#extension GL_EXT_texture_array : enable\n" + body) == []
+
+
+def test_rectangle_gradient_lookups_come_with_shader_texture_lod():
+    body = ("uniform sampler2DRect r;\nvoid main() { gl_FragColor = "
+            "texture2DRectGradARB(r, vec2(1.0), vec2(1.0), vec2(1.0)); }\n")
+    assert all_errors("#version 110\n" + body)
+    assert all_errors("#version 110\n#extension GL_ARB_shader_texture_lod : require\n" + body) == []
+
+
+def _warnings(text: str, stage: str = "fragment") -> list[str]:
+    front = run_front_end(SourceFile("t.frag", text), stage)
+    return [d.code for d in front.diagnostics if not d.is_error]
+
+
+def test_warn_behaves_as_enable_and_warns_at_each_use():
+    # GLSL 1.10 §3.3 "warn: ... except issue warnings on any detectable use".
+    text = ("#version 100\n#extension GL_OES_standard_derivatives : warn\nprecision mediump float;\n"
+            "varying vec2 v;\nvoid main() { gl_FragColor = vec4(dFdx(v.x), dFdy(v.y), 0.0, 1.0); }\n")
+    assert all_errors(text) == []
+    assert _warnings(text).count("E400") == 2
+    assert "E400" not in _warnings(text.replace(": warn", ": enable"))
+
+
+def test_warn_on_an_extension_type_and_variable():
+    text = ("#version 100\n#extension all : warn\nprecision mediump float;\nuniform samplerExternalOES v;\n"
+            "void main() { gl_FragDepthEXT = 0.5; gl_FragColor = texture2D(v, vec2(0.5)); }\n")
+    assert all_errors(text) == []
+    assert _warnings(text).count("E400") == 3
+
+
+def test_an_extension_whose_additions_are_not_checked_is_said_at_its_directive():
+    text = "#extension GL_EXT_gpu_shader4 : require\nvoid main() { gl_Position = vec4(0.0); }\n"
+    assert "E401" in _warnings(text, "vertex")
+    assert "E401" not in _warnings(text.replace("require", "disable"), "vertex")

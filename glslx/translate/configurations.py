@@ -45,7 +45,7 @@ combination of the macros the sources test and never define
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from ..records import field, record
 
 from ..codes import declare
 from ..diagnostics import Diagnostic, Edit, Label, Severity
@@ -67,7 +67,7 @@ _DIRECTIVE_LINE = re.compile(r"^[ \t]*#", re.M)
 _VERSION_LINE = re.compile(r"^[ \t]*#[ \t]*version\b[^\n]*\n", re.M)
 
 
-@dataclass
+@record
 class _Config:
     """One configuration of the program: its name and macros."""
 
@@ -75,7 +75,7 @@ class _Config:
     defines: dict[str, str]
 
 
-@dataclass
+@record
 class _FileEntry:
     """One file translated under one configuration (a one-file program's
     file is translated once per stage build and configuration)."""
@@ -84,7 +84,7 @@ class _FileEntry:
     stage: object  # StageContext
 
 
-@dataclass
+@record
 class _File:
     name: str
     text: str

@@ -23,7 +23,7 @@ glslangValidator, ``REPEATS`` times):
 
 Reported: the median and the spread (min-max) of CPU time (user + system of
 the child processes) and wall time, their ratio, and, from a separate
-in-process run over the same files, lines/s of each phase (preprocess,
+in-process run over the same files (CPU time of this process), lines/s of each phase (preprocess,
 parse, analysis, link, each lint rule) and the share of each.
 
     .venv/bin/python benchmarks/check_repo.py   # writes benchmarks/results/check_repo.json
@@ -144,7 +144,7 @@ def phases(files: list[Path]) -> dict[str, float]:
     seconds: dict[str, float] = defaultdict(float)
     fronts = {}
     rules = list(all_rules())
-    clock = time.perf_counter
+    clock = time.process_time  # CPU time: the machine is shared, wall time of a phase is noise
     for path in files:
         stage = stage_from_filename(path.name)
         source = SourceFile.from_bytes(str(path), path.read_bytes())

@@ -295,13 +295,17 @@ class Flow:
         return self.values.get(node, frozenset())
 
 
-_CACHE: "weakref.WeakKeyDictionary[Analysis, Flow]" = weakref.WeakKeyDictionary()
+#: The flows of the last shaders whose rules ran (a few, not every shader of a
+#: run: the rules of one shader run together, and a flow kept for every file
+#: of a large check only makes the garbage collector's work grow).
+_CACHE: list = []
+_CACHED = 2
 
 
 def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
     """The data flow of a checked shader (computed once per analysis and
     shared by every rule)."""
-    flow = _CACHE.get(analysis)
+    flow = next((f for a, f in _CACHE if a() is analysis), None)
     if flow is None:
         evaluator = _Evaluator(analysis, unit, {})
         flow = evaluator.run()
@@ -311,7 +315,8 @@ def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
             # read a seeded input (or a global that grows) are computed again.
             evaluator.seeds = seeds
             flow = evaluator.run(changed=set(seeds))
-        _CACHE[analysis] = flow
+        _CACHE.insert(0, (weakref.ref(analysis), flow))
+        del _CACHE[_CACHED:]
     return flow
 
 

@@ -204,14 +204,18 @@ def _scalar_sign(trace: Trace, node: ast.Expr) -> int:
         return 1
 
 
-_TRACES: "weakref.WeakKeyDictionary[object, Trace]" = weakref.WeakKeyDictionary()
+#: The traces of the last shaders whose rules ran (see :data:`glslx.rules.dataflow._CACHE`).
+_TRACES: list = []
+_CACHED = 2
 
 
 def trace_of(analysis, unit: ast.TranslationUnit) -> Trace:
     """The one :class:`Trace` of an analysed shader, shared by the rules."""
-    trace = _TRACES.get(analysis)
-    if trace is None or trace.unit is not unit:
-        trace = _TRACES[analysis] = Trace(analysis, unit)
+    trace = next((t for a, t in _TRACES if a() is analysis and t.unit is unit), None)
+    if trace is None:
+        trace = Trace(analysis, unit)
+        _TRACES.insert(0, (weakref.ref(analysis), trace))
+        del _TRACES[_CACHED:]
     return trace
 
 

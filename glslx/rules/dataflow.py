@@ -46,6 +46,13 @@ Choices, made to keep false positives low:
   ``attribute`` (vertex) or ``varying`` (fragment) that is multiplied by
   ``gl_NormalMatrix`` or dotted with a light direction is a normal.  A second
   pass seeds those inputs with the role.  Names are never looked at.
+* **Struct members one by one.**  A write to ``s.n`` (or
+  ``lights[i].position``) records facts for that member; a read of it sees
+  those, not its siblings' (array elements are not told apart).  A whole
+  struct passed to a function carries the union of its members.
+* **Directional lights.**  A uniform or constant ``vec3`` (facts at most
+  :data:`NORMALIZED`) dotted with a normal is a light direction; a
+  constant of length 1 is unit length.
 * **Only built-in matrices are known.**  ``gl_ModelViewMatrix`` and its
   inverse/transpose variants and ``gl_NormalMatrix`` are tracked through
   ``mat3()``, ``inverse()``, ``transpose()`` and locals; a user
@@ -97,7 +104,8 @@ NORMALIZED = "normalized"
 TRANSFORMED_BY_MODELVIEW = "transformed-by-modelview"
 #: Multiplied by the normal matrix (or an equivalent inverse transpose).
 TRANSFORMED_BY_NORMAL_MATRIX = "transformed-by-normal-matrix"
-#: A direction towards the light: ``gl_LightSource[i].position``, ``lightpos - vertexpos``.
+#: A direction towards the light: ``gl_LightSource[i].position``, ``lightpos - vertexpos``,
+#: or (a directional light) a uniform or constant vec3 dotted with a normal.
 LIGHT_DIRECTION = "light-direction"
 #: ``gl_LightSource[i]`` (the struct).
 LIGHT_SOURCE = "light-source"
@@ -121,6 +129,7 @@ INPUT = "input"  # (INPUT, symbol): derived from this user stage input
 XYZ = "xyz"  # (XYZ, node): derived from this undivided ``p.xyz``
 LAMBERT = "lambert"  # (LAMBERT, node): derived from this Lambert cosine ``dot(L, N)``
 MATRIX = "matrix"  # (MATRIX, inverted, transposed): the model-view matrix, possibly inverted/transposed
+MEMBER = "member"  # (MEMBER, symbol, path): a key of the facts written to one struct member
 
 _CARRIED_TAGS = (INPUT, XYZ, LAMBERT)
 _NOT_A_POINT = _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
@@ -588,10 +597,54 @@ class _Evaluator:
 
     def assign_target(self, target: ast.Expr, value: Facts, env: dict) -> None:
         root = target
+        member = None
         while isinstance(root, (ast.FieldAccess, ast.Index)):
+            if member is None and isinstance(root, ast.FieldAccess) and self.type(root.base).is_struct:
+                member = root
             root = root.base
         if isinstance(root, ast.Identifier):
-            self.assign_symbol(self.analysis.symbol_of.get(root), value, env, whole=root is target)
+            symbol = self.analysis.symbol_of.get(root)
+            self.assign_symbol(symbol, value, env, whole=root is target)
+            if member is not None and symbol is not None:
+                self.assign_member(self.member_key(member, symbol), symbol, value, env)
+
+    def member_key(self, node: ast.FieldAccess, symbol: Symbol) -> tuple:
+        """``s.n``, ``lights[i].position``, ``a.b.c`` as (MEMBER, symbol, field path):
+        struct members are tracked one by one (array elements are not)."""
+        path = []
+        current = node
+        while isinstance(current, (ast.FieldAccess, ast.Index)):
+            if isinstance(current, ast.FieldAccess) and self.type(current.base).is_struct:
+                path.append(current.field)
+            current = current.base
+        return (MEMBER, symbol, tuple(reversed(path)))
+
+    def assign_member(self, key: tuple, symbol: Symbol, value: Facts, env: dict) -> None:
+        table = self.globals if symbol.is_global or symbol.kind == BUILTIN else env
+        old = table.get(key)
+        if old is None or not value <= old:
+            table[key] = value if old is None else old | value
+            if value and table is self.globals and key in self.global_reads:
+                self.globals_stale = True
+            elif value and table is env and key in env.reads:
+                env.stale = True
+
+    def read_member(self, node: ast.FieldAccess, env: dict) -> Optional[Facts]:
+        """The facts written to the struct member ``node`` reads, or None when
+        it is not a member of a variable (a call's result, say)."""
+        root = node.base
+        while isinstance(root, (ast.FieldAccess, ast.Index)):
+            root = root.base
+        symbol = self.analysis.symbol_of.get(root) if isinstance(root, ast.Identifier) else None
+        if symbol is None:
+            return None
+        key = self.member_key(node, symbol)
+        if symbol.is_global or symbol.kind == BUILTIN:
+            self.global_reads.add(key)
+            self.reading[-1].add(key)
+            return self.globals.get(key)
+        env.reads.add(key)
+        return env.get(key)
 
     # -- expressions --------------------------------------------------------
     def expression(self, root: ast.Expr, env: dict, record: Flow) -> Facts:
@@ -620,7 +673,15 @@ class _Evaluator:
         return self.read(node, env)
 
     def _field(self, node, values, env, record) -> Facts:
-        return self.field(node, values.get(node.base, _EMPTY), record)
+        facts = self.field(node, values.get(node.base, _EMPTY), record)
+        if type(node.base) is not ast.Identifier and type(node.base) is not ast.Index \
+                and type(node.base) is not ast.FieldAccess:
+            return facts
+        if self.type(node.base).is_struct:
+            member = self.read_member(node, env)
+            if member is not None:  # written member by member: its own facts, not its siblings'
+                return (facts - carried(values.get(node.base, _EMPTY))) | member
+        return facts
 
     def _index(self, node, values, env, record) -> Facts:
         base = values.get(node.base, _EMPTY)
@@ -890,14 +951,39 @@ class _Evaluator:
         return tags
 
     def dot(self, node: ast.Call, left: Facts, right: Facts, tags: Facts, record: Flow) -> Facts:
+        if structurally_equal(node.arguments[0], node.arguments[1]):
+            record.dots.append(DotUse(node, left, right))
+            return tags | {SQUARED_LENGTH}
+        # A directional light: a normal dotted with a fixed direction (a
+        # uniform or a constant vector, possibly normalised).
+        if NORMAL in left and self.fixed_direction(right, node.arguments[1]):
+            right = right | {LIGHT_DIRECTION} | self.unit_constant(node.arguments[1])
+        elif NORMAL in right and self.fixed_direction(left, node.arguments[0]):
+            left = left | {LIGHT_DIRECTION} | self.unit_constant(node.arguments[0])
         use = DotUse(node, left, right)
         record.dots.append(use)
-        if structurally_equal(node.arguments[0], node.arguments[1]):
-            return tags | {SQUARED_LENGTH}
         for one, other in ((left, right), (right, left)):
             if LIGHT_DIRECTION in one and LIGHT_DIRECTION not in other:
                 record.normal_inputs |= {s for s in inputs_of(other) if self.is_role_input(s)}
         return tags | {(LAMBERT, node)} if use.is_lambert else tags
+
+    def fixed_direction(self, facts: Facts, node: ast.Expr) -> bool:
+        """A vec3 the same for every vertex and fragment that went through no
+        matrix and is not a point: a uniform or constant direction (its facts
+        are at most :data:`NORMALIZED`)."""
+        if facts - {NORMALIZED} or not facts <= {NORMALIZED}:
+            return False
+        t = self.type(node)
+        return t.is_vector and t.is_float_based and getattr(t, "size", 0) == 3
+
+    def unit_constant(self, node: ast.Expr) -> Facts:
+        """{NORMALIZED} for a constant vector of length 1 (``vec3(0.0, 0.0, 1.0)``)."""
+        value = self.analysis.constants.get(node)
+        try:
+            length = sum(float(x) * float(x) for x in value.data) ** 0.5 if value is not None else 0.0
+        except (TypeError, ValueError, AttributeError):
+            return _EMPTY
+        return frozenset({NORMALIZED}) if abs(length - 1.0) < 1e-3 else _EMPTY
 
     def clamp(self, node: ast.Call, args: list[Facts], record: Flow) -> None:
         """``max(x, 0.)``/``max(0., x)``/``clamp(x, 0., 1.)``: clamping at (or above) zero."""

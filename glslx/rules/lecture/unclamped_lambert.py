@@ -11,6 +11,12 @@ color by the maximum of the Lambert cosine and zero":
 subtracts light on the far side and darkens what other lights (or the
 ambient term) added.
 
+The cosine is recognised for point lights (`lightpos - vertexpos`,
+`gl_LightSource[i].position - p`), directional lights (a uniform or
+constant direction, `gl_LightSource[i].position` with w = 0), values
+passed through user functions, struct members and arrays of lights, per
+vertex (Gouraud) and per fragment (Phong).
+
 Accepted as clamping, anywhere the value flows (through locals and user
 functions): `max(x, c)` or `max(c, x)` with a constant `c >= 0`,
 `clamp(x, c, ...)` with a constant `c >= 0`, `abs(x)` (two-sided lighting),

@@ -20,7 +20,11 @@ An operand counts as a normal when it derives from `gl_Normal`, from a
 product with `gl_NormalMatrix`, or from an input dotted with a light
 direction; as a light direction when it derives from
 `gl_LightSource[i].position` or from a fixed point minus the surface point
-(`lightpos - vertexpos`).  `dot(v, v)` (a squared length) is never flagged.
+(`lightpos - vertexpos`), or, for a directional light, when it is a
+uniform or constant `vec3` dotted with a normal (a constant of length 1,
+`vec3(0.0, 0.0, 1.0)`, is unit length).  Values are followed through user
+functions, struct members (`s.n`, each member on its own), arrays and
+both stages.  `dot(v, v)` (a squared length) is never flagged.
 Normalising a variable anywhere in the function counts (facts are per
 variable, not per program point).  Likewise a division by a length (or a product with an
 inverse length) counts as normalising without checking that the length

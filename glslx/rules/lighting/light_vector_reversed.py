@@ -15,7 +15,15 @@ is lit.
 
 The rule follows the vector back through locals, `normalize`, swizzles,
 constructors and calls, and keeps track of signs: `dot(N, -L)` and
-`-(P - lightPos)` point the right way and are not flagged.  It reports
+`-(P - lightPos)` point the right way and are not flagged.  A directional
+`gl_LightSource[i]` (w = 0) has the direction towards the light as its
+position (the GL lighting section: a position's w "may, in some cases, be
+zero, indicating a point at infinity in the direction given by x, y, and
+z", and then the unit vector from the vertex to the light "is the unit
+vector corresponding to the direction specified by the x, y, and z
+coordinates" of the light's position), so a negated
+`-gl_LightSource[i].position` in the cosine is flagged too; light structs
+in uniform arrays (`lights[i].position`) count as fixed points.  It reports
 when the fixed point is a light (`gl_LightSource[i].position`), or when
 the cosine is clamped at zero (`max(0., dot(N, L))`), which shows it is a
 diffuse term.
@@ -43,7 +51,7 @@ from __future__ import annotations
 from ...ast import nodes as ast
 from ...diagnostics import Applicability, Edit, Fix
 from ..context import RuleContext
-from ..dataflow import NORMAL, is_position
+from ..dataflow import LIGHT_SOURCE, NORMAL, is_position
 from ..lecture._common import shader_flow, text_of
 from ._points import is_fixed_point, is_light_point, is_surface_point
 from ._trace import Trace, trace_of
@@ -102,6 +110,14 @@ def check(ctx: RuleContext) -> None:
             base = _sign(trace, normal) * outer
             reversed_, towards = [], 0
             for leaf, sign in trace.leaves(light):
+                if _is_light_position(flow, trace, leaf):
+                    # gl_LightSource[i].position of a directional light (w = 0) is the
+                    # direction towards the light: negated, it points away from it.
+                    if sign * base > 0:
+                        towards += 1
+                    else:
+                        reversed_.append(leaf)
+                    continue
                 if not (isinstance(leaf, ast.BinaryOp) and leaf.op == "-"):
                     continue
                 if is_surface_point(flow, trace, leaf.left, stage) and is_fixed_point(flow, trace, leaf.right):
@@ -123,7 +139,22 @@ def check(ctx: RuleContext) -> None:
                 _report(ctx, leaf, dot)
 
 
-def _report(ctx: RuleContext, leaf: ast.BinaryOp, dot: ast.Call) -> None:
+def _is_light_position(flow, trace, node) -> bool:
+    """``gl_LightSource[i].position`` itself (a leaf: swizzles are followed)."""
+    return (isinstance(node, ast.FieldAccess) and node.field == "position"
+            and LIGHT_SOURCE in flow.facts(node.base))
+
+
+def _report(ctx: RuleContext, leaf, dot: ast.Call) -> None:
+    if not isinstance(leaf, ast.BinaryOp):
+        ctx.report(
+            leaf.span,
+            f"light direction `{text_of(ctx, leaf)}` is negated where it is used: the cosine "
+            f"`{text_of(ctx, dot)}` has the wrong sign",
+            help="a directional light's position (w = 0) already is the direction towards the light; "
+                 "use it without the minus sign",
+        )
+        return
     left, right = ctx.source.slice(leaf.left.span), ctx.source.slice(leaf.right.span)
     if isinstance(leaf.left, (ast.BinaryOp, ast.Conditional, ast.Assignment, ast.Sequence)):
         left = f"({left})"

@@ -16,7 +16,8 @@ while the model-view matrix is the identity: the lighting swims as soon as
 the camera or the object moves.
 
 The space is tracked through the data flow (locals, calls, `normalize`,
-swizzles, constructors).  Vectors the application sends (user uniforms,
+swizzles, constructors), for the lights of `gl_LightSource[i]` in a loop
+whether directional or point (`position.w` tested).  Vectors the application sends (user uniforms,
 attributes) are of unknown space and never flagged: the rule only reports
 what the shader itself shows to be mixed.
 

@@ -19,7 +19,7 @@ import pytest
 
 from glslx.api import check
 from glslx.frontend import front_end_bytes
-from glslx.rules import dataflow
+from glslx.rules import flow_eval
 from glslx.rules.dataflow import flow_of
 
 DOUBLING = 2.1
@@ -80,8 +80,8 @@ def test_a_shared_summary_still_reports_at_every_call_site():
 
 
 def test_the_work_bound_stops_the_context_sensitivity_and_says_so(monkeypatch):
-    monkeypatch.setattr(dataflow, "_WORK_FLOOR", 50)
-    monkeypatch.setattr(dataflow, "_WORK_PER_NODE", 0)
+    monkeypatch.setattr(flow_eval, "_WORK_FLOOR", 50)
+    monkeypatch.setattr(flow_eval, "_WORK_PER_NODE", 0)
     text = call_sites(100)
     result = flow(text)
     assert result.bounded

@@ -1,0 +1,811 @@
+"""The evaluator behind :func:`glslx.rules.dataflow.flow_of` (not a rule).
+
+It computes the facts of :mod:`glslx.rules.dataflow` for one shader:
+statements with an explicit stack, expressions in post-order (dispatched
+on the node type), one summary per function and pattern of argument facts
+(kept across rounds while the globals it reads do not grow), struct members
+one by one, and the work and call-depth bounds the module docstring of
+:mod:`glslx.rules.dataflow` describes.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+from ..ast import nodes as ast
+from ..ast.compare import structurally_equal
+from ..semantic.analysis import BUILTIN, Analysis, FunctionInfo, Symbol
+from ..types import ERROR_TYPE
+from .dataflow import (
+    DotUse,
+    Facts,
+    Flow,
+    INPUT,
+    INTERPOLATED,
+    INVERSE_LENGTH,
+    LAMBERT,
+    LENGTH,
+    LIGHT_DIRECTION,
+    LIGHT_SOURCE,
+    MATRIX,
+    MEMBER,
+    MatrixProduct,
+    NORMAL,
+    NORMALIZED,
+    POSITION_DIVIDED,
+    POSITION_HOMOGENEOUS,
+    POSITION_W,
+    POSITION_W_RECIPROCAL,
+    POSITION_W_UNKNOWN,
+    POSITION_XYZ,
+    PROJECTIVE,
+    SQUARED_LENGTH,
+    THROUGH_MATRIX,
+    TRANSFORMED_BY_MODELVIEW,
+    TRANSFORMED_BY_NORMAL_MATRIX,
+    XYZ,
+    _EMPTY,
+    _LENGTHS,
+    _NOT_A_POINT,
+    _POSITIONS,
+    _ROLE_FACTS,
+    builtin_facts,
+    carried,
+    inputs_of,
+    is_position,
+    lamberts_of,
+    matrix_states,
+)
+
+_CLAMPS_AT_ZERO = frozenset({"abs", "smoothstep"})
+_TEXTURE_PREFIXES = ("texture", "shadow")
+_MAX_ROUNDS = 8
+_MAX_LOCAL_ITERATIONS = 12
+#: The work bound: expression nodes evaluated per expression node of the
+#: shader (plus a floor).  Past it, a call reuses the function's latest
+#: summary whatever its arguments, so a pathological input (a deep chain of
+#: calls each with new argument facts, a huge function) costs linear work.
+_WORK_PER_NODE = 40
+_WORK_FLOOR = 20_000
+#: Calls nested deeper than this are not followed (the evaluator recurses
+#: once per call level): the call yields no facts and the flow is bounded.
+_MAX_CALL_DEPTH = 100
+
+
+
+def _flatten(root: Flow) -> Flow:
+    """``root`` with the summaries it includes (transitively) merged in,
+    each once: event lists in the order of first inclusion (iterative, so a
+    deep call chain does not recurse)."""
+    flows: dict[int, Flow] = {id(root): root}
+    out = Flow()
+    for name in ("dots", "products"):
+        items: list = []
+        seen = {id(root)}
+        stack = [iter(getattr(root, name))]
+        while stack:
+            item = next(stack[-1], _END)
+            if item is _END:
+                stack.pop()
+            elif isinstance(item, Flow):
+                if id(item) not in seen:
+                    seen.add(id(item))
+                    flows[id(item)] = item
+                    stack.append(iter(getattr(item, name)))
+            else:
+                items.append(item)
+        setattr(out, name, items)
+    for flow in flows.values():
+        values = out.values
+        for node, facts in flow.values.items():
+            old = values.get(node)
+            values[node] = facts if old is None else old | facts
+        for node, facts in flow.position_swizzles.items():
+            out.position_swizzles[node] = out.position_swizzles.get(node, frozenset()) | facts
+        out.divided |= flow.divided
+        out.clamped |= flow.clamped
+        out.position_inputs |= flow.position_inputs
+        out.normal_inputs |= flow.normal_inputs
+    return out
+
+
+_END = object()
+
+
+def _is_float_vector(symbol: Symbol, sizes=(3, 4)) -> bool:
+    t = symbol.type
+    return t.is_vector and t.is_float_based and getattr(t, "size", 0) in sizes
+
+
+# -- the evaluator ------------------------------------------------------------
+
+
+class _Env(dict):
+    """A function's local facts, which remembers whether a variable gained
+    facts after it was read: only then can another pass over the body change
+    anything (facts only grow), so the fixed point is reached in one pass
+    for most bodies instead of a second, confirming one."""
+
+    __slots__ = ("reads", "stale")
+
+    def __init__(self):
+        super().__init__()
+        self.reads: set = set()
+        self.stale = False
+
+    def restart(self) -> None:
+        self.reads = set()
+        self.stale = False
+
+
+class Evaluator:
+    def __init__(self, analysis: Analysis, unit: ast.TranslationUnit, seeds: dict[Symbol, Facts],
+                 orders: Optional[dict] = None):
+        self.analysis = analysis
+        #: Each expression root's post-order, shared by the passes over one shader.
+        self.orders: dict = {} if orders is None else orders
+        self.unit = unit
+        self.seeds = seeds
+        self.stage = analysis.stage
+        self.inputs = set(analysis.inputs)
+        self.globals: dict[Symbol, Facts] = {}
+        self.memo: dict = {}
+        self.active: set[int] = set()
+        #: Globals read in this round, and whether one of them grew afterwards.
+        self.global_reads: set = set()
+        self.globals_stale = False
+        #: The globals each summary reads (with its callees'), the set of the
+        #: summary being computed, and the globals as the round began.
+        self.reads_of: dict[tuple, set] = {}
+        self.reading: list[set] = [set()]
+        self.snapshot: dict = {}
+        #: Each function's latest summary (what a call past the work bound gets).
+        self.latest: dict[int, tuple] = {}
+        #: The facts of a read of each user input (for its seed).
+        self.input_facts: dict = {}
+        #: Work counters (see :class:`Flow`) and what is left of the work bound.
+        self.nodes_evaluated = 0
+        self.summaries = 0
+        self.budget = _WORK_PER_NODE * len(analysis.types) + _WORK_FLOOR
+
+    # -- driving -----------------------------------------------------------
+    def run(self, changed: set = frozenset()) -> Flow:
+        """Rounds until every global read saw its final facts; ``changed``:
+        symbols whose facts changed since the last run (new seeds)."""
+        result = Flow()
+        for _ in range(_MAX_ROUNDS):
+            self._next_round(changed)
+            changed = frozenset()
+            self.global_reads = set()
+            self.globals_stale = False
+            result = Flow()
+            self._global_initialisers(result)
+            main = self.analysis.main
+            if main is not None:
+                result.include(self.call(main, ())[2])
+            reached = {key[0] for key in self.memo}
+            for info in self.analysis.functions:
+                if info.definition is not None and id(info) not in reached:
+                    args = tuple(frozenset() for _ in info.parameters)
+                    result.include(self.call(info, args)[2])
+            if not self.globals_stale or self.budget <= 0:  # every read saw the final facts
+                break
+        result = _flatten(result)
+        result.nodes_evaluated, result.summaries = self.nodes_evaluated, self.summaries
+        result.bounded = self.budget <= 0
+        result.written = dict(self.globals)
+        for symbol, facts in self.globals.items():
+            if symbol.kind == BUILTIN and symbol.name == "gl_Position":
+                found = {s for s in inputs_of(facts) if self.is_role_input(s)}
+                result.position_inputs |= found
+                if THROUGH_MATRIX not in facts:
+                    # ``gl_Position = gl_Vertex``: the application sends clip coordinates.
+                    result.clip_space_inputs |= found
+                    if POSITION_HOMOGENEOUS in facts:
+                        result.clip_space_inputs |= {s for s in self.analysis.builtin_symbols
+                                                     if s.name == "gl_Vertex"}
+        return result
+
+    def _next_round(self, changed) -> None:
+        """Keep the summaries of the last round that read no global that grew
+        in it: evaluating them again would give the same result (a summary
+        depends only on its arguments and the globals it reads, directly or
+        through its callees)."""
+        changed = set(changed) | {s for s, facts in self.globals.items() if self.snapshot.get(s) is not facts}
+        if changed:
+            self.memo = {k: v for k, v in self.memo.items() if not self.reads_of[k] & changed}
+        self.snapshot = dict(self.globals)
+
+    def _global_initialisers(self, record: Flow) -> None:
+        env = _Env()
+        for declaration in self.unit.declarations:
+            if isinstance(declaration, ast.VariableDeclaration):
+                for declarator in declaration.declarators:
+                    if declarator.initializer is not None:
+                        value = self.expression(declarator.initializer, env, record)
+                        self.assign_symbol(self.analysis.symbol_of.get(declarator), value, env, whole=True)
+
+    def call(self, info: FunctionInfo, args: tuple) -> tuple[Facts, tuple, Flow]:
+        """Evaluate ``info``'s body for these argument facts: (return, out params, events)."""
+        key = (id(info), args)
+        known = self.memo.get(key)
+        if known is not None:
+            self.reading[-1] |= self.reads_of[key]
+            return known
+        if id(info) in self.active or info.definition is None:
+            return frozenset(), tuple(frozenset() for _ in args), Flow()
+        if len(self.active) >= _MAX_CALL_DEPTH:
+            self.budget = min(self.budget, 0)
+            return frozenset(), tuple(frozenset() for _ in args), Flow()
+        if self.budget <= 0 and id(info) in self.latest:
+            latest_key, latest = self.latest[id(info)]  # past the work bound: no new context
+            self.reading[-1] |= self.reads_of[latest_key]
+            return latest
+        self.summaries += 1
+        self.active.add(id(info))
+        reads: set = set()
+        self.reading.append(reads)
+        symbols = [self.analysis.symbol_of.get(p) for p in info.definition.prototype.parameters]
+        env = _Env()
+        for symbol, parameter, value in zip(symbols, info.parameters, args):
+            if symbol is not None and parameter.qualifier != "out":
+                env[symbol] = value
+        returned: Facts = frozenset()
+        events = Flow()
+        for _ in range(_MAX_LOCAL_ITERATIONS):
+            env.restart()
+            events = Flow()
+            returned = self.body(info.definition.body, env, events)
+            if not env.stale or self.budget <= 0:  # no variable grew after a read: another pass would repeat this one
+                break
+        outs = tuple(env.get(symbol, frozenset()) if symbol is not None else frozenset() for symbol in symbols)
+        self.active.discard(id(info))
+        self.reading.pop()
+        self.reading[-1] |= reads
+        self.reads_of[key] = reads
+        summary = self.memo[key] = (returned, outs, events)
+        self.latest[id(info)] = (key, summary)
+        return summary
+
+    # -- statements ----------------------------------------------------------
+    def body(self, statement: ast.Stmt, env: dict, record: Flow) -> Facts:
+        """Evaluate every expression under ``statement``; the union of its returns."""
+        returned: Facts = frozenset()
+        stack: list = [statement]
+        while stack:
+            node = stack.pop()
+            if isinstance(node, ast.CompoundStatement):
+                stack.extend(reversed(node.statements))
+            elif isinstance(node, ast.DeclarationStatement):
+                if isinstance(node.declaration, ast.VariableDeclaration):
+                    for declarator in node.declaration.declarators:
+                        if declarator.initializer is not None:
+                            value = self.expression(declarator.initializer, env, record)
+                            self.assign_symbol(self.analysis.symbol_of.get(declarator), value, env, whole=True)
+            elif isinstance(node, ast.ExpressionStatement):
+                self.expression(node.expression, env, record)
+            elif isinstance(node, ast.IfStatement):
+                self.expression(node.condition, env, record)
+                stack.extend(s for s in (node.else_statement, node.then_statement) if s is not None)
+            elif isinstance(node, ast.ForStatement):
+                stack.append(node.body)
+                if node.step is not None:
+                    stack.append(ast.ExpressionStatement(node.step, node.step.span))
+                if node.condition is not None:
+                    stack.append(node.condition)
+                stack.append(node.init)
+            elif isinstance(node, (ast.WhileStatement, ast.DoWhileStatement)):
+                stack.extend([node.body, node.condition])
+            elif isinstance(node, ast.ConditionDeclaration):
+                value = self.expression(node.initializer, env, record)
+                self.assign_symbol(self.analysis.symbol_of.get(node), value, env, whole=True)
+            elif isinstance(node, ast.SwitchStatement):
+                self.expression(node.selector, env, record)
+                stack.extend(reversed(node.statements))
+            elif isinstance(node, ast.ReturnStatement):
+                if node.value is not None:
+                    returned |= self.expression(node.value, env, record)
+            elif isinstance(node, ast.Expr):
+                self.expression(node, env, record)
+        return returned
+
+    # -- assignments ----------------------------------------------------------
+    def assign_symbol(self, symbol: Optional[Symbol], value: Facts, env: dict, *, whole: bool) -> None:
+        if symbol is None:
+            return
+        if symbol.is_global or symbol.kind == BUILTIN:
+            old = self.globals.get(symbol)
+            if old is None or not value <= old:  # a write with no facts still records the symbol as written
+                self.globals[symbol] = value if old is None else old | value
+                if value and symbol in self.global_reads:
+                    self.globals_stale = True
+        else:
+            old = env.get(symbol)
+            if old is None or not value <= old:
+                env[symbol] = value if old is None else old | value
+                if value and symbol in env.reads:
+                    env.stale = True
+
+    def assign_target(self, target: ast.Expr, value: Facts, env: dict) -> None:
+        root = target
+        member = None
+        while isinstance(root, (ast.FieldAccess, ast.Index)):
+            if member is None and isinstance(root, ast.FieldAccess) and self.type(root.base).is_struct:
+                member = root
+            root = root.base
+        if isinstance(root, ast.Identifier):
+            symbol = self.analysis.symbol_of.get(root)
+            self.assign_symbol(symbol, value, env, whole=root is target)
+            if member is not None and symbol is not None:
+                self.assign_member(self.member_key(member, symbol), symbol, value, env)
+
+    def member_key(self, node: ast.FieldAccess, symbol: Symbol) -> tuple:
+        """``s.n``, ``lights[i].position``, ``a.b.c`` as (MEMBER, symbol, field path):
+        struct members are tracked one by one (array elements are not)."""
+        path = []
+        current = node
+        while isinstance(current, (ast.FieldAccess, ast.Index)):
+            if isinstance(current, ast.FieldAccess) and self.type(current.base).is_struct:
+                path.append(current.field)
+            current = current.base
+        return (MEMBER, symbol, tuple(reversed(path)))
+
+    def assign_member(self, key: tuple, symbol: Symbol, value: Facts, env: dict) -> None:
+        table = self.globals if symbol.is_global or symbol.kind == BUILTIN else env
+        old = table.get(key)
+        if old is None or not value <= old:
+            table[key] = value if old is None else old | value
+            if value and table is self.globals and key in self.global_reads:
+                self.globals_stale = True
+            elif value and table is env and key in env.reads:
+                env.stale = True
+
+    def read_member(self, node: ast.FieldAccess, env: dict) -> Optional[Facts]:
+        """The facts written to the struct member ``node`` reads, or None when
+        it is not a member of a variable (a call's result, say)."""
+        root = node.base
+        while isinstance(root, (ast.FieldAccess, ast.Index)):
+            root = root.base
+        symbol = self.analysis.symbol_of.get(root) if isinstance(root, ast.Identifier) else None
+        if symbol is None:
+            return None
+        key = self.member_key(node, symbol)
+        if symbol.is_global or symbol.kind == BUILTIN:
+            self.global_reads.add(key)
+            self.reading[-1].add(key)
+            return self.globals.get(key)
+        env.reads.add(key)
+        return env.get(key)
+
+    # -- expressions --------------------------------------------------------
+    def expression(self, root: ast.Expr, env: dict, record: Flow) -> Facts:
+        """The facts of ``root``, evaluating its subexpressions in post-order."""
+        order = self.orders.get(root)
+        if order is None:
+            order = self.orders[root] = _post_order(root)
+        values: dict[ast.Node, Facts] = {}
+        seen = record.values
+        empty = frozenset()
+        node_facts = self.node_facts
+        for node in order:
+            facts = node_facts(node, values, env, record)
+            values[node] = facts
+            old = seen.get(node)
+            seen[node] = facts if old is None else old | facts
+        self.nodes_evaluated += len(order)
+        self.budget -= len(order)
+        return values.get(root, empty)
+
+    def node_facts(self, node, values: dict, env: dict, record: Flow) -> Facts:
+        handler = _HANDLERS.get(type(node))
+        return _EMPTY if handler is None else handler(self, node, values, env, record)
+
+    def _identifier(self, node, values, env, record) -> Facts:
+        return self.read(node, env)
+
+    def _field(self, node, values, env, record) -> Facts:
+        facts = self.field(node, values.get(node.base, _EMPTY), record)
+        if type(node.base) is not ast.Identifier and type(node.base) is not ast.Index \
+                and type(node.base) is not ast.FieldAccess:
+            return facts
+        if self.type(node.base).is_struct:
+            member = self.read_member(node, env)
+            if member is not None:  # written member by member: its own facts, not its siblings'
+                return (facts - carried(values.get(node.base, _EMPTY))) | member
+        return facts
+
+    def _index(self, node, values, env, record) -> Facts:
+        base = values.get(node.base, _EMPTY)
+        return base if self.type(node.base).is_array else carried(base)
+
+    def _unary(self, node, values, env, record) -> Facts:
+        operand = values.get(node.operand, _EMPTY)
+        if node.op == "+":
+            return operand
+        if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
+            return operand - _NOT_A_POINT
+        if node.op in ("++", "--"):
+            return operand - {NORMALIZED}
+        return carried(operand)
+
+    def _postfix(self, node, values, env, record) -> Facts:
+        return values.get(node.operand, _EMPTY) - {NORMALIZED}
+
+    def _binary(self, node, values, env, record) -> Facts:
+        return self.binary(node, values.get(node.left, _EMPTY), values.get(node.right, _EMPTY), record)
+
+    def _assignment(self, node, values, env, record) -> Facts:
+        value = values.get(node.value, _EMPTY)
+        if node.op != "=":
+            value = self.binary(_as_binary(node), values.get(node.target, _EMPTY), value, record)
+        self.assign_target(node.target, value, env)
+        return value
+
+    def _conditional(self, node, values, env, record) -> Facts:
+        return values.get(node.if_true, _EMPTY) | values.get(node.if_false, _EMPTY)
+
+    def _sequence(self, node, values, env, record) -> Facts:
+        return values.get(node.expressions[-1], _EMPTY)
+
+    def _constructor(self, node, values, env, record) -> Facts:
+        return self.constructor(node, [values.get(a, _EMPTY) for a in node.arguments], record)
+
+    def _call(self, node, values, env, record) -> Facts:
+        return self.function_call(node, [values.get(a, _EMPTY) for a in node.arguments], env, record)
+
+    def _carried_operands(self, node, values, env, record) -> Facts:
+        return frozenset().union(*(carried(values.get(c, _EMPTY)) for c in _operands(node)))
+
+    def type(self, node):
+        return self.analysis.types.get(node, ERROR_TYPE)
+
+    def read(self, node: ast.Identifier, env: dict) -> Facts:
+        symbol = self.analysis.symbol_of.get(node)
+        if symbol is None:
+            return frozenset()
+        if symbol.kind == BUILTIN:
+            self.global_reads.add(symbol)
+            self.reading[-1].add(symbol)
+            facts = (builtin_facts(symbol.name, self.stage) | self.globals.get(symbol, frozenset())
+                     | self.seeds.get(symbol, frozenset()))
+            if self.stage == "fragment" and symbol.storage in ("varying", "in"):
+                facts = (facts - {NORMALIZED}) | {INTERPOLATED}
+            return facts
+        if symbol in self.inputs:
+            self.reading[-1].add(symbol)
+            key = (symbol, self.seeds.get(symbol))
+            facts = self.input_facts.get(key)
+            if facts is None:
+                facts = {(INPUT, symbol)} | self.seeds.get(symbol, frozenset())
+                if self.stage == "fragment":
+                    facts = (facts - {NORMALIZED}) | {INTERPOLATED}
+                facts = self.input_facts[key] = frozenset(facts)
+            return facts
+        if symbol.is_global:
+            self.global_reads.add(symbol)
+            self.reading[-1].add(symbol)
+            return self.globals.get(symbol, frozenset())
+        env.reads.add(symbol)
+        return env.get(symbol, frozenset())
+
+    def constant(self, node) -> Optional[float]:
+        value = self.analysis.constants.get(node)
+        try:
+            return float(value.scalar()) if value is not None and value.type.is_scalar else None
+        except (TypeError, ValueError, AttributeError):
+            return None
+
+    # -- swizzles ---------------------------------------------------------
+    def field(self, node: ast.FieldAccess, base: Facts, record: Flow) -> Facts:
+        base_type = self.type(node.base)
+        if base_type.is_struct:
+            if LIGHT_SOURCE in base and node.field == "position":
+                return carried(base) | {LIGHT_DIRECTION}
+            return carried(base)
+        if not base_type.is_vector:
+            return carried(base)
+        return self.swizzle(node, base, base_type.size, node.field, record)
+
+    def swizzle(self, node, base: Facts, size: int, components: str, record: Flow) -> Facts:
+        count = len(components)
+        facts = set(carried(base)) | (base & _ROLE_FACTS)
+        if count == size:
+            facts |= base
+        if POSITION_HOMOGENEOUS in base and size == 4:
+            if count >= 2 and not set(components) & set("wqa"):
+                facts |= {POSITION_XYZ, (XYZ, node)} | (base & {PROJECTIVE})
+                if POSITION_W_UNKNOWN in base:
+                    record.position_swizzles[node] = record.position_swizzles.get(node, frozenset()) | base
+            elif components in ("w", "a", "q"):
+                facts.add(POSITION_W)
+        elif POSITION_XYZ in base and count == size:
+            facts.add(POSITION_XYZ)
+        return frozenset(facts)
+
+    # -- operators --------------------------------------------------------
+    def binary(self, node: ast.BinaryOp, left: Facts, right: Facts, record: Flow) -> Facts:
+        op = node.op
+        tags = carried(left) | carried(right)
+        if op in ("<", ">", "<=", ">="):
+            # A comparison of a Lambert cosine with a constant guards it
+            # (``if (d > 0.0)``, ``d < 0.0 ? 0.0 : d``).
+            for value, other in ((left, node.right), (right, node.left)):
+                if self.constant(other) is not None:
+                    record.clamped |= lamberts_of(value)
+            return frozenset()
+        if op in ("==", "!=", "&&", "||", "^^"):
+            return frozenset()
+        left_type, right_type = self.type(node.left), self.type(node.right)
+        if op == "*":
+            if left_type.is_matrix and right_type.is_vector:
+                return self.product(node, left, right, left_type, vector_first=False, record=record)
+            if left_type.is_vector and right_type.is_matrix:
+                return self.product(node, right, left, right_type, vector_first=True, record=record)
+            if left_type.is_matrix or right_type.is_matrix:
+                return tags
+            if POSITION_W_RECIPROCAL in left | right and POSITION_XYZ in left | right:
+                return self.divide_position(left | right, tags, record)
+            for vector, vector_type, scale in ((left, left_type, right), (right, right_type, left)):
+                if vector_type.is_vector and INVERSE_LENGTH in scale:
+                    return (vector - _LENGTHS - {POSITION_W_RECIPROCAL}) | carried(scale) | {NORMALIZED}
+            both = (left | right) - _scalar_positions(left_type, right_type)
+            return both - {NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL} - _LENGTHS - _matrices(both)
+        if op == "/":
+            if POSITION_W in right:
+                if POSITION_XYZ in left or _xyz_of(left):
+                    return self.divide_position(left, tags, record)
+                if POSITION_HOMOGENEOUS in left:
+                    return left - {POSITION_W_UNKNOWN}
+                return tags | {POSITION_W_RECIPROCAL}
+            if LENGTH in right:
+                if not left_type.is_vector:
+                    value = self.constant(node.left)
+                    return tags | {INVERSE_LENGTH} if value == 1.0 else tags
+                return (left - _LENGTHS) | {NORMALIZED}
+            return (left - {NORMALIZED} - _scalar_positions(left_type, right_type)) | carried(right)
+        if op in ("+", "-"):
+            if op == "-" and self.points_away(left, right, node.right):
+                return (tags | (left & {LIGHT_DIRECTION})) | {LIGHT_DIRECTION}
+            both = (left | right) - _scalar_positions(left_type, right_type)
+            if op == "-" and is_position(left) and is_position(right):
+                return tags
+            return both - {NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL} - _LENGTHS - _matrices(both)
+        return tags
+
+    def points_away(self, left: Facts, right: Facts, right_node: ast.Expr) -> bool:
+        """``lightpos - vertexpos``: a fixed point minus the surface point."""
+        if is_position(left) or INTERPOLATED in left or NORMAL in right or LIGHT_DIRECTION in right:
+            return False
+        if is_position(right) and PROJECTIVE not in right:
+            return True
+        # Fragment stage: the surface point arrives as an interpolated vec3/vec4.
+        right_type = self.type(right_node)
+        return (self.stage == "fragment" and INTERPOLATED in right and right_type.is_vector
+                and right_type.is_float_based and right_type.size in (3, 4)
+                and not any(isinstance(f, tuple) and f[0] == LAMBERT for f in right))
+
+    def divide_position(self, value: Facts, tags: Facts, record: Flow) -> Facts:
+        record.divided |= _xyz_of(value)
+        return (value - {POSITION_XYZ, POSITION_W_RECIPROCAL, POSITION_W}) | tags | {POSITION_DIVIDED}
+
+    def product(self, node, matrix: Facts, vector: Facts, matrix_type, *, vector_first: bool, record: Flow) -> Facts:
+        event = MatrixProduct(node, matrix, vector, vector_first)
+        record.products.append(event)
+        facts = set(carried(matrix) | carried(vector)) | {THROUGH_MATRIX}
+        states = event.states
+        if (True, True) in states:
+            facts |= {NORMAL, TRANSFORMED_BY_NORMAL_MATRIX}
+            record.normal_inputs |= {s for s in inputs_of(vector) if self.is_role_input(s)}
+        if NORMAL in vector:
+            facts.add(NORMAL)
+            if states - {(True, True)}:
+                facts.add(TRANSFORMED_BY_MODELVIEW)
+        if LIGHT_DIRECTION in vector:
+            facts.add(LIGHT_DIRECTION)
+        if POSITION_HOMOGENEOUS in vector and matrix_type.cols == 4 and NORMAL not in vector:
+            facts |= {POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN} | (vector & {PROJECTIVE})
+            if states:
+                facts.add(TRANSFORMED_BY_MODELVIEW)
+            else:
+                facts.add(PROJECTIVE)
+        return frozenset(facts)
+
+    def is_role_input(self, symbol: Symbol) -> bool:
+        return symbol in self.inputs and _is_float_vector(symbol)
+
+    # -- constructors and calls -----------------------------------------------
+    def constructor(self, node: ast.Constructor, args: list[Facts], record: Flow) -> Facts:
+        result_type = self.type(node)
+        tags = frozenset().union(*(carried(a) for a in args)) if args else frozenset()
+        if result_type.is_matrix:
+            if len(args) == 1 and self.type(node.arguments[0]).is_matrix:
+                return args[0]
+            return tags
+        if result_type.is_scalar:
+            return args[0] if len(args) == 1 else tags
+        if not result_type.is_vector or not args:
+            return tags
+        first_type = self.type(node.arguments[0])
+        if len(args) == 1 and first_type.is_vector:
+            if first_type.size == result_type.size:
+                return args[0]
+            if first_type.size > result_type.size:
+                return self.swizzle(node, args[0], first_type.size, "xyzw"[: result_type.size], record)
+        if len(args) == 1:
+            return tags
+        union = frozenset().union(*args)
+        facts = set(tags) | (union & {NORMAL, LIGHT_DIRECTION, TRANSFORMED_BY_NORMAL_MATRIX, TRANSFORMED_BY_MODELVIEW})
+        if (len(args) == 2 and result_type.size == 4 and first_type.is_vector and first_type.size == 3
+                and args[0] & {POSITION_DIVIDED, POSITION_XYZ}):
+            facts.add(POSITION_HOMOGENEOUS)  # vec4(p, 1.0): back to homogeneous form
+        return frozenset(facts)
+
+    def function_call(self, node: ast.Call, args: list[Facts], env: dict, record: Flow) -> Facts:
+        callee = self.analysis.callee_of.get(node)
+        if isinstance(callee, FunctionInfo):
+            returned, outs, events = self.call(callee, tuple(args))
+            record.include(events)
+            for parameter, argument, out in zip(callee.parameters, node.arguments, outs):
+                if parameter.qualifier in ("out", "inout"):
+                    self.assign_target(argument, out, env)
+            return returned
+        tags = frozenset().union(*(carried(a) for a in args)) if args else frozenset()
+        if callee is None or not hasattr(callee, "name"):
+            return tags  # a struct constructor, or unresolved
+        return self.builtin_call(node, node.callee.name, args, tags, record)
+
+    def builtin_call(self, node: ast.Call, name: str, args: list[Facts], tags: Facts, record: Flow) -> Facts:
+        if name == "normalize" and args:
+            return (args[0] - _POSITIONS - {LENGTH, POSITION_W_UNKNOWN, PROJECTIVE}) | {NORMALIZED}
+        if name == "faceforward" and args:
+            return args[0]
+        if name == "dot" and len(args) == 2:
+            return self.dot(node, args[0], args[1], tags, record)
+        if name in ("length", "distance"):
+            return tags | {LENGTH}
+        if name == "sqrt" and args and SQUARED_LENGTH in args[0]:
+            return tags | {LENGTH}
+        if name == "inversesqrt" and args and SQUARED_LENGTH in args[0]:
+            return tags | {INVERSE_LENGTH}
+        if name == "ftransform":
+            return frozenset({POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, PROJECTIVE, THROUGH_MATRIX})
+        if name in ("inverse", "transpose") and args:
+            flip = (lambda inv, tr: (not inv, tr)) if name == "inverse" else (lambda inv, tr: (inv, not tr))
+            return carried(args[0]) | {(MATRIX, *flip(inv, tr)) for inv, tr in matrix_states(args[0])}
+        if name.startswith(_TEXTURE_PREFIXES):
+            return frozenset()
+        if name in ("max", "clamp") and len(args) >= 2:
+            self.clamp(node, args, record)
+            return frozenset().union(*args) - {NORMALIZED} - _matrices(frozenset().union(*args))
+        if name in _CLAMPS_AT_ZERO and args:
+            record.clamped |= lamberts_of(args[-1])
+            return tags
+        if name in ("min", "mix") and args:
+            union = frozenset().union(*args)
+            return (union & (_ROLE_FACTS | _POSITIONS)) | tags
+        return tags
+
+    def dot(self, node: ast.Call, left: Facts, right: Facts, tags: Facts, record: Flow) -> Facts:
+        if structurally_equal(node.arguments[0], node.arguments[1]):
+            record.dots.append(DotUse(node, left, right))
+            return tags | {SQUARED_LENGTH}
+        # A directional light: a normal dotted with a fixed direction (a
+        # uniform or a constant vector, possibly normalised).
+        if NORMAL in left and self.fixed_direction(right, node.arguments[1]):
+            right = right | {LIGHT_DIRECTION} | self.unit_constant(node.arguments[1])
+        elif NORMAL in right and self.fixed_direction(left, node.arguments[0]):
+            left = left | {LIGHT_DIRECTION} | self.unit_constant(node.arguments[0])
+        use = DotUse(node, left, right)
+        record.dots.append(use)
+        for one, other in ((left, right), (right, left)):
+            if LIGHT_DIRECTION in one and LIGHT_DIRECTION not in other:
+                record.normal_inputs |= {s for s in inputs_of(other) if self.is_role_input(s)}
+        return tags | {(LAMBERT, node)} if use.is_lambert else tags
+
+    def fixed_direction(self, facts: Facts, node: ast.Expr) -> bool:
+        """A vec3 the same for every vertex and fragment that went through no
+        matrix and is not a point: a uniform or constant direction (its facts
+        are at most :data:`NORMALIZED`)."""
+        if facts - {NORMALIZED} or not facts <= {NORMALIZED}:
+            return False
+        t = self.type(node)
+        return t.is_vector and t.is_float_based and getattr(t, "size", 0) == 3
+
+    def unit_constant(self, node: ast.Expr) -> Facts:
+        """{NORMALIZED} for a constant vector of length 1 (``vec3(0.0, 0.0, 1.0)``)."""
+        value = self.analysis.constants.get(node)
+        try:
+            length = sum(float(x) * float(x) for x in value.data) ** 0.5 if value is not None else 0.0
+        except (TypeError, ValueError, AttributeError):
+            return _EMPTY
+        return frozenset({NORMALIZED}) if abs(length - 1.0) < 1e-3 else _EMPTY
+
+    def clamp(self, node: ast.Call, args: list[Facts], record: Flow) -> None:
+        """``max(x, 0.)``/``max(0., x)``/``clamp(x, 0., 1.)``: clamping at (or above) zero."""
+        name = node.callee.name
+        if name == "clamp":
+            low = self.constant(node.arguments[1])
+            if low is not None and low >= 0.0:
+                record.clamped |= lamberts_of(args[0])
+            return
+        for value, other in ((args[0], node.arguments[1]), (args[1], node.arguments[0])):
+            bound = self.constant(other)
+            if bound is not None and bound >= 0.0:
+                record.clamped |= lamberts_of(value)
+
+
+_HANDLERS = {
+    ast.Identifier: Evaluator._identifier,
+    ast.FieldAccess: Evaluator._field,
+    ast.Index: Evaluator._index,
+    ast.UnaryOp: Evaluator._unary,
+    ast.PostfixOp: Evaluator._postfix,
+    ast.BinaryOp: Evaluator._binary,
+    ast.Assignment: Evaluator._assignment,
+    ast.Conditional: Evaluator._conditional,
+    ast.Sequence: Evaluator._sequence,
+    ast.Constructor: Evaluator._constructor,
+    ast.Call: Evaluator._call,
+    ast.MethodCall: Evaluator._carried_operands,
+    ast.InitializerList: Evaluator._carried_operands,
+}
+
+
+def _scalar_positions(left_type, right_type) -> frozenset:
+    """Position facts lost in arithmetic with a scalar: ``(gl_Vertex + 1.0) / 2.0``
+    is a texture coordinate or a colour made from a point, not a point."""
+    if left_type.is_scalar or right_type.is_scalar:
+        return _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
+    return frozenset()
+
+
+def _matrices(facts: Facts) -> set:
+    return {f for f in facts if isinstance(f, tuple) and f[0] == MATRIX}
+
+
+def _xyz_of(facts: Facts) -> set[ast.Node]:
+    return {f[1] for f in facts if isinstance(f, tuple) and f[0] == XYZ}
+
+
+def _as_binary(node: ast.Assignment) -> ast.BinaryOp:
+    """``a op= b`` as the ``a op b`` it stands for (same operand nodes, so types are known)."""
+    return ast.BinaryOp(node.op[:-1], node.target, node.value, node.span)
+
+
+def _post_order(root) -> list:
+    """``root``'s subexpressions in evaluation order (children first), iteratively:
+    the reverse of a pre-order that visits the last child first."""
+    order: list = []
+    stack: list = [root]
+    children_of = _CHILDREN.get
+    while stack:
+        node = stack.pop()
+        order.append(node)
+        children = children_of(type(node))
+        if children is not None:
+            stack.extend(children(node))
+    order.reverse()
+    return order
+
+
+#: The subexpressions evaluated before a node (post-order children), by node type.
+_CHILDREN = {
+    ast.UnaryOp: lambda n: (n.operand,),
+    ast.PostfixOp: lambda n: (n.operand,),
+    ast.BinaryOp: lambda n: (n.left, n.right),
+    ast.Assignment: lambda n: (n.target, n.value),
+    ast.Conditional: lambda n: (n.condition, n.if_true, n.if_false),
+    ast.Sequence: lambda n: n.expressions,
+    ast.FieldAccess: lambda n: (n.base,),
+    ast.Index: lambda n: (n.base, n.index),
+    ast.Call: lambda n: n.arguments,
+    ast.Constructor: lambda n: n.arguments,
+    ast.MethodCall: lambda n: (n.base, *n.arguments),
+    ast.InitializerList: lambda n: n.items,
+}
+
+
+def _operands(node) -> list:
+    """The subexpressions evaluated before ``node`` (post-order children)."""
+    children = _CHILDREN.get(type(node))
+    return [] if children is None else list(children(node))

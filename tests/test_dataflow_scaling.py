@@ -20,7 +20,7 @@ import pytest
 from glslx.api import check
 from glslx.frontend import front_end_bytes
 from glslx.rules import flow_eval
-from glslx.rules.dataflow import flow_of
+from glslx.rules.flow import flow_of
 
 DOUBLING = 2.1
 

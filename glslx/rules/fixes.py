@@ -35,7 +35,7 @@ def _operand(ctx: RuleContext, node) -> str:
 def _in_lambert_only(ctx: RuleContext, operand) -> bool:
     """Whether every ``dot()`` that has ``operand`` as an argument is a Lambert
     cosine (a normal and a light direction), where only the angle matters."""
-    from .dataflow import flow_of
+    from .flow import flow_of
 
     if ctx.analysis is None:
         return False

@@ -1,4 +1,4 @@
-"""The evaluator behind :func:`glslx.rules.dataflow.flow_of` (not a rule).
+"""The evaluator behind :func:`glslx.rules.flow.flow_of` (not a rule).
 
 It computes the facts of :mod:`glslx.rules.dataflow` for one shader:
 statements with an explicit stack, expressions in post-order (dispatched

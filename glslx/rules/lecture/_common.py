@@ -5,7 +5,8 @@ from __future__ import annotations
 from typing import Optional
 
 from ..context import RuleContext
-from ..dataflow import Flow, flow_of
+from ..dataflow import Flow
+from ..flow import flow_of
 
 _LONGEST = 40
 

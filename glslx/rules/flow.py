@@ -1,0 +1,57 @@
+"""The data flow of a checked shader, computed once and shared by every
+rule that reads it: the facts are defined in :mod:`glslx.rules.dataflow`,
+the evaluator in :mod:`glslx.rules.flow_eval`; this module runs the two
+passes (the second seeded with the roles the first inferred for the
+stage's inputs) and keeps the flows of the last shaders."""
+
+from __future__ import annotations
+
+import weakref
+
+from ..ast import nodes as ast
+from ..semantic.analysis import Analysis, Symbol
+from .dataflow import NORMAL, POSITION_DIVIDED, POSITION_HOMOGENEOUS, PROJECTIVE, Facts, Flow
+from .flow_eval import Evaluator
+
+__all__ = ["flow_of"]
+
+
+#: The flows of the last shaders whose rules ran (a few, not every shader of a
+#: run: the rules of one shader run together, and a flow kept for every file
+#: of a large check only makes the garbage collector's work grow).
+_CACHE: list = []
+_CACHED = 2
+
+
+def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
+    """The data flow of a checked shader (computed once per analysis and
+    shared by every rule)."""
+    flow = next((f for a, f in _CACHE if a() is analysis), None)
+    if flow is None:
+        evaluator = Evaluator(analysis, unit, {})
+        flow = evaluator.run()
+        seeds = _seeds_from(flow, analysis)
+        if seeds:
+            # The second pass goes on from the first: only the summaries that
+            # read a seeded input (or a global that grows) are computed again.
+            evaluator.seeds = seeds
+            flow = evaluator.run(changed=set(seeds))
+        _CACHE.insert(0, (weakref.ref(analysis), flow))
+        del _CACHE[_CACHED:]
+    return flow
+
+
+def _seeds_from(flow: Flow, analysis: Analysis) -> dict[Symbol, Facts]:
+    """Roles for user inputs, inferred from how the first pass saw them used."""
+    seeds: dict[Symbol, Facts] = {}
+    for symbol in flow.normal_inputs:
+        seeds[symbol] = frozenset({NORMAL})
+    if analysis.stage == "vertex":
+        for symbol in flow.position_inputs - flow.normal_inputs:
+            size = getattr(symbol.type, "size", 0)
+            role = {POSITION_HOMOGENEOUS if size == 4 else POSITION_DIVIDED}
+            seeds[symbol] = frozenset(role)
+    for symbol in flow.clip_space_inputs:
+        # Sent in clip coordinates (normally with w = 1): not a point in space to pass on.
+        seeds[symbol] = seeds.get(symbol, frozenset()) | {PROJECTIVE}
+    return seeds

@@ -15,14 +15,19 @@ Two corpora, each written out as a directory of shader files:
 Both tools run as whole processes, paired in one run (glslx, then
 glslangValidator, ``REPEATS`` times):
 
-* glslx: one ``python -m glslx check FILE...`` process, rules and linking on
-  (files with one stem form a program), the default output format, written
-  to a pipe;
+* glslx cold: one ``python -m glslx check --no-cache -j 1 FILE...`` process,
+  rules and linking on (files with one stem form a program), the default
+  output format, written to a pipe;
+* glslx warm: the same command with the results cache (``.glslx_cache`` in the
+  corpus directory, filled by one run before the measured ones) and the
+  default ``-j``: a re-run with nothing changed;
 * glslangValidator: one process per batch of ``BATCH`` files (its fastest
   use), each file compiled on its own.
 
-Reported: the median and the spread (min-max) of CPU time (user + system of
-the child processes) and wall time, their ratio, and, from a separate
+glslx runs with its byte code compiled (as a wheel install leaves it; the
+environment's ``PYTHONDONTWRITEBYTECODE`` is dropped).  Reported: the median
+and the spread (min-max) of CPU time (user + system of the child processes,
+workers included) and wall time, the ratios, and, from a separate
 in-process run over the same files, lines/s of each phase (preprocess,
 parse, analysis, link, each lint rule) and the share of each.
 
@@ -81,16 +86,26 @@ def _children_cpu() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
+#: The children's environment: byte code written and read, as for an installed package.
+ENV = {key: value for key, value in os.environ.items() if key not in ("PYTHONDONTWRITEBYTECODE", "GLSLX_NO_CACHE",
+                                                                    "GLSLX_CACHE_DIR")}
+
+
 def _timed(commands: list[list[str]], cwd: Path) -> tuple[float, float, list[int]]:
     """Wall and CPU seconds of running ``commands`` one after the other."""
     cpu0, wall0 = _children_cpu(), time.perf_counter()
-    codes = [subprocess.run(c, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, check=False).returncode
-             for c in commands]
+    codes = [subprocess.run(c, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV,
+                            check=False).returncode for c in commands]
     return time.perf_counter() - wall0, _children_cpu() - cpu0, codes
 
 
-def glslx_command(files: list[Path], workdir: Path) -> list[list[str]]:
-    return [[sys.executable, "-m", "glslx", "check", *(str(p.relative_to(workdir)) for p in files)]]
+def glslx_command(files: list[Path], workdir: Path, *options: str) -> list[list[str]]:
+    return [[sys.executable, "-m", "glslx", "check", *options, *(str(p.relative_to(workdir)) for p in files)]]
+
+
+def _output(command: list[str], cwd: Path) -> tuple[int, bytes, bytes]:
+    run = subprocess.run(command, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV, check=False)
+    return run.returncode, run.stdout, run.stderr
 
 
 def glslang_commands(files: list[Path], workdir: Path) -> list[list[str]]:
@@ -99,17 +114,24 @@ def glslang_commands(files: list[Path], workdir: Path) -> list[list[str]]:
 
 
 def paired(files: list[Path], workdir: Path) -> dict:
-    """``REPEATS`` paired whole-process runs of both tools over ``files``."""
+    """``REPEATS`` paired whole-process runs of glslx cold, glslx warm and
+    glslangValidator over ``files``."""
     env_ok = {0, 1}
     runs = defaultdict(list)
-    ours, theirs = glslx_command(files, workdir), glslang_commands(files, workdir)
-    _timed(ours, workdir)  # byte code and the file cache warm, as after a first run
+    cold = glslx_command(files, workdir, "--no-cache", "-j", "1")
+    warm = glslx_command(files, workdir)
+    theirs = glslang_commands(files, workdir)
+    _timed(cold, workdir)  # byte code and the file cache warm, as after a first run
+    first = _output(warm[0], workdir)  # fills the results cache
+    if first != _output(cold[0], workdir) or first != _output(warm[0], workdir):
+        raise SystemExit("glslx check: the warm run's output differs from the cold run's")
     for _ in range(REPEATS):
-        wall, cpu, codes = _timed(ours, workdir)
-        if not set(codes) <= env_ok:
-            raise SystemExit(f"glslx check exited {codes}: the benchmark measures a failed run")
-        runs["glslx_wall"].append(wall)
-        runs["glslx_cpu"].append(cpu)
+        for name, command in (("glslx", cold), ("glslx_warm", warm)):
+            wall, cpu, codes = _timed(command, workdir)
+            if not set(codes) <= env_ok:
+                raise SystemExit(f"glslx check exited {codes}: the benchmark measures a failed run")
+            runs[f"{name}_wall"].append(wall)
+            runs[f"{name}_cpu"].append(cpu)
         wall, cpu, _ = _timed(theirs, workdir)
         runs["glslang_wall"].append(wall)
         runs["glslang_cpu"].append(cpu)
@@ -117,8 +139,11 @@ def paired(files: list[Path], workdir: Path) -> dict:
     for key, values in runs.items():
         result[key] = {"median": round(statistics.median(values), 4), "min": round(min(values), 4),
                        "max": round(max(values), 4)}
-    result["cpu_ratio"] = round(result["glslx_cpu"]["median"] / result["glslang_cpu"]["median"], 2)
-    result["wall_ratio"] = round(result["glslx_wall"]["median"] / result["glslang_wall"]["median"], 2)
+    for name in ("glslx", "glslx_warm"):
+        prefix = "" if name == "glslx" else "warm_"
+        result[f"{prefix}cpu_ratio"] = round(result[f"{name}_cpu"]["median"] / result["glslang_cpu"]["median"], 2)
+        result[f"{prefix}wall_ratio"] = round(result[f"{name}_wall"]["median"] / result["glslang_wall"]["median"], 2)
+    result["warm_output_identical"] = True
     return result
 
 
@@ -211,9 +236,15 @@ def main() -> None:
                         help="measure one corpus only (default: both)")
     options = parser.parse_args()
     REPEATS = options.repeats
+    import compileall
+
+    compileall.compile_dir(str(ROOT / "glslx"), quiet=1)  # byte code, as a wheel install compiles it
     if shutil.which("glslangValidator") is None:
         raise SystemExit("glslangValidator is not installed (Debian package glslang-tools)")
-    results = {}
+    out = Path(__file__).parent / "results"
+    previous = out / "check_repo.json"
+    # One corpus at a time (--corpus) keeps the other's last figures.
+    results = json.loads(previous.read_text()) if options.corpus != "all" and previous.exists() else {}
     with tempfile.TemporaryDirectory() as tmp:
         for name, collect in (("real-world-style", collect_large), ("piglit", collect_piglit)):
             if options.corpus not in ("all", name):
@@ -223,7 +254,7 @@ def main() -> None:
             results[name] = measure(name, collect(workdir), workdir)
     results["python"] = platform.python_version()
     results["cpus"] = os.cpu_count()
-    out = Path(__file__).parent / "results"
+    results["load"] = round(os.getloadavg()[0], 1)
     out.mkdir(exist_ok=True)
     (out / "check_repo.json").write_text(json.dumps(results, indent=2) + "\n")
     write_results_section("check_repo", render_markdown(results))
@@ -238,20 +269,24 @@ def render_markdown(results: dict) -> str:
     text = [
         "## `glslx check` on a repository of shaders (`benchmarks/check_repo.py`)\n\n",
         "Whole processes, paired in one run, median (min-max) of "
-        f"{REPEATS}: `python -m glslx check FILE...` (one process, rules and linking on, default output) "
+        f"{REPEATS}: cold = `python -m glslx check --no-cache -j 1 FILE...` (one process, rules and linking on, "
+        "default output); warm = `python -m glslx check FILE...` again with its results cache filled and "
+        "nothing changed (output checked byte-identical to the cold run's); "
         f"against `glslangValidator` in batches of {BATCH} files on the same files. "
         f"real-world-style = `corpus/large` laid out as {COPIES} directories of its programs; "
         "piglit = every shader of the glsl-1.10 trees.\n\n",
-        "| corpus | files | lines | lines/file | glslx CPU s | glslang CPU s | CPU ratio | glslx wall s "
-        "| glslang wall s | wall ratio | rules' share |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        "| corpus | files | lines | lines/file | glslx cold CPU s | glslx warm CPU s | glslang CPU s "
+        "| cold CPU ratio | warm CPU ratio | cold wall ratio | warm wall ratio | rules' share |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
     ]
     corpora = [name for name in ("real-world-style", "piglit") if name in results]
     for name in corpora:
         r = results[name]
         text.append(
             f"| {name} | {r['files']} | {r['lines']:,} | {r['lines_per_file']} | {_spread(r['glslx_cpu'])} "
-            f"| {_spread(r['glslang_cpu'])} | **{r['cpu_ratio']}x** | {_spread(r['glslx_wall'])} "
-            f"| {_spread(r['glslang_wall'])} | {r['wall_ratio']}x | {100 * r['rules_share']:.0f} % |\n")
+            f"| {_spread(r['glslx_warm_cpu'])} | {_spread(r['glslang_cpu'])} | **{r['cpu_ratio']}x** "
+            f"| **{r['warm_cpu_ratio']}x** | {r['wall_ratio']}x | {r['warm_wall_ratio']}x "
+            f"| {100 * r['rules_share']:.0f} % |\n")
     for name in corpora:
         r = results[name]
         text.append(f"\nPhases on {name} (in-process, {r['total_seconds']} s in all):\n\n"
@@ -259,7 +294,9 @@ def render_markdown(results: dict) -> str:
         for phase, entry in sorted(r["phases"].items(), key=lambda item: -item[1]["seconds"]):
             rate = f"{entry['lines_per_s']:,}" if entry["lines_per_s"] else "-"
             text.append(f"| {phase} | {entry['seconds']} | {rate} | {100 * entry['share']:.1f} % |\n")
-    text.append(f"\nPython {results['python']}, {results['cpus']} CPUs.\n")
+    text.append(f"\nPython {results['python']}, {results['cpus']} CPUs (shared; load average "
+                f"{results.get('load', '?')} at the end). Command: `.venv/bin/python benchmarks/check_repo.py "
+                f"--repeats {REPEATS}`.\n")
     return "".join(text)
 
 

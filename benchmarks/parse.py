@@ -116,9 +116,9 @@ def cold_start(sample: Path) -> dict[str, float]:
         alone.mkdir()
         for partner in sample.parent.glob(sample.stem + ".*"):
             shutil.copy(partner, alone / partner.name)
-        result = _time_cold(python, [str(script), "check", "--no-summary", str(alone / sample.name)])
+        result = _time_cold(python, [str(script), "check", "--no-cache", "--no-summary", str(alone / sample.name)])
         # ... and where it is, in this checkout, whose pyproject.toml is read for [tool.glslx].
-        in_repo = _time_cold(python, [str(script), "check", "--no-summary", str(sample)])
+        in_repo = _time_cold(python, [str(script), "check", "--no-cache", "--no-summary", str(sample)])
         result["glslx_check_in_repo_ms"] = in_repo["glslx_check_ms"]
         return result
 

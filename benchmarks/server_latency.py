@@ -118,10 +118,34 @@ async def measure() -> dict:
     }
 
 
+#: What a cold start imports, each measured alone in a new process (CPU, min of IMPORT_RUNS).
+IMPORTS = (("bare Python (`-c pass`)", "pass"), ("`import lsprotocol.types`", "import lsprotocol.types"),
+           ("`import pygls.lsp.server`", "import pygls.lsp.server"),
+           ("`import glslx.server.lsp` (all the server imports)", "import glslx.server.lsp"))
+IMPORT_RUNS = 5
+
+
+def import_costs() -> list[tuple[str, float]]:
+    import subprocess
+
+    out = []
+    for label, code in IMPORTS:
+        subprocess.run([sys.executable, "-c", code], env=ENV, check=True)  # byte code written
+        times = []
+        for _ in range(IMPORT_RUNS):
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            subprocess.run([sys.executable, "-c", code], env=ENV, check=True)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            times.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
+        out.append((label, min(times)))
+    return out
+
+
 def main() -> None:
     with tempfile.TemporaryDirectory(prefix="glslx-pycache-") as cache:
         ENV["PYTHONPYCACHEPREFIX"] = cache
         r = asyncio.run(measure())
+        imports = import_costs()
     body = (
         "## Language server latency (`benchmarks/server_latency.py`)\n\n"
         f"The lecture program (`corpus/lambert/lambert.vert`, `lambert.frag` linked from disk), pygls's client "
@@ -134,9 +158,14 @@ def main() -> None:
         f"| change round trip, debounce {DEBOUNCE_S * 1000:.0f} ms ({CHANGES} changes) | "
         f"{ms(r['change_default'])} | {ms(r['change_default_max'])} |\n"
         f"| change round trip, debounce off ({CHANGES} changes) | {ms(r['change_zero'])} | {ms(r['change_zero_max'])} |\n\n"
-        "Goals (issue 16): first diagnostics of a cold server within 1 s, a change within 200 ms. "
-        "Most of a cold start is importing lsprotocol's types (pygls needs them to read a message); "
-        "wall times on a loaded machine are several times the CPU time.\n"
+        "\nWhere a cold start's CPU goes: each import alone in a new process, CPU time (user + system), "
+        f"min of {IMPORT_RUNS}:\n\n| import | CPU (ms) |\n|---|---:|\n"
+        + "".join(f"| {label} | {ms(seconds)} |\n" for label, seconds in imports)
+        + "\nGoals (issue 16): first diagnostics of a cold server within 1 s, a change within 200 ms. "
+        "Most of a cold start is importing lsprotocol's types: pygls needs them to read the first message, "
+        "and building its attrs classes is the cost (byte code is already cached), so neither lazy imports "
+        "in glslx nor precompiled glslx data reach it; glslx's own imports are the difference between the "
+        "last two rows. Wall times on a loaded machine are several times the CPU time.\n"
     )
     write_results_section("server", body)
     print(body)

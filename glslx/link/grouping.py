@@ -94,9 +94,10 @@ def group_files(
         directory, base = os.path.split(path)
         key = ("stem", _key(directory or os.curdir), stem_of(base))
         groups.setdefault(key, ProgramFiles(stem_of(base))).given.append(path)
+    listings: dict[str, list[str] | None] = {}  # one directory listing per directory
     for key, group in groups.items():
         if key[0] == "stem" and on_disk:
-            group.partners = _partners_on_disk(group, stage_of, given_keys)
+            group.partners = _partners_on_disk(group, stage_of, given_keys, listings)
     result = list(groups.values())
     if defines_main is not None and resolves is not None:
         result = _join_libraries(result, stage_of, defines_main, resolves)
@@ -135,6 +136,16 @@ def _share_stages(groups: list[ProgramFiles], stage_of: dict[str, str]) -> list[
     # alone is L030, not a reason to borrow).
     supplied = [{stage_of[p] for p in group.given} | {stage for _, stage in group.partners if stage}
                 for group in groups]
+    # Linear in the programs (a directory of thousands of single shaders):
+    # each program's directory once, the programs that have each stage by directory.
+    directories = [_directory(group) for group in groups]
+    having: dict[tuple[str, str], list[int]] = {}
+    for k, other in enumerate(groups):
+        if other.configured:
+            continue
+        for stage in ("vertex", "fragment"):
+            if any(stage_of[p] == stage for p in other.given) or any(s == stage for _, s in other.partners):
+                having.setdefault((directories[k], stage), []).append(k)
     borrowed: dict[int, list[tuple[list[str], list[tuple[str, str]]]]] = {}
     for index, stages in enumerate(supplied):
         if groups[index].configured:
@@ -142,10 +153,7 @@ def _share_stages(groups: list[ProgramFiles], stage_of: dict[str, str]) -> list[
         for stage in ("vertex", "fragment"):
             if stage in stages:
                 continue
-            lenders = [k for k, other in enumerate(groups)
-                       if k != index and not other.configured and _directory(other) == _directory(groups[index])
-                       and (any(stage_of[p] == stage for p in other.given)
-                            or any(s == stage for _, s in other.partners))]
+            lenders = [k for k in having.get((directories[index], stage), ()) if k != index]
             if len(lenders) == 1:
                 lender = groups[lenders[0]]
                 borrowed.setdefault(index, []).append((
@@ -156,10 +164,15 @@ def _share_stages(groups: list[ProgramFiles], stage_of: dict[str, str]) -> list[
         for given, partners in parts:
             group.given.extend(p for p in given if p not in group.given)
             group.partners.extend(p for p in partners if p not in group.partners)
+    # in how many programs each given file is
+    programs_of: dict[str, int] = {}
+    for group in groups:
+        for p in set(group.given):
+            programs_of[p] = programs_of.get(p, 0) + 1
     kept, seen = [], set()
     for index, group in enumerate(groups):
-        elsewhere = {p for k, other in enumerate(groups) if k != index for p in other.given}
-        if index not in borrowed and set(group.given) <= elsewhere and not group.partners:
+        elsewhere = all(programs_of[p] - 1 > 0 for p in set(group.given))  # every file is in another program too
+        if index not in borrowed and elsewhere and not group.partners:
             continue
         files = frozenset(group.given) | frozenset(p for p, _ in group.partners)
         if files in seen:
@@ -167,6 +180,15 @@ def _share_stages(groups: list[ProgramFiles], stage_of: dict[str, str]) -> list[
         seen.add(files)
         kept.append(group)
     return kept
+
+
+def _shader_names_by_stem(names: list[str]) -> dict[str, list[str]]:
+    """The names with a shader extension, sorted, by stem."""
+    out: dict[str, list[str]] = {}
+    for name in sorted(names):
+        if stage_from_filename(name) is not None:
+            out.setdefault(stem_of(name), []).append(name)
+    return out
 
 
 def _configured_program(path: str, config_for) -> Optional[tuple[tuple, str, list[str]]]:
@@ -178,16 +200,23 @@ def _configured_program(path: str, config_for) -> Optional[tuple[tuple, str, lis
     return None
 
 
-def _partners_on_disk(group: ProgramFiles, stage_of: dict[str, str], given_keys: set[str]) -> list[tuple[str, str]]:
+def _partners_on_disk(group: ProgramFiles, stage_of: dict[str, str], given_keys: set[str],
+                      listings: dict | None = None) -> list[tuple[str, str]]:
     first = group.given[0]
     if stage_from_filename(first) is None:
         return []  # `--stage` on an unusual name (or stdin): no stem to pair by
     directory, base = os.path.split(first)
     stem = stem_of(base)
-    try:
-        names = sorted(os.listdir(directory or os.curdir))
-    except OSError:
+    listings = {} if listings is None else listings
+    if directory not in listings:
+        try:
+            listings[directory] = _shader_names_by_stem(os.listdir(directory or os.curdir))
+        except OSError:
+            listings[directory] = None
+    by_stem = listings[directory]
+    if by_stem is None:
         return []
+    names = by_stem.get(stem, ())
     present = {stage_of[path] for path in group.given}
     candidates: dict[str, list[str]] = {}
     for name in names:

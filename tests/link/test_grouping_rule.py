@@ -118,3 +118,26 @@ def test_a_shader_without_main_that_has_a_stem_partner_stays_with_it(tmp_path, c
     status, lines = check(capsys, *files)
     assert status == 1
     assert sorted(line.split(" ")[2] for line in lines) == ["L004", "L030", "L032"]
+
+
+def test_grouping_a_directory_of_many_shaders_is_linear(tmp_path, monkeypatch):
+    """piglit's layout, thousands of single shaders in one directory: the
+    directory is listed once and each program's directory computed once
+    (it was a listing per program and a directory per pair of programs)."""
+    import os
+
+    from glslx.link import grouping
+
+    files = []
+    for index in range(300):
+        name = tmp_path / f"s{index:04d}.{'vert' if index % 3 == 0 else 'frag'}"
+        name.write_text("void main() {}\n")
+        files.append((str(name), "vertex" if index % 3 == 0 else "fragment"))
+    listed, directories = [], []
+    real_listdir, real_directory = os.listdir, grouping._directory
+    monkeypatch.setattr(grouping.os, "listdir", lambda path: listed.append(path) or real_listdir(path))
+    monkeypatch.setattr(grouping, "_directory", lambda group: directories.append(1) or real_directory(group))
+    groups = grouping.group_files(files)
+    assert len(listed) == 1
+    assert len(directories) <= 2 * len(files)
+    assert sorted(p for g in groups for p in g.given) == sorted(p for p, _ in files)

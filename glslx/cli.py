@@ -219,8 +219,8 @@ class _Settings:
         return self.config_for(os.path.join(os.curdir, "-"))
 
     def selection_for(self, path: str):
-        from .rules.runner import full_code_table
         from .rules.selection import Selection, SelectionError, parse_per_file_ignore, per_file_ignore
+        from .rules.selection import code_table as full_code_table  # without the runner: a cached run needs none
 
         table = full_code_table()
         config = self.config_for(path)
@@ -424,7 +424,7 @@ def check_arguments(argv: Sequence[str]) -> argparse.Namespace:
 
 def run_check(args: argparse.Namespace, out=None) -> int:
     from . import output
-    from .rules.runner import full_code_table
+    from .rules.selection import code_table as full_code_table  # without the runner: a cached run needs none
 
     out = out or sys.stdout
     settings = _Settings(args)

@@ -37,6 +37,16 @@ class Unit:
 
 
 @record
+class Report:
+    """A :class:`glslx.rules.runner.FileReport` as kept in the cache (the
+    same fields; unpickling it needs no runner)."""
+
+    path: str
+    diagnostics: list
+    suppressed: int = 0
+
+
+@record
 class UnitResult:
     """The reports of one unit: its given files' (by path), and the partner
     reports with the path of the first given file of the program that first
@@ -44,6 +54,11 @@ class UnitResult:
 
     given: dict
     partners: list  # (report, first given path, position)
+
+
+#: :data:`glslx.rules.runner.CONVENTION_PREFIX` (a test keeps them equal): a
+#: run served from the cache does not import the runner.
+CONVENTION_PREFIX = "convention:"
 
 
 def default_jobs() -> int:
@@ -183,7 +198,8 @@ class UnitRunner:
         for group in groups:
             for position, (path, _) in enumerate(group.partners):
                 first_group.setdefault(path, (group.given[0] if group.given else "", position))
-        for report in reports:
+        for found in reports:
+            report = Report(found.path, found.diagnostics, found.suppressed)
             if report.path in given_paths and report.path not in given:
                 given[report.path] = report
             else:
@@ -313,12 +329,12 @@ def check_in_units(inputs, args, settings, common: dict) -> list:
     """:func:`glslx.rules.runner.check_files` on ``inputs`` under the
     command line ``args``, unit by unit: from the cache when the command
     line asked for it, in ``args.jobs`` processes."""
-    from .rules.runner import CONVENTION_PREFIX, check_files
-
     units = plan(inputs, link=common["link"], one_program=common["one_program"], config_for=common["config_for"],
                  single_prefix=CONVENTION_PREFIX)
 
     def check(unit_inputs, groups_out):
+        from .rules.runner import check_files  # imported only when something is checked
+
         return check_files(unit_inputs, settings.selection_for, groups_out=groups_out, **common)
 
     cache = _results_cache(args, settings)

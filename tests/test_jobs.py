@@ -56,3 +56,30 @@ def test_shader_test_with_jobs_reports_in_the_order_given(tmp_path, capsys):
     assert strip == [[part for part in row.split(",") if "seconds" not in part and "time" not in part]
                      for row in rows["3"]]
     assert len(rows["1"]) == 5 and '"fail"' in rows["1"][0] and '"pass"' in rows["1"][1]
+
+
+def test_the_convention_prefix_is_the_runners():
+    from glslx import jobs
+    from glslx.rules import runner
+
+    assert jobs.CONVENTION_PREFIX == runner.CONVENTION_PREFIX
+
+
+def test_a_run_served_from_the_cache_does_not_import_the_checker(tmp_path):
+    """A warm re-run reads its reports: the runner, the front end and the
+    rules stay unimported (start-up, issue 14)."""
+    import os
+    import subprocess
+    import sys
+
+    (tmp_path / "a.frag").write_text("uniform bool flag;\nvoid main() { gl_FragColor = vec4(float(flag)); }\n")
+    env = {k: v for k, v in os.environ.items() if k != "GLSLX_NO_CACHE"}
+    code = ("import sys\nfrom glslx.cli import main\ncode = main(['check', 'a.frag'])\n"
+            "print(sorted(m for m in sys.modules if m.startswith(('glslx.rules.runner', 'glslx.syntax.parser', "
+            "'glslx.semantic', 'glslx.link.program'))))\nsys.exit(code)")
+    first = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True)
+    second = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert first.returncode == second.returncode == 1
+    assert "glslx.rules.runner" in first.stdout.splitlines()[-1]
+    assert second.stdout.splitlines()[-1] == "[]"
+    assert "W007" in second.stdout

@@ -202,9 +202,29 @@ def _undefine_for(source: str, appended: str) -> str:
     the generated ``void main()`` into a macro call.  The generated code
     comes after all of the source, so the source is unaffected (predefined
     ``GL_``/``__`` names cannot be undefined and are not user macros)."""
-    used = set(_IDENTIFIER.findall(appended))
+    used = set(_IDENTIFIER.findall(appended)) | _GLSLANG_APPENDS
     names = sorted({m for m in _DEFINE.findall(source) if m in used and not m.startswith(("GL_", "__"))})
     return "".join(f"#undef {name}\n" for name in names)
+
+
+#: names that glslangValidator's own text after the shader's spells: a
+#: source that leaves ``int`` defined as a macro gets "syntax error,
+#: unexpected INTCONSTANT" at the end of its input there (Mesa compiles it;
+#: GLSL 1.10 §3.3 lets a macro take any identifier's name), so a translation
+#: ends with ``#undef int``.
+_GLSLANG_APPENDS = frozenset({"int"})
+
+
+def _closing_undefines(stage: StageContext, edits: list) -> list:
+    """The ``#undef`` lines of :func:`_undefine_for` at the end of a stage
+    that gets no generated ``main`` (which writes its own before it)."""
+    end = len(stage.text)
+    if any(e.span.start == end == e.span.end for e in edits):
+        return []
+    lines = _undefine_for(stage.text, "")
+    if not lines:
+        return []
+    return [Edit(Span(end, end), ("" if stage.text.endswith(("\n", "\r")) else "\n") + lines)]
 
 
 def header_text(stage: StageContext) -> str:
@@ -223,6 +243,7 @@ def finish(stage: StageContext) -> str:
     edits += macro_and_inactive_edits(stage)
     edits += prologue_edits(stage)
     edits += epilogue_edits(stage)
+    edits += _closing_undefines(stage, edits)
     header = header_text(stage)
     if header:
         edits.insert(0, Edit(Span(stage.header_at, stage.header_at), header))

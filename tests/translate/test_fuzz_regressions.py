@@ -356,3 +356,27 @@ def test_invariant_statement_on_a_fragment_input_is_accepted_in_330():
     # accepts it in 3.30 and 4.10, as the declaration form `invariant in`
     src = "#version 330\nin vec4 x;\ninvariant x;\nout vec4 c;\nvoid main() { c = x; }\n"
     assert _codes(src) == []
+
+
+# -- a macro named `int` left defined at the end (glslangValidator's own text after the shader uses it) --
+@pytest.mark.parametrize("target", TARGETS)
+@pytest.mark.parametrize("epilogue", [False, True], ids=["plain", "with-generated-main"])
+def test_macro_named_int_is_undefined_at_the_end_of_the_translation(target, epilogue):
+    body = "gl_FrontColor = gl_Color; " if epilogue else ""
+    src = (f"void main()\n{{\n  int i = 1;\n  {body}gl_Position = gl_Vertex * float(i);\n"
+           "#define int 1 \\\n + 2\n}\n")
+    assert _codes(src, "vertex") == []
+    out = _linked({"a.vert": src, "a.frag": "void main() { gl_FragColor = gl_Color; }\n"}, target)["a.vert"]
+    assert out.rstrip().endswith("}") if epilogue else out.rstrip().endswith("#undef int")
+    assert "#undef int\n" in out
+
+
+# -- a backslash before a lone carriage return (glslang: a line continuation, even in a comment) --------
+@pytest.mark.parametrize("target", TARGETS)
+def test_backslash_before_a_lone_carriage_return_in_a_comment_goes(target):
+    src = ("\ufeffvarying vec4 color;\runiform vec4 arg0;\r/* a comment \\\r */\rvoid main()\r{\r"
+           "  gl_Position = gl_Vertex;\r  color = arg0;\r}\r")
+    assert not [d.code for d in check(src, stage="vertex", link=False) if d.is_error]
+    out = _linked({"a.vert": src, "a.frag": "varying vec4 color;\nvoid main() { gl_FragColor = color; }\n"},
+                  target)["a.vert"]
+    assert ("\\" in out) == (target in ("450 core", "300 es"))  # where line continuation exists

@@ -55,7 +55,10 @@ from ..edits import insertion
 from .version import leading_comments_end
 from ...source import Span
 
-_EOL = re.compile(r"\r?\n")
+# GLSL 1.10 §3.1: lines "are terminated by carriage-return or line-feed";
+# glslang splices a backslash before a lone carriage return too (glslx's
+# front end ends lines at line-feeds only)
+_EOL = re.compile(r"\r\n?|\n")
 _EXTRA_AFTER = {"endif": 0, "else": 0, "ifdef": 1, "ifndef": 1, "undef": 1}
 _WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|[0-9][A-Za-z0-9_]*|\S")
 

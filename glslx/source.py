@@ -157,6 +157,10 @@ class SourceFile:
         if self._line_starts is None:
             starts = [0]
             text = self.text
+            if "\r" in text:  # a lone carriage return ends a line too (GLSL 1.10 §3.1)
+                from .syntax.pp_lexer import lone_carriage_returns_as_newlines  # noqa: PLC0415
+
+                text = lone_carriage_returns_as_newlines(text)
             find = text.find
             i = find("\n")
             while i != -1:

@@ -27,7 +27,7 @@ from . import pp_directives, pp_include
 from .pp_conditionals import ConditionalStack
 from .pp_expr import ExprError, evaluate
 from .pp_extensions import supported_extensions
-from .pp_lexer import TOKEN, Splicer, Tok, find_identifiers, tokenize_text
+from .pp_lexer import TOKEN, Splicer, Tok, find_identifiers, lone_carriage_returns_as_newlines, tokenize_text
 from .pp_macros import Expander, LimitExceeded, Macro
 from .preprocessed import ExtensionDirective, Piece, Pragma, Preprocessed
 
@@ -201,7 +201,7 @@ def preprocess(
 class _Preprocessor:
     def __init__(self, source, defines, limits, default_version, stage):
         self.source = source
-        self.splicer = Splicer(source.text)
+        self.splicer = Splicer(lone_carriage_returns_as_newlines(source.text))
         self.text = self.splicer.text
         self.limits = limits
         self.sink = DiagnosticSink(source, limit=limits.max_diagnostics)

@@ -380,3 +380,20 @@ def test_backslash_before_a_lone_carriage_return_in_a_comment_goes(target):
     out = _linked({"a.vert": src, "a.frag": "varying vec4 color;\nvoid main() { gl_FragColor = color; }\n"},
                   target)["a.vert"]
     assert ("\\" in out) == (target in ("450 core", "300 es"))  # where line continuation exists
+
+
+# -- a lone carriage return ends a line comment and a directive (GLSL 1.10 §3.1, glslang) -------------------
+@pytest.mark.parametrize("target", TARGETS)
+def test_lone_carriage_return_ends_a_line_comment_and_a_directive(target):
+    src = ("const vec4 v = vec4(0., 1., 0., 1.);\r\rvoid main()\r{\r\tgl_FragColor = v;\r"
+           "\tif (gl_FragCoord.x >= 1.0)\r\t\treturn;  // every second pixel\r#define W vec4(1.0)\r"
+           "\tgl_FragColor = W - v;\r}\r")
+    assert _codes(src) == []
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert "// every second pixel\r#define W vec4(1.0)\r" in out
+
+
+def test_lone_carriage_returns_count_lines_in_diagnostics():
+    src = "void main()\r{\r  gl_FragColor = vec4(1.0)\r}\r"
+    (d,) = check(src, stage="fragment")
+    assert d.code == "S001" and d.location().line == 4

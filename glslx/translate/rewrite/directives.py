@@ -53,6 +53,7 @@ import re
 from ..context import ProgramContext, StageContext
 from ..edits import insertion
 from .version import leading_comments_end
+from ...syntax.pp_lexer import lone_carriage_returns_as_newlines
 from ...source import Span
 
 # GLSL 1.10 §3.1: lines "are terminated by carriage-return or line-feed";
@@ -182,7 +183,8 @@ def _tokens(text: str, start: int, end: int, comments, continuations):
 
 def directives(stage: StageContext, program: ProgramContext) -> None:
     text = stage.text
-    continuations, comments, lines, odd_spaces = scan(text)
+    # a lone carriage return ends a line (same length: the offsets hold)
+    continuations, comments, lines, odd_spaces = scan(lone_carriage_returns_as_newlines(text))
     if text.startswith("\ufeff"):
         stage.replace(Span(0, 1), "")
     for offset in odd_spaces:

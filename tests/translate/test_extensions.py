@@ -99,3 +99,24 @@ def test_extension_without_a_target_equivalent_is_m004(source, target, what):
     assert not result.ok
     found = [d for d in result.diagnostics if d.code == "M004"]
     assert found and what in found[0].message, [f"{d.code} {d.message}" for d in result.diagnostics]
+
+
+@pytest.mark.parametrize("target", ["330 core", "300 es"])
+def test_a_version_line_the_source_lacked_goes_above_its_extension_lines(target, tmp_path):
+    """GLSL 1.10 §3.3: "The #version directive must occur in a shader before
+    anything else, except for comments and white space"; the generated
+    declarations still go after the ``#extension`` lines the translation
+    keeps (here the include directive's, which the engine expands)."""
+    from glslx.source_options import SourceOptions
+
+    (tmp_path / "tint.glsl").write_text("vec4 tint() { return vec4(0.5); }\n")
+    source = ("// a shader without #version\n#extension GL_GOOGLE_include_directive : require\n"
+              '#include "tint.glsl"\nvoid main() { gl_FragColor = tint(); }\n')
+    options = SourceOptions(include_dirs=(str(tmp_path),))
+    result = translate({"a.frag": source}, target, options=options)
+    assert result.ok, [d.message for d in result.diagnostics if d.is_error]
+    lines = result.sources["a.frag"].splitlines()
+    version = next(i for i, line in enumerate(lines) if line.startswith("#version"))
+    extension = next(i for i, line in enumerate(lines) if line.startswith("#extension"))
+    declared = next(i for i, line in enumerate(lines) if "glx_FragColor;" in line)
+    assert version < extension < declared

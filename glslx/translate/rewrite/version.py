@@ -55,15 +55,22 @@ def _past_extension_directives(stage: StageContext) -> None:
     non-preprocessor tokens" (GLSL 1.10 §3.3 likewise expects them first),
     so a directive the translation keeps must stay above them."""
     text = stage.text
+    first_at = stage.header_at
     for directive in sorted(stage.pp.extensions, key=lambda d: d.span.start):
         start = directive.span.start
         if start < stage.header_at:
             continue
         between = [ln.strip() for ln in text[stage.header_at:start].splitlines()]
         if any(ln and not ln.startswith(("#", "//")) for ln in between):
-            return
+            break
         end = _line_end(text, start)
         stage.header_at = len(text) if end < 0 else end + 1
+    if stage.header_at != first_at and stage.prefix.strip():
+        # the #version line the source lacked stays where it was written, above
+        # the #extension lines: "The #version directive must occur in a shader
+        # before anything else, except for comments and white space" (GLSL 1.10 §3.3)
+        stage.edits.append(insertion(first_at, stage.prefix))
+        stage.prefix = ""
 
 
 def _set_version(stage: StageContext, program: ProgramContext) -> None:

@@ -12,8 +12,22 @@ formats that want bytes.
 
 from __future__ import annotations
 
+import re
+
 import bisect
 from .records import field, record
+
+
+_LONE_CR = re.compile(r"\r(?!\n)")
+
+
+def lone_carriage_returns_as_newlines(text: str) -> str:
+    """``text`` with each carriage return that no line-feed follows read as
+    a line-feed (same length, so offsets stay).  GLSL 1.10 §3.1: lines "are
+    terminated by carriage-return or line-feed.  If both are used together,
+    it will count as only a single line termination" (glslang agrees: a
+    ``//`` comment or a directive ends at a lone carriage return)."""
+    return _LONE_CR.sub("\n", text) if "\r" in text else text
 
 
 @record(frozen=True, slots=True)
@@ -158,8 +172,6 @@ class SourceFile:
             starts = [0]
             text = self.text
             if "\r" in text:  # a lone carriage return ends a line too (GLSL 1.10 §3.1)
-                from .syntax.pp_lexer import lone_carriage_returns_as_newlines  # noqa: PLC0415
-
                 text = lone_carriage_returns_as_newlines(text)
             find = text.find
             i = find("\n")

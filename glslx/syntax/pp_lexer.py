@@ -94,18 +94,6 @@ def tokenize_text(text: str) -> list[Tok]:
 
 
 _SPLICE = re.compile(r"\\\r?\n")
-_LONE_CR = re.compile(r"\r(?!\n)")
-
-
-def lone_carriage_returns_as_newlines(text: str) -> str:
-    """``text`` with each carriage return that no line-feed follows read as
-    a line-feed (same length, so offsets stay).  GLSL 1.10 §3.1: lines "are
-    terminated by carriage-return or line-feed.  If both are used together,
-    it will count as only a single line termination" (glslang agrees: a
-    ``//`` comment or a directive ends at a lone carriage return)."""
-    return _LONE_CR.sub("\n", text) if "\r" in text else text
-
-
 class Splicer:
     """Removes backslash-newline and maps spliced offsets back to the file."""
 

@@ -28,7 +28,8 @@ from . import pp_directives, pp_include
 from .pp_conditionals import ConditionalStack
 from .pp_expr import ExprError, evaluate
 from .pp_extensions import supported_extensions
-from .pp_lexer import TOKEN, Splicer, Tok, find_identifiers, lone_carriage_returns_as_newlines, tokenize_text
+from ..source import lone_carriage_returns_as_newlines
+from .pp_lexer import TOKEN, Splicer, Tok, find_identifiers, tokenize_text
 from .pp_macros import Expander, LimitExceeded, Macro
 from .preprocessed import ExtensionDirective, Piece, Pragma, Preprocessed
 

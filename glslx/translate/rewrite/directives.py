@@ -53,7 +53,7 @@ import re
 from ..context import ProgramContext, StageContext
 from ..edits import insertion
 from .version import leading_comments_end
-from ...syntax.pp_lexer import lone_carriage_returns_as_newlines
+from ...source import lone_carriage_returns_as_newlines
 from ...source import Span
 
 # GLSL 1.10 §3.1: lines "are terminated by carriage-return or line-feed";

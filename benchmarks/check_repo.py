@@ -152,9 +152,13 @@ def phases(files: list[Path]) -> dict[str, float]:
     process, with the calls the command makes: the front end per file, the
     enabled rules on each file without errors, the linker per program."""
     from glslx.diagnostics import Severity  # noqa: F401  (the check path's imports, loaded before timing)
+    from glslx.frontend import (
+        FrontEnd,  # noqa: I001
+        front_end_bytes,
+    )
     from glslx.link import link
-    from glslx.program import Program
     from glslx.link.grouping import group_files
+    from glslx.program import Program
     from glslx.rules.context import RuleContext
     from glslx.rules.registry import all_rules
     from glslx.semantic import analyze
@@ -162,9 +166,6 @@ def phases(files: list[Path]) -> dict[str, float]:
     from glslx.stages import stage_from_filename
     from glslx.syntax.parser import parse
     from glslx.syntax.preprocess import preprocess
-    from glslx.frontend import FrontEnd  # noqa: I001
-
-    from glslx.frontend import front_end_bytes
 
     front_end_bytes(str(files[0]), files[0].read_bytes())  # tables built once, as in the command
     seconds: dict[str, float] = defaultdict(float)

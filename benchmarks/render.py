@@ -116,8 +116,8 @@ def _bench_pairs(size: int, ctx):
         method = METHODS[name]
         draws = draw_list(scene, method)  # vertex arrays prepared once, as an application would
         interp, gl = InterpreterRenderer(method, np.float32), GLRenderer(method, ctx)
-        yield (label, f"bench method {name}", triangles, lambda r=interp: r.frame(scene, draws),
-               lambda r=gl: r.frame(scene, draws), gl.close)
+        yield (label, f"bench method {name}", triangles, lambda r=interp, d=draws: r.frame(scene, d),
+               lambda r=gl, d=draws: r.frame(scene, d), gl.close)
 
 
 def measure(interp_frames: int, gl_frames: int, size: int, profile_top: int = 0, scenes=SCENES,

@@ -29,8 +29,8 @@ import asyncio
 import os
 import resource
 import statistics
-import tempfile
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -41,9 +41,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).parent))
 
+from parse import write_results_section  # noqa: E402
+
 from glslx.server.documents import path_to_uri  # noqa: E402
 from glslx.server.lsp import DEBOUNCE_S  # noqa: E402
-from parse import write_results_section  # noqa: E402
 
 PROGRAM = ROOT / "corpus" / "lambert" / "lambert.vert"
 COLD_RUNS = 5

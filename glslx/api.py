@@ -61,7 +61,7 @@ def check(sources, path: str | None = None, stage: str | None = None, options=No
     >>> [d.code for d in check("precision mediump float; void main() { gl_FragColor = vec4(1.0); }", stage="fragment")]
     ['P080']
     """
-    from .cli import UsageError, CheckSettings, check_arguments, check_inputs
+    from .cli import CheckSettings, UsageError, check_arguments, check_inputs
     from .stages import ALIASES, stage_from_filename
 
     if isinstance(sources, str):

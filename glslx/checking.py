@@ -24,10 +24,10 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Sequence
-from .records import field, record
 
 from .diagnostics import Diagnostic, relocate, sort_key
 from .program import Program, read_shader_bytes
+from .records import field, record
 from .rules.context import run_rules
 from .rules.registry import all_rules
 from .rules.selection import FileSelection, Selection, code_table

@@ -25,7 +25,6 @@ from collections.abc import Sequence
 from .about import __version__
 from .config import OUTPUT_FORMATS
 from .stages import ALIASES, stage_from_filename
-
 from .usage import EXIT_CLEAN, EXIT_FINDINGS, EXIT_USAGE, UsageError  # noqa: F401 - re-exported
 
 
@@ -332,8 +331,8 @@ def _inputs(args: argparse.Namespace, settings: "_Settings | None" = None,
 def _convention_stage(path: str, data: bytes) -> str | None:
     """``convention:NAME`` for a whole program in one file (see
     :mod:`glslx.conventions`), else None."""
-    from .conventions import convention_for
     from .checking import CONVENTION_PREFIX
+    from .conventions import convention_for
 
     convention = convention_for(path, data.decode("utf-8", errors="surrogateescape"))
     return CONVENTION_PREFIX + convention.name if convention else None
@@ -355,8 +354,8 @@ def _variants(args, config, inputs, source_options) -> tuple[list, list]:
     if args.all_configurations:
         texts = [data.decode("utf-8", errors="surrogateescape") for _, data, _ in inputs]
         given = {name for path, _, _ in inputs for name, _ in source_options.for_path(path).defines}
-        from .conventions import named
         from .checking import CONVENTION_PREFIX
+        from .conventions import named
 
         given |= {name for _, _, stage in inputs if stage.startswith(CONVENTION_PREFIX)
                   for build in named(stage[len(CONVENTION_PREFIX):]).builds for name, _ in build.defines}
@@ -440,8 +439,8 @@ def run_check(args: argparse.Namespace, out=None) -> int:
     floor = _severity_floor(args.fail_on or global_config.fail_on or "warning")
     fix_outcome = None
     if args.fix or args.fix_only or args.diff:
-        from .fix.cli import apply_and_write
         from .checking import check_files
+        from .fix.cli import apply_and_write
 
         common = _check_options(args, settings)["common"]
 
@@ -513,8 +512,8 @@ def run_rule(args: argparse.Namespace, out=None) -> int:
     rule's from its module, every other code's from
     :mod:`glslx.code_pages`); ``--all`` prints every page."""
     from . import code_pages
-    from .rules.registry import all_rules, rule_for
     from .checking import full_code_table
+    from .rules.registry import all_rules, rule_for
     from .rules.selection import unknown_message
 
     out = out or sys.stdout

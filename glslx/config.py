@@ -36,6 +36,7 @@ these rules raises :class:`ConfigError` (the command line exits 2).
 from __future__ import annotations
 
 import os
+
 from .records import record
 
 OUTPUT_FORMATS = ("full", "concise", "json", "json-lines", "sarif", "github")

@@ -12,8 +12,8 @@ Two renderings: :func:`render_full` (source snippet with carets) and
 from __future__ import annotations
 
 import enum
-from .records import field, record
 
+from .records import field, record
 from .source import SourceFile, Span
 
 

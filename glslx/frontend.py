@@ -12,11 +12,10 @@ Input bounds (hostile input gets a diagnostic, not a traceback):
 
 from __future__ import annotations
 
-from .records import field, record
-
 import re
 
 from .diagnostics import Diagnostic, DiagnosticSink, Severity
+from .records import field, record
 from .source import SourceFile, Span
 from .syntax.preprocess import preprocess
 from .syntax.preprocessed import Preprocessed

@@ -119,7 +119,7 @@ def plan(inputs: Sequence[tuple[str, bytes, str]], *, link: bool, one_program: b
 def _partner_candidates(paths: Sequence[str]) -> list:
     """``(path, digest)`` of every shader file in the directories of
     ``paths`` with the stem of one of them: what the linker may read from disk."""
-    from .cache import read_bytes, digest
+    from .cache import digest, read_bytes
     from .stages import stage_from_filename, stem_of
 
     stems: dict[str, set] = {}

@@ -13,6 +13,7 @@ formats that want bytes.
 from __future__ import annotations
 
 import bisect
+
 from .records import field, record
 
 

@@ -27,10 +27,10 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
-from .codes import declare
-from .records import field, record
 
+from .codes import declare
 from .diagnostics import Diagnostic, Severity
+from .records import field, record
 from .source import SourceFile, Span
 
 CODES: dict[str, tuple[str, str]] = declare(__name__, {

@@ -32,10 +32,11 @@ against everything, so one error does not cascade.
 
 from __future__ import annotations
 
-from .records import field, record
 from enum import Enum
 from functools import lru_cache
 from typing import TYPE_CHECKING, Optional
+
+from .records import field, record
 
 if TYPE_CHECKING:
     from .version import Version

@@ -36,8 +36,8 @@ def _cli(capsys, files: list[str]) -> list[dict]:
 def _api(diagnostics) -> list[dict]:
     """The API's findings as the json format writes them (every field: code,
     severity, message, path, spans, labels, help, fix)."""
-    from glslx.output.base import OutputContext, record
     from glslx.checking import full_code_table
+    from glslx.output.base import OutputContext, record
 
     context = OutputContext(table=full_code_table())
     return json.loads(json.dumps([record(d, context) for d in diagnostics]))

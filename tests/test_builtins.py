@@ -9,14 +9,33 @@ import pytest
 
 from glslx import builtins
 from glslx.builtins import (
-    STRUCTS, Access, Stage, all_overloads, all_signatures, builtin_function_names,
-    constant_value, constants_for, is_builtin_function_name, is_builtin_variable_name,
-    is_constant_foldable, lookup_functions, lookup_variable, variables_for,
+    STRUCTS,
+    Access,
+    Stage,
+    all_overloads,
+    all_signatures,
+    builtin_function_names,
+    constant_value,
+    constants_for,
+    is_builtin_function_name,
+    is_builtin_variable_name,
+    is_constant_foldable,
+    lookup_functions,
+    lookup_variable,
+    variables_for,
 )
 from glslx.builtins import functions as functions_module
 from glslx.builtins.signatures import expand_signature, parse_signature
 from glslx.types import (
-    FLOAT, INT, MAT2, VEC2, VEC3, VEC4, ArrayType, matrix_of, type_by_name,
+    FLOAT,
+    INT,
+    MAT2,
+    VEC2,
+    VEC3,
+    VEC4,
+    ArrayType,
+    matrix_of,
+    type_by_name,
 )
 from glslx.version import ESSL_100, GLSL_110, GLSL_120, Version
 

@@ -219,9 +219,9 @@ def test_units_give_the_order_of_one_run_over_all_files(workdir, capsys):
     """Partner reports (files read from disk that a link finding points into)
     come in the order of one check_files run over everything, even when the
     directories are given interleaved."""
-    from glslx.cli import _Settings, _check_options, check_arguments
-    from glslx.jobs import check_in_units
     from glslx.checking import check_files
+    from glslx.cli import _check_options, _Settings, check_arguments
+    from glslx.jobs import check_in_units
 
     for name in ("x", "y"):
         (workdir / name).mkdir()

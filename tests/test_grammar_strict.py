@@ -8,9 +8,7 @@ the grammar itself (see the header of grammar/glsl.lark).
 
 from __future__ import annotations
 
-
 import lark
-import pytest
 from lark.lexer import Lexer
 
 from glslx.resources import grammar_bytes

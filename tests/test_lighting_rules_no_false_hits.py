@@ -8,13 +8,13 @@ from pathlib import Path
 
 import pytest
 
+from glslx.checking import check_files
 from glslx.frontend import front_end_bytes
 from glslx.link import link
-from glslx.program import Program
 from glslx.piglit import piglit_root, shader_tests
-from glslx.rules.registry import all_rules
-from glslx.checking import check_files
+from glslx.program import Program
 from glslx.rules.context import run_rules
+from glslx.rules.registry import all_rules
 from glslx.rules.selection import Selection
 
 CODES = {"W008", "W009", "W010", "L007"}

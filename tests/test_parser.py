@@ -18,12 +18,12 @@ from glslx.ast import nodes as n
 from glslx.ast.compare import dump, structurally_equal
 from glslx.ast.printer import print_unit
 from glslx.ast.visit import NodeVisitor, iter_children, walk
+from glslx.piglit import piglit_root
 from glslx.source import SourceFile
 from glslx.syntax import parser as parser_module
 from glslx.syntax.parser import CODES, MAX_NESTING, parse, parse_text
 from glslx.syntax.preprocess import preprocess
 from glslx.version import Version
-from glslx.piglit import piglit_root
 
 PIGLIT = piglit_root() or Path("piglit-not-installed")
 

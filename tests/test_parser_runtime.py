@@ -12,22 +12,21 @@ grammar.
 
 from __future__ import annotations
 
-from glslx.ast.nodes import Node
 import random
 import re
 import sys
 
 import pytest
+from test_parser import PIGLIT, piglit_sources
 
+from glslx.ast.nodes import Node
 from glslx.resources import grammar_bytes
 from glslx.source import SourceFile
 from glslx.syntax import lalr_runtime
 from glslx.syntax.parser import parse
-from glslx.syntax.reference import parse_reference
 from glslx.syntax.preprocess import preprocess
+from glslx.syntax.reference import parse_reference
 from glslx.syntax.tables_build import grammar_digest
-
-from test_parser import PIGLIT, piglit_sources
 
 _TOKEN = re.compile(r"\s+|//[^\n]*|/\*.*?\*/|[A-Za-z_]\w*|\d[\w.]*|\S", re.DOTALL)
 _STRAYS = ("}", "{", ";", ")", "(", "]", "float", "=", ",", "@", "else", "1.0", "$")

@@ -16,10 +16,10 @@ from pathlib import Path
 
 import pytest
 
+from glslx.piglit import piglit_root
 from glslx.source import SourceFile
 from glslx.syntax.preprocess import preprocess
 from glslx.version import Version
-from glslx.piglit import piglit_root
 
 PIGLIT = piglit_root() or Path("piglit-not-installed")
 SPEC = PIGLIT / "tests" / "spec"

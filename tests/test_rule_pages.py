@@ -21,9 +21,9 @@ from pathlib import Path
 
 import pytest
 
+from glslx.checking import check_file
 from glslx.output import OutputContext, render
 from glslx.rules.registry import all_rules
-from glslx.checking import check_file
 from glslx.rules.selection import Selection
 from glslx.stages import ALIASES
 

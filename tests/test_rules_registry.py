@@ -9,9 +9,8 @@ import pytest
 from glslx.ast import nodes as ast
 from glslx.diagnostics import Severity
 from glslx.rules import registry
-from glslx.rules.context import RuleContext, walk
+from glslx.rules.context import RuleContext, run_rules, walk
 from glslx.rules.registry import RegistryError, Rule, all_rules, rule_for, rule_from_module
-from glslx.rules.context import run_rules
 from glslx.rules.selection import Selection, SelectionError, parse_per_file_ignore, resolve
 from glslx.source import SourceFile, Span
 

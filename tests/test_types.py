@@ -5,9 +5,31 @@ from __future__ import annotations
 import pytest
 
 from glslx.types import (
-    BOOL, DOUBLE, ERROR_TYPE, FLOAT, INT, IVEC3, MAT2, MAT3, UINT, VEC2, VEC3, VEC4, VOID,
-    ArrayType, ScalarKind, StructField, StructType, can_implicitly_convert, component_type,
-    matrix_of, type_available, type_by_name, type_extension, types_compatible, vector_of,
+    BOOL,
+    DOUBLE,
+    ERROR_TYPE,
+    FLOAT,
+    INT,
+    IVEC3,
+    MAT2,
+    MAT3,
+    UINT,
+    VEC2,
+    VEC3,
+    VEC4,
+    VOID,
+    ArrayType,
+    ScalarKind,
+    StructField,
+    StructType,
+    can_implicitly_convert,
+    component_type,
+    matrix_of,
+    type_available,
+    type_by_name,
+    type_extension,
+    types_compatible,
+    vector_of,
 )
 from glslx.version import ESSL_100, GLSL_110, GLSL_120, Version
 
@@ -41,7 +63,7 @@ def test_types_are_hashable_values():
     assert vector_of(ScalarKind.FLOAT, 3) == VEC3
     assert hash(matrix_of(2, 2)) == hash(MAT2)
     assert {VEC3, vector_of(ScalarKind.FLOAT, 3)} == {VEC3}
-    with pytest.raises(Exception):
+    with pytest.raises(AttributeError):  # FrozenInstanceError
         VEC3.size = 4  # frozen
 
 

@@ -47,11 +47,11 @@ def _list(text: str) -> tuple:
 
 def run(args, out=None) -> int:
     out = out or sys.stdout
+    from ..verify.scene import SceneError
     from .methods import METHODS
     from .render import BACKENDS
     from .run import BenchOptions, run_bench, summary_lines, write_outputs
     from .shapes import DEFAULT_LEVELS, QUICK_LEVELS, default_bench_scene, load_bench_scene
-    from ..verify.scene import SceneError
 
     def fail(message: str) -> int:
         print(f"glslx bench: error: {message}", file=sys.stderr)
@@ -97,7 +97,7 @@ def run(args, out=None) -> int:
     paths = write_outputs(result, args.out, scene)
     for line in summary_lines(result):
         print(line, file=out)
-    for kind, path in paths.items():
+    for _kind, path in paths.items():
         print(f"wrote {path}", file=out)
     if args.tolerance is not None and result.tolerance is None:
         print(f"no configuration has {args.metric} under {args.tolerance:g}", file=out)

@@ -128,7 +128,7 @@ def load_bench_scene(path) -> BenchScene:
     bench sets them per level."""
     from pathlib import Path
 
-    from ..verify.scene import load_toml, load_scene
+    from ..verify.scene import load_scene, load_toml
 
     path = Path(path)
     scene = load_scene(path)

@@ -37,12 +37,12 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..verify.scene import Camera, Light, rotation, scaling, translation
 from . import methods as M
 from .metrics import error_metrics, image_rgb
 from .reference import render_reference
 from .render import render_once
 from .shapes import Shape, single_shape_scene
-from ..verify.scene import Camera, Light, rotation, scaling, translation
 
 SIDE_LIGHT = Light(position=(3.0, 0.0, -3.4, 1.0))  # beside the sphere at (0, 0, -3.4): the terminator in view
 

@@ -16,9 +16,9 @@ specs require; an implementation may report larger ones.
 
 from __future__ import annotations
 
-from ..records import record
 from typing import Optional
 
+from ..records import record
 from ..types import INT, Type
 from ..version import Version
 from .signatures import Availability

@@ -13,10 +13,10 @@ by name, so a lookup is a dict hit plus a filter on the row's columns.
 
 from __future__ import annotations
 
-from ..records import record
 from functools import lru_cache
 from typing import Iterable, Optional
 
+from ..records import record
 from ..version import Version
 from . import functions_common, functions_texture
 from .signatures import Availability, Builtin, FunctionSignature, Stage, as_stage, dedupe

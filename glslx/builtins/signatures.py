@@ -24,10 +24,10 @@ placeholder    expands to (all placeholders of a row share one index)
 from __future__ import annotations
 
 import re
-from ..records import field, record
 from enum import Enum
 from typing import Iterable, Optional
 
+from ..records import field, record
 from ..types import Type, type_by_name
 from ..version import Version
 

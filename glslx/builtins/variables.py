@@ -26,15 +26,14 @@ the translator uses it to name the uniform or input that replaces it.
 from __future__ import annotations
 
 import re
-from ..records import record
 from enum import Enum
 from typing import Optional
 
+from ..records import record
 from ..types import ArrayType, StructField, StructType, Type, type_by_name
 from ..version import Version
 from .constants import constant_value
 from .signatures import ALL, COMPUTE, FRAGMENT, GEOMETRY, VERTEX, Availability, Stage, as_stage
-
 
 # ---------------------------------------------------------------------------
 # Built-in struct types (GLSL 1.10 §7.5; ES 1.00 §7.5 for gl_DepthRangeParameters)

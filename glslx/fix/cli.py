@@ -40,7 +40,7 @@ def apply_and_write(args, inputs, check, out):
         print(f"glslx: warning: the fixes ({', '.join(sorted(set(codes)))}) of one pass were not applied to {path}: "
               f"they would give it errors; please report this", file=err)
     if not outcome.converged:
-        print(f"glslx: warning: the fixes did not settle after the pass limit; what remains is reported", file=err)
+        print("glslx: warning: the fixes did not settle after the pass limit; what remains is reported", file=err)
     stdin_path = _stdin_path(args, inputs)
     if args.diff:
         for path in outcome.changed:

@@ -160,7 +160,7 @@ def quads_of(tris, tri, x, y, width, height, owner=None):
 def needed_columns(layout, two_side: bool) -> np.ndarray:
     """The interpolated columns the fragment stage gets (back colours only with two-sided colour)."""
     columns, offset = [], 0
-    for name, shape, is_colour in layout:
+    for _name, shape, is_colour in layout:
         width = int(np.prod(shape))
         columns.extend(range(offset, offset + width))
         offset += width

@@ -24,16 +24,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import values as V
-from .compile import StageProgram
-from .fragments import (fragment_traits, quantise, rasterize_shade_write,  # noqa: F401 (re-exported)
-                        stored_colour)
-from .memory import retain_freed_memory
-from .clipping import clip_to_window, corner_rows, view_volume_distances
-from .raster import Triangles, Viewport
 from ..render.assembly import assemble, assemble_arrays  # noqa: F401 (re-exported)
 from ..render.state import FixedFunctionState
 from ..types import ScalarKind, vector_of
+from . import values as V
+from .clipping import clip_to_window, corner_rows, view_volume_distances
+from .compile import StageProgram
+from .fragments import fragment_traits, quantise, rasterize_shade_write, stored_colour  # noqa: F401 (re-exported)
+from .memory import retain_freed_memory
+from .raster import Triangles, Viewport
 
 _VEC4 = vector_of(ScalarKind.FLOAT, 4)
 
@@ -319,7 +318,7 @@ def _flatten_colours_many(data, provoking_rows, layout):
     its triangle's (T, C) provoking row."""
     data = data.copy()
     offset = 4
-    for name, shape, is_colour in layout:
+    for _name, shape, is_colour in layout:
         width = int(np.prod(shape)) * (2 if is_colour else 1)
         if is_colour:
             data[:, :, offset:offset + width] = provoking_rows[:, None, offset:offset + width]

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .texture import scene_textures
 from ..render.uniforms import same_uniforms
+from .texture import scene_textures
 from .uniforms import set_uniforms
 
 

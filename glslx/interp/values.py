@@ -21,7 +21,6 @@ import numpy as np
 
 from ..types import ArrayType, MatrixType, ScalarKind, StructType, Type
 
-
 #: The size given to an unsized built-in array (gl_TexCoord[]: gl_MaxTextureCoords).
 UNSIZED_BUILTIN_ARRAY = 8
 

@@ -20,9 +20,11 @@ linking a partial program would report problems that are not there.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..diagnostics import Diagnostic
-from .codes import CODES
 from .builtin_varyings import check_builtin_varyings
+from .codes import CODES
 from .functions import check_functions
 from .globals import check_stage_globals
 from .invariance import check_builtin_invariance
@@ -34,6 +36,9 @@ from .varyings import check_varyings
 CHECKS = (check_versions, check_functions, check_stage_globals, check_uniforms,
           check_varyings, check_builtin_invariance, check_position_written, check_fragment_outputs,
           check_builtin_varyings, check_resource_limits)
+
+if TYPE_CHECKING:  # the program model imports the link checks
+    from ..program import Program
 
 __all__ = ["CODES", "CHECKS", "link"]
 

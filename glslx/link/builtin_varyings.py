@@ -18,9 +18,7 @@ fragment-only program is fed by fixed function and is not checked.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 from ..ast import nodes as ast
 from ..ast.visit import walk

@@ -19,9 +19,7 @@ function, which must then be defined in the stage.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 from ..diagnostics import Diagnostic
 from ..frontend import FrontEnd

@@ -41,9 +41,9 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Sequence
-from ..records import field, record
 from typing import Optional
 
+from ..records import field, record
 from ..stages import stage_from_filename, stem_of
 
 
@@ -81,7 +81,7 @@ def group_files(
     given_keys = {_key(path) for path, _ in files}
     stage_of = {path: stage for path, stage in files}
     groups: dict[tuple, ProgramFiles] = {}
-    for path, stage in files:
+    for path, _stage in files:
         configured = _configured_program(path, config_for) if config_for else None
         if configured is not None:
             key, name, paths = configured

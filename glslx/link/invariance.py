@@ -16,9 +16,7 @@ has no such rule (1.20 §4.6.1 speaks only of varyings).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic

@@ -26,9 +26,8 @@ left, four to a row.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import math
+from typing import TYPE_CHECKING
 
 from ..builtins.constants import constant_value
 from ..diagnostics import Diagnostic, Severity

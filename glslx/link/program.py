@@ -9,10 +9,10 @@ across its shaders.
 
 from __future__ import annotations
 
-from ..records import record
 from typing import Iterator, Optional
 
 from ..frontend import FrontEnd
+from ..records import record
 from ..source import SourceFile, Span
 
 

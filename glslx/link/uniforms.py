@@ -18,9 +18,7 @@ int;``; both predeclare ``lowp`` for ``sampler2D`` and ``samplerCube``).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic

@@ -18,7 +18,6 @@ Each module has ``render(diagnostics, context) -> str``.  Also here:
 from __future__ import annotations
 
 import importlib
-import os
 from collections import Counter
 
 from ..diagnostics import Diagnostic

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import os
-from ..records import field, record
 
 from ..diagnostics import Diagnostic, Severity
+from ..records import field, record
 from ..source import SourceFile, Span
 
 

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
-from ..records import field, record
 from typing import TYPE_CHECKING
 
 from ..ast.visit import walk
 from ..diagnostics import Diagnostic, Fix, Label, Severity
+from ..records import field, record
 from ..source import SourceFile, Span
 
 if TYPE_CHECKING:

@@ -33,12 +33,12 @@ import importlib
 import os
 import re
 from collections.abc import Callable
-from ..records import record
 from functools import cache
 from types import ModuleType
 
 from ..codes import declare
 from ..diagnostics import Severity
+from ..records import record
 
 SECTIONS = ("What it does", "Why is this bad?", "Example", "Use instead", "Fix safety")
 

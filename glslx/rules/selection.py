@@ -31,8 +31,9 @@ import fnmatch
 import os
 import re
 from collections.abc import Iterable, Sequence
-from ..records import field, record
 from functools import cache
+
+from ..records import field, record
 
 _CODE_PREFIX = re.compile(r"[A-Za-z][0-9]{0,3}")
 

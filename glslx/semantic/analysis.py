@@ -10,11 +10,11 @@ dataclasses hash by ``id``).
 
 from __future__ import annotations
 
-from ..records import field, record
 from typing import Optional
 
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic
+from ..records import field, record
 from ..source import Span
 from ..types import Type
 from ..version import Version

@@ -14,7 +14,6 @@ from functools import lru_cache
 
 from ..ast import nodes as ast
 from ..types import ERROR_TYPE, ArrayType, StructType, Type
-
 from .exprs import _describe
 
 _MAX_LISTED = 6
@@ -284,7 +283,7 @@ class CallChecks:
             return self.finish_constructor(node, target)
         needed = target.components
         total = 0
-        for i, (arg, t) in enumerate(zip(node.arguments, args)):
+        for _i, (arg, t) in enumerate(zip(node.arguments, args)):
             if total >= needed:
                 self.error("E073", arg.span, f"too many arguments to `{name}(...)`: this one is unused",
                            help=f"`{name}` has {needed} components; remove the extra arguments")

@@ -21,6 +21,7 @@ from typing import Iterable, Optional
 from ..ast import nodes as ast
 from ..diagnostics import DiagnosticSink, Label
 from ..source import SourceFile, Span
+from ..syntax.pp_extensions import FEATURES_NOT_IMPLEMENTED, enabled_extensions, warned_extensions
 from ..types import Type
 from ..version import Version
 from .analysis import Analysis, FunctionInfo, Symbol, Use
@@ -30,7 +31,6 @@ from .exprs import ExpressionChecks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
 from .stmts import StatementChecks
-from ..syntax.pp_extensions import FEATURES_NOT_IMPLEMENTED, enabled_extensions, warned_extensions
 
 #: Extension behaviours that make an extension's features available.
 

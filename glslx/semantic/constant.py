@@ -29,9 +29,9 @@ from __future__ import annotations
 
 import math
 import struct
-from ..records import record
 from typing import Callable, Iterable, Optional, Sequence
 
+from ..records import record
 from ..types import (
     BOOL,
     SCALARS,

@@ -12,8 +12,7 @@ from typing import Optional
 from ..ast import nodes as ast
 from ..diagnostics import Label
 from ..source import Span
-from ..types import (ERROR_TYPE, ArrayType, StructField, StructType, Type, type_available,
-                     type_by_name, type_extension)
+from ..types import ERROR_TYPE, ArrayType, StructField, StructType, Type, type_available, type_by_name, type_extension
 from .analysis import FUNCTION, PARAMETER, STRUCT, VARIABLE, FunctionInfo, ParameterInfo, Symbol
 from .scope import FunctionGroup, unsized_builtin_bound
 

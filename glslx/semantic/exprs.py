@@ -13,8 +13,20 @@ from typing import Optional
 from ..ast import nodes as ast
 from ..ast.visit import method_for
 from ..source import Span
-from ..types import (BOOL, ERROR_TYPE, FLOAT, INT, UINT, ArrayType, ScalarKind, StructType, Type,
-                     can_implicitly_convert, matrix_of, vector_of)
+from ..types import (
+    BOOL,
+    ERROR_TYPE,
+    FLOAT,
+    INT,
+    UINT,
+    ArrayType,
+    ScalarKind,
+    StructType,
+    Type,
+    can_implicitly_convert,
+    matrix_of,
+    vector_of,
+)
 
 try:  # the folder is optional: without it constants are simply unknown
     from . import constant as _constant
@@ -86,7 +98,7 @@ class ExpressionChecks:
     def expr_IntLiteral(self, node: ast.IntLiteral) -> Type:
         t = UINT if node.unsigned else INT
         if node.unsigned and not self.at_least(130, 300):
-            self.error("E008", node.span, f"unsigned literals need GLSL 1.30",
+            self.error("E008", node.span, "unsigned literals need GLSL 1.30",
                        help="remove the `u` suffix")
             return ERROR_TYPE
         self.fold_literal(node, node.value, t)
@@ -246,7 +258,9 @@ class ExpressionChecks:
             return lt, vector_of(ScalarKind.FLOAT, rt.components)
         if self.number >= 130 and {lt.base, rt.base} <= {ScalarKind.UINT, ScalarKind.FLOAT, ScalarKind.INT}:
             if ScalarKind.FLOAT in (lt.base, rt.base):
-                conv = lambda t: t if t.base is ScalarKind.FLOAT else vector_of(ScalarKind.FLOAT, t.components)
+                def conv(t):
+                    return t if t.base is ScalarKind.FLOAT else vector_of(ScalarKind.FLOAT, t.components)
+
                 return conv(lt), conv(rt)
         return None
 
@@ -659,11 +673,11 @@ class ExpressionChecks:
         if base.is_error:
             return ERROR_TYPE
         if isinstance(base, ArrayType):
-            result, size, what = base.element, base.size, "array"
+            result, size = base.element, base.size
         elif base.is_vector:
-            result, size, what = base.component_type, base.components, "vector"
+            result, size = base.component_type, base.components
         elif base.is_matrix:
-            result, size, what = base.column_type, base.cols, "matrix"
+            result, size = base.column_type, base.cols
         else:
             self.error("E110", node.span, f"{_describe(base)} cannot be indexed",
                        help="only arrays, vectors and matrices take `[]`")

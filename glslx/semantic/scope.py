@@ -19,14 +19,14 @@ are per shader), made only for the names a shader mentions.
 
 from __future__ import annotations
 
-from ..records import field, record
 from functools import lru_cache
 from typing import Optional, Union
 
 from ..builtins.constants import lookup_constant
 from ..builtins.functions import all_overloads, lookup_functions
 from ..builtins.variables import STRUCTS, Access, BuiltinVariable, lookup_variable
-from ..types import ArrayType, INT, Type
+from ..records import field, record
+from ..types import INT, ArrayType, Type
 from ..version import Version
 from .analysis import BUILTIN, STRUCT, FunctionInfo, Symbol
 

@@ -152,8 +152,8 @@ class Workspace:
     def diagnostics(self, uri: str) -> dict[str, list]:
         """The diagnostics of every file of ``uri``'s program, by path, as
         ``glslx check`` reports them on the program's files."""
-        from ..cli import UsageError
         from ..checking import check_files
+        from ..cli import UsageError
 
         members = self.program_members(uri)
         inputs = [(path, text.encode("utf-8", errors="surrogateescape"), stage) for path, text, stage in members]

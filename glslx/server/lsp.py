@@ -15,7 +15,7 @@ from pygls.lsp.server import LanguageServer
 
 from ..about import __version__
 from . import features
-from .documents import Workspace, path_to_uri
+from .documents import Workspace
 from .positions import Lines
 
 DEBOUNCE_S = 0.15

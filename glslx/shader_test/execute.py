@@ -7,13 +7,12 @@ compare like piglit's ``piglit_probe_pixel_rgb[a]``: a channel fails when
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from ..interp import texture as T
 from ..interp.pipeline import InterpreterLimit, check_draw_count, draw, quantise
-from ..render.state import FixedFunctionState, frustum_matrix, ortho_matrix
 from ..interp.uniforms import set_path
+from ..render.state import FixedFunctionState, frustum_matrix, ortho_matrix
 from . import commands as C
 
 
@@ -212,7 +211,7 @@ class Session:
                                             mag_filter="nearest", wrap=["clamp_to_edge"] * 3)
             return True
         if kind == "checkerboard":
-            level, w, h = int(values[0]), int(values[1]), int(values[2])
+            w, h = int(values[1]), int(values[2])  # values[0]: the mip level (one level here)
             black, white = values[3:7], values[7:11]
             image = checkerboard_image(w, h, w // 2, h // 2, black, white)
             self.textures[unit] = T.Texture("2D", [quantise(image)], min_filter="nearest", mag_filter="nearest",

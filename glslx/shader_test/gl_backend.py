@@ -31,8 +31,17 @@ from ..gl.backend import GLFramebuffer, GLProgram, ProgramError
 from ..gl.context import shared_context
 from . import commands as C
 from .execute import Session
-from .runner import (FAIL, FIXED_FUNCTION_FRAGMENT, FIXED_FUNCTION_VERTEX, PASS, PASSTHROUGH_VERTEX, SKIP, Outcome,
-                     load_test, passthrough_vertex, shader_runner_verdict, with_version)
+from .runner import (
+    FAIL,
+    FIXED_FUNCTION_FRAGMENT,
+    FIXED_FUNCTION_VERTEX,
+    PASS,
+    Outcome,
+    load_test,
+    passthrough_vertex,
+    shader_runner_verdict,
+    with_version,
+)
 
 TARGET = "330 core"
 

@@ -25,18 +25,18 @@ enclosing ``{ ... }`` or the translation unit) and skips tokens up to the next
 
 from __future__ import annotations
 
-import re
 import _thread  # the lock alone; `threading` costs the hook start-up time
-from ..codes import declare
-from ..records import field, record
+import re
+from typing import TYPE_CHECKING
 
+from ..codes import declare
 from ..diagnostics import Diagnostic, DiagnosticSink
-from ..resources import grammar_bytes
+from ..records import field, record
 from ..source import SourceFile, Span
 from ..version import Version
 from .keywords import extension_of_type_word, keyword_table
-from .pp_extensions import enabled_extensions
 from .lalr_runtime import END, GiveUp, Tables, load_tables, run
+from .pp_extensions import enabled_extensions
 from .preprocessed import Piece, Preprocessed
 from .to_ast import AstBuilder
 
@@ -93,6 +93,10 @@ _EXPECTED_ORDER = [
 ]
 _EXPRESSION_STARTS = frozenset(("IDENTIFIER", "INTCONSTANT", "FLOATCONSTANT", "LPAREN"))
 _MAX_EXPECTED_SHOWN = 6
+
+
+if TYPE_CHECKING:
+    from ..ast.nodes import TranslationUnit
 
 
 @record

@@ -10,7 +10,6 @@ conditionals is tracked.
 from __future__ import annotations
 
 from ..records import record
-
 from ..source import Span
 from .pp_lexer import Tok
 from .pp_macros import LimitExceeded

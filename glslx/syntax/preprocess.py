@@ -18,10 +18,10 @@ tokenized.  Errors are collected as diagnostics; nothing raises.
 from __future__ import annotations
 
 import re
-from ..codes import declare
-from ..records import record
 
+from ..codes import declare
 from ..diagnostics import DiagnosticSink
+from ..records import record
 from ..source import Expansion, SourceFile, Span
 from ..version import GLSL_110, Version
 from . import pp_directives, pp_include

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import bisect
 from bisect import bisect_right
-from ..records import field, record
 
 from ..diagnostics import Diagnostic
+from ..records import field, record
 from ..source import Expansion, SourceFile, Span
 from ..version import Version
 

@@ -21,7 +21,6 @@ from .preprocessed import Preprocessed
 from .to_ast import AstBuilder
 
 
-
 class _PostLexer:
     """lark postlexer: retypes words, enforces the limits, drops tokens while recovering."""
 

@@ -24,9 +24,9 @@ Importing this module does not import lark; building does.
 from __future__ import annotations
 
 import hashlib
-import zlib
 import re
 import sys
+import zlib
 from pathlib import Path
 
 from ..resources import grammar_bytes

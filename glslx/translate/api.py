@@ -24,15 +24,16 @@ from __future__ import annotations
 
 from typing import Iterable, Mapping, Union
 
-from ..records import field, record
 from ..diagnostics import Diagnostic, Severity
 from ..source import SourceFile, Span
-from ..stages import stage_from_filename, stem_of
+from ..stages import stem_of
 from .context import ProgramContext, StageContext
 from .edits import OverlappingEdits
 from .selfcheck import already_modern, self_check
 from .target import TARGET_NAMES, Target
-from .translation import Translation, line_ends_like as _line_ends_like, source_items as _items
+from .translation import Translation
+from .translation import line_ends_like as _line_ends_like
+from .translation import source_items as _items
 
 __all__ = ["translate", "Translation", "Target", "TARGET_NAMES"]
 
@@ -67,7 +68,8 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
             keywords=dict(clamp_colors=clamp_colors, synthesize=synthesize, pipeline=pipeline,
                           merge_stages=merge_stages, textures_1d_as_2d=textures_1d_as_2d))
     from ..program import Program, read_shader
-    from . import finalise, manifest as manifest_module
+    from . import finalise
+    from . import manifest as manifest_module
     from .merge import merge_items
     from .pipeline import PIPELINE
     from .synthesize import fragment_for, vertex_for

@@ -33,6 +33,7 @@ import argparse
 import difflib
 import os
 import sys
+
 from ..diagnostics import render_concise
 from ..fileio import FileChanged, write_files
 from .target import TARGET_NAMES

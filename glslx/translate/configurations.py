@@ -45,10 +45,10 @@ combination of the macros the sources test and never define
 from __future__ import annotations
 
 import re
-from ..records import field, record
 
 from ..codes import declare
 from ..diagnostics import Diagnostic, Edit, Label, Severity
+from ..records import field, record
 from ..source import SourceFile, Span
 from ..stages import stage_from_filename
 from .edits import OverlappingEdits, apply_edits, normalise
@@ -106,8 +106,8 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     from ..conventions import convention_for
     from ..source_options import SourceOptions
     from ..variants import Variant, derive
-    from .translation import Translation
     from .target import Target
+    from .translation import Translation
 
     keywords = dict(keywords or {})
     items = _items(sources)
@@ -288,7 +288,7 @@ def _shared_locations(per_config: list) -> dict[str, int] | None:
     shared: dict[str, int] = {}
     width_of: dict[str, int] = {}
     used: set[int] = set()
-    for table, widths in per_config:
+    for _table, widths in per_config:
         for name, width in widths.items():
             if width_of.setdefault(name, width) != width:
                 return None
@@ -567,7 +567,7 @@ def _clusters(text: str, keys: list, unclean: set) -> list[tuple[int, int, set]]
 
 def _comment_open_at(text: str, offset: int) -> bool:
     """Whether ``offset`` lies inside a ``/* */`` comment."""
-    position, inside = 0, False
+    inside = False
     for match in re.finditer(r"/\*|\*/|//[^\n]*", text[:offset]):
         token = match.group()
         if token.startswith("//"):
@@ -576,7 +576,6 @@ def _comment_open_at(text: str, offset: int) -> bool:
             inside = True
         elif token == "*/" and inside:
             inside = False
-        position = match.end()
     return inside
 
 

@@ -21,16 +21,15 @@ from __future__ import annotations
 import re
 from typing import Optional
 
-from ..records import field, record
 from ..ast import nodes as ast
 from ..ast.visit import iter_children, walk
 from ..diagnostics import Diagnostic, Edit, Severity
+from ..records import field, record
 from ..source import SourceFile, Span
 from .codes import CODES
 from .manifest import InterfaceEntry, Merged, Renamed
 from .plan import TranslationPlan
 from .target import SourceLanguage, Target
-
 
 #: Order of the generated header: precision, constants, structs, uniforms,
 #: inputs, outputs, private globals.

@@ -35,11 +35,11 @@ from __future__ import annotations
 import bisect
 import re
 
-from ..records import field, record
 from ..ast import nodes as ast
 from ..ast.visit import walk
 from ..builtins.functions import builtin_function_names
 from ..diagnostics import Diagnostic, Label, Severity
+from ..records import field, record
 from ..source import SourceFile, Span
 from .manifest import Merged, Renamed
 from .rewrite.version import leading_comments_end

@@ -12,14 +12,14 @@ from .rewrite.directives import directives
 from .rewrite.explicit_conversions import explicit_conversions
 from .rewrite.extensions import drop_core_extensions
 from .rewrite.frag_outputs import frag_outputs
-from .rewrite.global_initializers import global_initializers
-from .rewrite.uniform_initializers import uniform_initializers
-from .rewrite.implicit_arrays import implicit_array_sizes
 from .rewrite.ftransform import ftransform
+from .rewrite.global_initializers import global_initializers
+from .rewrite.implicit_arrays import implicit_array_sizes
 from .rewrite.precision import precision_defaults
-from .rewrite.varyings import varying_to_in_out
 from .rewrite.texture_calls import register_renames, texture_calls
 from .rewrite.textures_1d import textures_1d
+from .rewrite.uniform_initializers import uniform_initializers
+from .rewrite.varyings import varying_to_in_out
 from .rewrite.version import set_version
 
 #: Order matters where one rewrite asks for a built-in another declares

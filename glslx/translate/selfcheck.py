@@ -39,7 +39,7 @@ def self_check(outputs: list[tuple[str, str, str]], target, options_of=None) -> 
     program = Program.from_sources(
         [(f"{name} (translation)", text, stage) for name, text, stage in outputs],
         options=(lambda path: options_of(input_of[path])) if options_of is not None else None, align=False)
-    for (name, text, stage), front in zip(outputs, program.shaders):
+    for (name, _text, _stage), front in zip(outputs, program.shaders):
         source = front.source
         if front.version != target.version:
             found.append(Diagnostic(

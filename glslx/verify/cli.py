@@ -135,9 +135,8 @@ def run(args, out=None) -> int:
     except OSError as error:
         print(f"glslx: error: cannot read {error.filename}: {error.strerror}", file=sys.stderr)
         return EXIT_USAGE
-    from ..source_cli import options_for_args
-
     from ..program import Program
+    from ..source_cli import options_for_args
 
     source_options = options_for_args(args)
     # the paths as given: #include "file" is found next to them; read once, with

@@ -23,7 +23,6 @@ import numpy as np
 from .compare import Comparison, Tolerance, compare
 from .scene import Scene
 
-
 PASS, FAIL, INCONCLUSIVE = "pass", "fail", "inconclusive"
 
 

@@ -118,8 +118,9 @@ def test_reference_covers_each_default_shape(lambert_reference):
 
 
 def test_bench_cli_writes_csv_json_and_charts(tmp_path, capsys):
-    from glslx.bench.cli import add_parser
     import argparse
+
+    from glslx.bench.cli import add_parser
 
     parser = argparse.ArgumentParser()
     add_parser(parser.add_subparsers(dest="command"))
@@ -135,8 +136,9 @@ def test_bench_cli_writes_csv_json_and_charts(tmp_path, capsys):
 
 
 def test_bench_cli_rejects_an_unknown_back_end(capsys):
-    from glslx.bench.cli import add_parser
     import argparse
+
+    from glslx.bench.cli import add_parser
 
     parser = argparse.ArgumentParser()
     add_parser(parser.add_subparsers(dest="command"))

@@ -17,8 +17,8 @@ import pytest
 
 from glslx.frontend import run_front_end
 from glslx.link import link
-from glslx.program import Program
 from glslx.piglit import compiler_tests, piglit_root, shader_tests
+from glslx.program import Program
 from glslx.source import SourceFile
 
 from .expected import judge, require_piglit

@@ -10,9 +10,9 @@ from __future__ import annotations
 import pytest
 
 from glslx.frontend import run_front_end
-from glslx.source import SourceFile
 from glslx.piglit import piglit_root, shader_tests
 from glslx.semantic import analyze
+from glslx.source import SourceFile
 
 from .expected import judge, require_piglit
 

@@ -21,8 +21,8 @@ import re
 import pytest
 
 from glslx.frontend import run_front_end
-from glslx.program import Program
 from glslx.piglit import compiler_tests, piglit_root, shader_tests
+from glslx.program import Program
 from glslx.source import SourceFile
 
 from .expected import judge, require_piglit

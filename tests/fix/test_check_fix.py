@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from glslx.cli import main
 from glslx.checking import check_file
+from glslx.cli import main
 from glslx.rules.selection import Selection
 from glslx.stages import stage_from_filename
 

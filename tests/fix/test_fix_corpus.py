@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
+from glslx.checking import check_file
 from glslx.cli import main
 from glslx.fix.apply import applicable
-from glslx.checking import check_file
 from glslx.rules.selection import Selection
 from glslx.stages import stage_from_filename
 

@@ -98,8 +98,8 @@ def mutated_program(rng: random.Random, programs: list[Program]) -> Program:
 
 # -- the three entry points --------------------------------------------------------------------
 def _selection():
-    from glslx.rules.selection import Selection
     from glslx.checking import full_code_table
+    from glslx.rules.selection import Selection
 
     return Selection.build(table=full_code_table())
 
@@ -157,7 +157,7 @@ def run_interp(program: Program) -> str:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "fz.shader_test"
         body = ["[require]", *require]
-        for name, text, stage in program.shaders:
+        for _name, text, stage in program.shaders:
             body += [f"[{stage} shader]", text.replace("\r", "")]
         body += ["[test]", *program.test_lines]
         path.write_bytes(("\n".join(body) + "\n").encode("utf-8", errors="surrogateescape"))

@@ -24,8 +24,8 @@ from pathlib import Path
 
 import pytest
 
-from glslx.diagnostics import Applicability, Fix
 from glslx.checking import check_file
+from glslx.diagnostics import Applicability, Fix
 from glslx.rules.selection import Selection
 
 sys.path.insert(0, str(Path(__file__).parent))

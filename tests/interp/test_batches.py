@@ -92,7 +92,7 @@ def test_batches_are_bounded_and_keep_every_pixels_fragments_in_draw_order():
     batches = list(span_batches(spans, width, budget))
     assert len(batches) > 4
     pieces = [_fragments(b, width) for b in batches]
-    for b, (tri, _) in zip(batches, pieces):
+    for b, (_tri, _) in zip(batches, pieces):
         assert (np.diff(b.tri) >= 0).all()  # triangle-major
         assert b.total <= 2 * budget
         rows = np.unique(b.y // max(2, budget // width & ~1))

@@ -7,7 +7,7 @@ import numpy as np
 import glslx.interp.pipeline as pipeline
 import glslx.interp.raster as raster
 from glslx.frontend import run_front_end
-from glslx.interp.clipping import (clip_polygons, clip_to_window, polygon_areas, view_volume_distances)
+from glslx.interp.clipping import clip_polygons, clip_to_window, polygon_areas, view_volume_distances
 from glslx.interp.pipeline import Framebuffer, LinkedProgram, draw
 from glslx.interp.raster import VIEW_VOLUME, Viewport, clip_polygon, signed_area
 from glslx.render.state import FixedFunctionState, frustum_matrix

@@ -13,8 +13,13 @@ from pathlib import Path
 
 import pytest
 
-from glslx.interp.pipeline import (MAX_DRAW_VERTICES, MAX_FRAMEBUFFER_PIXELS, Framebuffer, InterpreterLimit,
-                                   check_draw_count)
+from glslx.interp.pipeline import (
+    MAX_DRAW_VERTICES,
+    MAX_FRAMEBUFFER_PIXELS,
+    Framebuffer,
+    InterpreterLimit,
+    check_draw_count,
+)
 from glslx.shader_test.runner import run_shader_test
 
 ROOT = Path(__file__).resolve().parents[2]

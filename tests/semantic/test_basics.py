@@ -7,8 +7,8 @@ import re
 import pytest
 
 from glslx.frontend import run_front_end
-from glslx.source import SourceFile
 from glslx.semantic import CODES, analyze
+from glslx.source import SourceFile
 from glslx.types import FLOAT, INT, VEC3, VEC4, ArrayType
 
 

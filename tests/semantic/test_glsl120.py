@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from glslx.semantic import analyze
-from glslx.types import MAT3, VEC2, VEC3, ArrayType, FLOAT, matrix_of
+from glslx.types import FLOAT, MAT3, VEC2, VEC3, ArrayType, matrix_of
 
-from .test_basics import parse_only, analyze_text, assert_clean, assert_error
+from .test_basics import analyze_text, assert_clean, assert_error, parse_only
 
 
 def v120(body: str, globals_: str = "") -> str:

@@ -135,8 +135,9 @@ def test_local_prototype_is_an_error_from_120_and_in_es(version):
 
 @pytest.mark.parametrize("version", ALL)
 def test_local_function_definition_is_a_syntax_or_scope_error(version):
-    from .test_basics import parse_only
     from glslx.semantic import analyze
+
+    from .test_basics import parse_only
     front = parse_only(shader(version, "void main() { float f(float x) { return x; } }"))
     errors = [d for d in front.diagnostics if d.is_error]
     if not errors:

@@ -42,10 +42,10 @@ or inside macro expansions.
 
 from __future__ import annotations
 
+from .. import fixes
 from ..context import RuleContext
 from ..dataflow import NORMAL
 from ._common import once, shader_flow, text_of
-from .. import fixes
 
 CODE = "W003"
 NAME = "normal-by-modelview"

@@ -41,10 +41,10 @@ then evaluated twice.
 from __future__ import annotations
 
 from ...ast.nodes import Identifier
+from .. import fixes
 from ..context import RuleContext
 from ..dataflow import PROJECTIVE
 from ._common import once, shader_flow, text_of
-from .. import fixes
 
 CODE = "W002"
 NAME = "position-xyz-without-divide"

@@ -49,9 +49,9 @@ author; the fix clamps where the cosine is computed.
 from __future__ import annotations
 
 from ...ast.compare import structurally_equal
+from .. import fixes
 from ..context import RuleContext
 from ._common import once, shader_flow, text_of
-from .. import fixes
 
 CODE = "W005"
 NAME = "unclamped-lambert"

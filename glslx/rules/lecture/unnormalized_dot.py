@@ -62,10 +62,10 @@ the length may be meant (a projection `t - n * dot(n, t)`).
 from __future__ import annotations
 
 from ...ast.compare import structurally_equal
+from .. import fixes
 from ..context import RuleContext
 from ..dataflow import INTERPOLATED, LIGHT_DIRECTION, NORMAL, NORMALIZED, is_direction
 from ._common import shader_flow, text_of
-from .. import fixes
 
 CODE = "W004"
 NAME = "unnormalized-dot"

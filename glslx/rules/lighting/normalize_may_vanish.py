@@ -90,8 +90,8 @@ def _vanishing(flow, trace, vector):
         if isinstance(leaf, ast.Call) and leaf.callee.name == "cross" and len(leaf.arguments) == 2:
             for axis, other in (leaf.arguments, leaf.arguments[::-1]):
                 if is_fixed_point(flow, trace, axis) and not is_fixed_point(flow, trace, other):
-                    yield leaf, (f"`{{cross}}` is zero wherever `{{other}}` is parallel to the fixed axis "
-                                 f"`{{axis}}`", axis, other)
+                    yield leaf, ("`{cross}` is zero wherever `{other}` is parallel to the fixed axis "
+                                 "`{axis}`", axis, other)
                     break
         elif isinstance(leaf, ast.BinaryOp) and leaf.op == "-":
             if _varies(flow, leaf.left) and _varies(flow, leaf.right) \

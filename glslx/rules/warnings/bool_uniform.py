@@ -39,8 +39,8 @@ it as a code action).
 from __future__ import annotations
 
 from ...ast.nodes import VariableDeclaration
-from ..context import RuleContext
 from .. import fixes
+from ..context import RuleContext
 
 CODE = "W007"
 NAME = "bool-uniform"

@@ -50,11 +50,11 @@ from __future__ import annotations
 
 import re
 
+from ...source import Span
+from ...syntax.pp_lexer import lone_carriage_returns_as_newlines
 from ..context import ProgramContext, StageContext
 from ..edits import insertion
 from .version import leading_comments_end
-from ...syntax.pp_lexer import lone_carriage_returns_as_newlines
-from ...source import Span
 
 # GLSL 1.10 §3.1: lines "are terminated by carriage-return or line-feed";
 # glslang splices a backslash before a lone carriage return too (glslx's

@@ -69,7 +69,7 @@ def _frag_data(stage: StageContext, program: ProgramContext, data, prec: str) ->
             index = stage.constant_int(parent.index)
         indexed.append((use, parent, index))
     if all(index is not None for _, _, index in indexed):
-        for use, parent, index in indexed:
+        for _use, parent, index in indexed:
             new = program.fresh(f"glx_FragData{index}")
             stage.declare(f"layout(location = {index}) out {prec}vec4 {new};", "out")
             stage.replace(parent.span, new)

@@ -12,11 +12,10 @@ formats that want bytes.
 
 from __future__ import annotations
 
+import bisect
 import re
 
-import bisect
 from .records import field, record
-
 
 _LONE_CR = re.compile(r"\r(?!\n)")
 

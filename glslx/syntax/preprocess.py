@@ -18,17 +18,16 @@ tokenized.  Errors are collected as diagnostics; nothing raises.
 from __future__ import annotations
 
 import re
-from ..codes import declare
-from ..records import record
 
+from ..codes import declare
 from ..diagnostics import DiagnosticSink
-from ..source import Expansion, SourceFile, Span
+from ..records import record
+from ..source import Expansion, SourceFile, Span, lone_carriage_returns_as_newlines
 from ..version import GLSL_110, Version
 from . import pp_directives, pp_include
 from .pp_conditionals import ConditionalStack
 from .pp_expr import ExprError, evaluate
 from .pp_extensions import supported_extensions
-from ..source import lone_carriage_returns_as_newlines
 from .pp_lexer import TOKEN, Splicer, Tok, find_identifiers, tokenize_text
 from .pp_macros import Expander, LimitExceeded, Macro
 from .preprocessed import ExtensionDirective, Piece, Pragma, Preprocessed

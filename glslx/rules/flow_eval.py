@@ -195,6 +195,8 @@ class Evaluator:
         result.bounded = self.budget <= 0
         result.written = dict(self.globals)
         for symbol, facts in self.globals.items():
+            if isinstance(symbol, tuple):  # a struct member's key (MEMBER, symbol, path): not a variable
+                continue
             if symbol.kind == BUILTIN and symbol.name == "gl_Position":
                 found = {s for s in inputs_of(facts) if self.is_role_input(s)}
                 result.position_inputs |= found

@@ -59,6 +59,12 @@ class GLRenderer:
             self.target = RenderTarget(self.ctx, scene.width, scene.height)
         self.target.clear(scene.background, 1.0)
 
+    def set_uniforms(self, uniforms: dict) -> None:
+        """Set ``uniforms`` (path -> numbers) for the draws that follow (an
+        object's engine matrices), the others as they are."""
+        for name, values in uniforms.items():
+            self.program.set_uniform(name, values)
+
     def draw(self, state, attributes: dict, count: int, mode: str = "GL_TRIANGLES") -> None:
         self.program.draw(self.target, state, attributes, count, mode, self.textures)
 

@@ -62,6 +62,11 @@ class InterpreterRenderer:
         if self.watch is not None:
             self.watch.reset()
 
+    def set_uniforms(self, uniforms: dict) -> None:
+        """Set ``uniforms`` (path -> numbers) for the draws that follow (an
+        object's engine matrices), the others as they are."""
+        set_uniforms(self.program, uniforms)
+
     def draw(self, state, attributes: dict, count: int, mode: str = "GL_TRIANGLES") -> None:
         from .nonfinite import watching
         from .pipeline import draw

@@ -11,6 +11,9 @@ it and links the translation on the driver) and draws frames with it:
   cleared to ``scene.background`` (depth 1.0), the scene's uniforms
   (``scene.uniforms``, path -> numbers: :mod:`glslx.render.uniforms`) and
   2D textures (``scene.textures``) bound;
+* :meth:`Renderer.set_uniforms` ``(uniforms)`` sets uniforms (path ->
+  numbers) for the draws that follow: an object's engine matrices
+  (:mod:`glslx.verify.engine`);
 * :meth:`Renderer.draw` ``(state, attributes, count, mode)`` draws
   ``count`` vertices of ``attributes`` (name -> (count, k) arrays) under a
   :class:`~glslx.render.state.FixedFunctionState`;
@@ -33,6 +36,8 @@ class Renderer(Protocol):
 
     def prepare(self, program, scene) -> None: ...
 
+    def set_uniforms(self, uniforms: dict) -> None: ...
+
     def draw(self, state, attributes: dict, count: int, mode: str = "GL_TRIANGLES") -> None: ...
 
     def read(self): ...
@@ -50,6 +55,8 @@ def render_scene(renderer: Renderer, program, scene, progress=None, label: str =
         if progress is not None:
             progress(label.format(name=obj.mesh.name, number=i + 1, count=len(scene.objects),
                                   triangles=obj.mesh.triangle_count))
-        attrs = obj.mesh.unindexed()
-        renderer.draw(scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES")
+        state = scene.fixed_function_state(obj)
+        attrs = scene.object_attributes(obj)
+        renderer.set_uniforms(scene.object_uniforms(obj, state))
+        renderer.draw(state, attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES")
     return renderer.read()

@@ -154,6 +154,7 @@ def run(args, out=None) -> int:
         print(f"glslx: error: {' + '.join(names)} does not compile; nothing to verify", file=sys.stderr)
         return EXIT_FAIL
     from .compare import Tolerance
+    from .engine import bind
     from .scene import SceneError, default_scene, load_scene
 
     try:
@@ -162,6 +163,8 @@ def run(args, out=None) -> int:
         if args.sets is not None and not 1 <= args.sets <= 100:
             raise ValueError(f"--sets {args.sets}: give 1 to 100 sets")
         scenes = [(Path(p).stem, load_scene(p)) for p in args.scene] if args.scene else [("lecture", default_scene())]
+        # the user attributes and engine matrices each scene feeds the program (:mod:`.engine`)
+        scenes = [(stem, bind(scene, program)) for stem, scene in scenes]
     except (ValueError, SceneError) as error:
         print(f"glslx: error: {error}", file=sys.stderr)
         return EXIT_USAGE

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from .compare import Comparison, Tolerance, compare
+from .engine import bind
 from .scene import Scene
 
 PASS, FAIL, INCONCLUSIVE = "pass", "fail", "inconclusive"
@@ -122,9 +123,11 @@ class InterpreterRenderer:
         for i, obj in enumerate(scene.objects):
             _progress(progress, f"interpreter: {obj.mesh.name} ({i + 1}/{len(scene.objects)}, "
                                 f"{obj.mesh.triangle_count} triangles)")
-            attrs = obj.mesh.unindexed()
+            state = scene.fixed_function_state(obj)
+            attrs = scene.object_attributes(obj)
+            backend.set_uniforms(scene.object_uniforms(obj, state))
             before = backend.framebuffer.color.copy() if self.watch is not None else None
-            backend.draw(scene.fixed_function_state(obj), attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES")
+            backend.draw(state, attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES")
             if before is not None:
                 self.owner[np.any(backend.framebuffer.color != before, axis=2)] = i
         return backend.read()
@@ -249,6 +252,8 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
         interp = prepare_interpreter(vertex_text, fragment_text, names, diagnose=True, options=options,
                                      program=program)
         gl = prepare_gl(vertex_text, fragment_text, ctx, names, options, program=interp.source)
+        if scene.bound_attributes is None:
+            scene = bind(scene, interp.source)
         chosen = uniform_sets(interp.program.uniform_types, scene, seed, DEFAULT_SETS if sets is None else sets)
         try:
             for uset in chosen or [None]:

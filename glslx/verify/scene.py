@@ -43,6 +43,16 @@ A scene file::
     unit = 0
     image = "checkerboard"          # or a PNG path (relative to the scene file)
     filter = "linear"               # or "nearest"
+    [attributes]                    # a user attribute -> a mesh stream
+    position = "position"           # position, normal or texcoord (missing components 0, 0, 0, 1)
+    [engine_uniforms]               # a user uniform -> an object's matrix
+    modelViewMatrix = "modelview"   # modelview, projection, normal (mat3), model, view,
+                                    # modelviewprojection
+
+Attributes and matrix uniforms the tables leave out follow the names
+engines use (three.js's ``position``/``normal``/``uv`` and
+``modelViewMatrix``/``projectionMatrix``/``normalMatrix`` ...;
+:mod:`.engine` lists them).
 """
 
 from __future__ import annotations
@@ -55,6 +65,7 @@ from pathlib import Path
 import numpy as np
 
 from . import meshes
+from .engine import MATRICES, STREAMS
 
 LECTURE_LIGHT = (-1.0, 2.0, 3.0)
 
@@ -139,6 +150,30 @@ class Scene:
     uniforms: dict = field(default_factory=dict)
     textures: list = field(default_factory=list)
     name: str = "scene"
+    #: ``[attributes]``: user attribute -> mesh stream (:mod:`.engine`)
+    attributes: dict = field(default_factory=dict)
+    #: ``[engine_uniforms]``: user uniform -> fixed-function matrix (:mod:`.engine`)
+    engine_uniforms: dict = field(default_factory=dict)
+    #: what a program's attributes and engine uniforms read, once :func:`.engine.bind` bound them
+    bound_attributes: dict | None = None
+    bound_uniforms: dict | None = None
+
+    def object_attributes(self, obj: SceneObject) -> dict:
+        """The vertex data drawing ``obj``: the legacy attributes of
+        :meth:`~.meshes.Mesh.unindexed` and every bound user attribute's stream."""
+        attrs = obj.mesh.unindexed()
+        if self.bound_attributes:
+            from .engine import stream_data
+
+            streams = stream_data(obj.mesh, obj.mesh.triangles.reshape(-1))
+            attrs.update({name: streams[stream] for name, stream in self.bound_attributes.items()})
+        return attrs
+
+    def object_uniforms(self, obj: SceneObject, state) -> dict:
+        """The engine uniforms (path -> numbers) drawing ``obj`` under ``state``."""
+        from .engine import uniform_values
+
+        return uniform_values(self.bound_uniforms or {}, state, obj.model, self.camera.view_matrix())
 
     def fixed_function_state(self, obj: SceneObject):
         """The legacy GL state drawing ``obj``: model-view = view * model,
@@ -205,7 +240,8 @@ def sphere_scene(width: int = 512, height: int = 512, slices: int = 32, stacks: 
 
 # -- loading ------------------------------------------------------------------
 
-_TOP_KEYS = {"size", "background", "camera", "light", "material", "uniforms", "objects", "textures", "name"}
+_TOP_KEYS = {"size", "background", "camera", "light", "material", "uniforms", "objects", "textures", "name",
+             "attributes", "engine_uniforms"}
 _MESH_KEYS = {"square": {"size"}, "sphere": {"slices", "stacks", "radius"},
               "torus": {"inner", "outer", "sides", "rings"}, "teapot": {"size", "grid"}}
 _OBJECT_KEYS = {"mesh", "translate", "rotate", "scale", "color"}
@@ -384,6 +420,10 @@ def scene_from_dict(data: dict, base: Path = Path("."), where: str = "scene") ->
             data["uniforms"], dict) else set())
         scene.uniforms = {name: list(_numbers(f"[uniforms] {name}", _as_number(v), tuple(range(1, 17))))
                           for name, v in table.items()}
+    if "attributes" in data:
+        scene.attributes = _names("[attributes]", data["attributes"], STREAMS)
+    if "engine_uniforms" in data:
+        scene.engine_uniforms = _names("[engine_uniforms]", data["engine_uniforms"], tuple(MATRICES))
     if "objects" in data:
         if not isinstance(data["objects"], list) or not data["objects"]:
             raise SceneError(f"{where}: objects must be one or more [[objects]] tables")
@@ -394,6 +434,16 @@ def scene_from_dict(data: dict, base: Path = Path("."), where: str = "scene") ->
             raise SceneError(f"{where}: textures must be [[textures]] tables")
         scene.textures = [_texture(f"[[textures]] #{i + 1}", t, base) for i, t in enumerate(data["textures"])]
     return scene
+
+
+def _names(where: str, table, allowed: tuple) -> dict:
+    """A table of program name -> one of ``allowed``."""
+    if not isinstance(table, dict):
+        raise SceneError(f"{where} must be a table of name = \"{allowed[0]}\" entries")
+    for name, value in table.items():
+        if value not in allowed:
+            raise SceneError(f"{where} {name} = {value!r}: use one of {', '.join(allowed)}")
+    return dict(table)
 
 
 def _as_number(value):

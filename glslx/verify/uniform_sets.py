@@ -65,6 +65,7 @@ class UniformSet:
 def unset_uniforms(uniform_types: dict, scene: Scene) -> dict:
     """The uniforms (name -> type) that ``scene`` gives no value, in name order."""
     given = {name.split("[", 1)[0].split(".", 1)[0] for name in scene.uniforms}
+    given |= set(scene.bound_uniforms or ())  # the engine's matrices (:mod:`.engine`)
     return {name: t for name, t in sorted(uniform_types.items()) if name not in given}
 
 

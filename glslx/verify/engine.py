@@ -1,0 +1,146 @@
+"""What an engine feeds a program that declares its own vertex inputs and
+matrices (WebGL 1, three.js): which mesh stream each user attribute reads
+and which fixed-function matrix each engine uniform holds.
+
+A scene names them itself (``[attributes]``: attribute -> ``position``,
+``normal`` or ``texcoord``; ``[engine_uniforms]``: uniform -> ``modelview``,
+``projection``, ``normal``, ``model``, ``view`` or ``modelviewprojection``);
+the attributes and uniforms the program declares and the scene does not
+name follow the convention of the names engines use, found after an
+``a``/``a_``/``in_`` (attributes) or ``u``/``u_`` (uniforms) prefix and a
+``Matrix`` suffix, case aside:
+
+* attributes: ``position``/``vertex``/``pos``/``vertexCoord`` -> position,
+  ``normal`` -> normal, ``uv``/``texcoord``/``texcoord0``/``st`` -> texcoord
+  (three.js: ``position``, ``normal``, ``uv``; tutorials: ``aPosition``,
+  ``a_normal``, ``aTexCoord`` ...; libretro: ``VertexCoord``, ``TexCoord``);
+* uniforms: ``modelView`` (mat4), ``projection``, ``model``, ``view``,
+  ``modelViewProjection``/``mvp`` (mat4) and ``normal`` (mat3): three.js's
+  ``modelViewMatrix``, ``projectionMatrix``, ``normalMatrix``,
+  ``modelMatrix``, ``viewMatrix``; ``uModelView``, ``u_projection``, libretro's ``MVPMatrix`` ...
+
+Streams are the mesh's, padded as GL pads a vertex attribute (OpenGL 2.1
+§2.7: "the first component is x, the second y ... missing components
+from (0, 0, 0, 1)").  The matrices are the object's fixed-function ones
+(GLSL 1.10 §7.5: "gl_NormalMatrix ... the transpose of the inverse of the
+upper leftmost 3x3 of gl_ModelViewMatrix"), handed over column-major as
+``glUniformMatrix*fv`` with ``transpose`` false takes them.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+import numpy as np
+
+STREAMS = ("position", "normal", "texcoord")
+MATRICES = {"modelview": 4, "projection": 4, "model": 4, "view": 4, "modelviewprojection": 4, "normal": 3}
+
+_ATTRIBUTE_NAMES = {"position": "position", "vertex": "position", "pos": "position", "vertexposition": "position",
+                    "vertexcoord": "position",
+                    "normal": "normal", "vertexnormal": "normal",
+                    "uv": "texcoord", "uv0": "texcoord", "texcoord": "texcoord", "texcoord0": "texcoord",
+                    "texcoords": "texcoord", "st": "texcoord"}
+_UNIFORM_NAMES = {"modelview": "modelview", "projection": "projection", "proj": "projection",
+                  "model": "model", "world": "model", "view": "view", "normal": "normal",
+                  "modelviewprojection": "modelviewprojection", "mvp": "modelviewprojection"}
+
+
+def _stem(name: str, prefixes: tuple[str, ...]) -> str:
+    """``aTexCoord`` -> ``texcoord``; ``u_modelViewMatrix`` -> ``modelview``."""
+    for prefix in prefixes:
+        if name.startswith(prefix + "_"):
+            name = name[len(prefix) + 1:]
+            break
+        if re.match(rf"{prefix}[A-Z]", name):
+            name = name[len(prefix):]
+            break
+    name = name.lower()
+    return name[:-len("matrix")] if name.endswith("matrix") and len(name) > len("matrix") else name
+
+
+def _matrix_size(t) -> int | None:
+    if getattr(t, "is_matrix", False) and t.col_count == t.row_count:
+        return t.col_count
+    return None
+
+
+def declared(program) -> tuple[dict, dict]:
+    """(attribute name -> type, user uniform name -> type) a
+    :class:`glslx.program.Program` declares."""
+    attributes, uniforms = {}, {}
+    for fe in program.shaders:
+        if fe.analysis is None:
+            continue
+        if fe.stage == "vertex":
+            for sym in fe.analysis.attributes:
+                attributes.setdefault(sym.name, sym.type)
+        for sym in fe.analysis.uniforms:
+            uniforms.setdefault(sym.name, sym.type)
+    return attributes, uniforms
+
+
+def bind(scene, program):
+    """``scene`` with ``bound_attributes`` (attribute -> stream) and
+    ``bound_uniforms`` (uniform -> matrix) for ``program``.
+    :class:`~glslx.verify.scene.SceneError` when the scene's own tables
+    name what the program does not declare."""
+    from .scene import SceneError
+
+    attributes, uniforms = declared(program)
+    bound_attributes = {}
+    for name, stream in (scene.attributes or {}).items():
+        if name not in attributes:
+            have = ", ".join(sorted(attributes)) or "none"
+            raise SceneError(f"[attributes] {name}: the program declares no attribute {name!r} "
+                             f"(its attributes: {have}); remove the key or fix its name")
+        bound_attributes[name] = stream
+    for name in attributes:
+        if name not in bound_attributes and _stem(name, ("a", "in")) in _ATTRIBUTE_NAMES:
+            bound_attributes[name] = _ATTRIBUTE_NAMES[_stem(name, ("a", "in"))]
+    bound_uniforms = {}
+    for name, kind in (scene.engine_uniforms or {}).items():
+        if name not in uniforms:
+            have = ", ".join(sorted(uniforms)) or "none"
+            raise SceneError(f"[engine_uniforms] {name}: the program declares no uniform {name!r} "
+                             f"(its uniforms: {have}); remove the key or fix its name")
+        if _matrix_size(uniforms[name]) != MATRICES[kind]:
+            raise SceneError(f"[engine_uniforms] {name}: {kind} is a mat{MATRICES[kind]}, "
+                             f"but the program declares {name} as {uniforms[name]}")
+        bound_uniforms[name] = kind
+    given = {n.split("[", 1)[0].split(".", 1)[0] for n in scene.uniforms}
+    for name, t in uniforms.items():
+        kind = _UNIFORM_NAMES.get(_stem(name, ("u",)))
+        if name in bound_uniforms or name in given or kind is None:
+            continue
+        if _matrix_size(t) == MATRICES[kind]:
+            bound_uniforms[name] = kind
+    return replace(scene, bound_attributes=bound_attributes, bound_uniforms=bound_uniforms)
+
+
+def stream_data(mesh, index: np.ndarray) -> dict:
+    """Per-corner (n, 4) data of each stream, padded with (0, 0, 0, 1)."""
+    def padded(a):
+        full = np.tile(np.array([0, 0, 0, 1.0]), (index.size, 1))
+        full[:, :a.shape[1]] = a[index]
+        return full
+
+    return {"position": padded(mesh.positions), "normal": padded(mesh.normals), "texcoord": padded(mesh.texcoords)}
+
+
+def matrices(state, model: np.ndarray, view: np.ndarray) -> dict:
+    """The matrices (GL's (row, column) form) of an object drawn under
+    ``state`` (whose model-view is ``view @ model``)."""
+    modelview = state.modelview
+    return {"modelview": modelview, "projection": state.projection, "model": model, "view": view,
+            "modelviewprojection": state.projection @ modelview,
+            "normal": np.linalg.inv(modelview[:3, :3]).T}
+
+
+def uniform_values(bound: dict, state, model: np.ndarray, view: np.ndarray) -> dict:
+    """Uniform -> numbers (column-major) of the engine uniforms ``bound``."""
+    if not bound:
+        return {}
+    all_matrices = matrices(state, model, view)
+    return {name: [float(x) for x in np.asarray(all_matrices[kind]).T.reshape(-1)] for name, kind in bound.items()}

@@ -202,15 +202,18 @@ def test_every_corpus_program_has_expected_results():
 #: verify scenes' fixed-function state, or, for the programs of their own
 #: attributes and matrices (WebGL, libretro), the streams and matrices verify
 #: binds to the names engines use (glslx.verify.engine); gles-compat's
-#: full-screen pass names its corner in a scene file.  Not here: terrain (its
-#: picture is two colours under generated uniforms), threejs-material (the
-#: attributes its engine prelude declares do not translate: M019) and the
-#: broken-* programs (they do not compile).
+#: full-screen pass names its corner in a scene file, terrain's height field
+#: a grid in the x,z-plane (under generated uniforms and textures it draws
+#: two colours; a sphere's hemispheres fold onto one another in it).
+#: Not here: threejs-material (the attributes its engine prelude declares do
+#: not translate: M019) and the broken-* programs (they do not compile).
 RENDERED = {
     "webgl-toon": ["corpus/sources/webgl-toon/toon.vert", "corpus/sources/webgl-toon/toon.frag"],
     "webgl-phong": ["corpus/sources/webgl-phong/phong.vert", "corpus/sources/webgl-phong/phong.frag"],
     "uber": ["corpus/sources/uber/surface.vert", "corpus/sources/uber/surface.frag"],
     "libretro-scanlines": ["corpus/sources/libretro-scanlines/scanlines.glsl"],
+    "terrain": ["-I", "corpus/sources/terrain/include", "--scene", "corpus/sources/terrain/verify-scene.toml",
+                "corpus/sources/terrain/terrain.vert", "corpus/sources/terrain/terrain.frag"],
     "gles-compat": ["--scene", "corpus/sources/gles-compat/verify-scene.toml",
                     "corpus/sources/gles-compat/bloom.vert", "corpus/sources/gles-compat/bloom.frag"],
     "forward-uber": ["-D", "USE_SPECULAR", "-D", "USE_DIFFUSE_MAP", "-D", "USE_VERTEX_COLOR", "-D", "USE_RIM",

@@ -198,6 +198,13 @@ def run(args, out=None) -> int:
     return EXIT_INCONCLUSIVE if "inconclusive" in verdicts else EXIT_PASS
 
 
+def engine_inputs(scene) -> str:
+    """The user attributes and engine uniforms bound (:mod:`.engine`), in words; "" when none."""
+    parts = [f"attribute {name} = {stream}" for name, stream in (scene.bound_attributes or {}).items()]
+    parts += [f"uniform {name} = {kind} matrix" for name, kind in (scene.bound_uniforms or {}).items()]
+    return "; ".join(parts)
+
+
 def _write_result(out, args, scene, result) -> None:
     if args.json:
         payload = {"passed": result.passed, "verdict": result.verdict, "error": result.error,
@@ -208,6 +215,8 @@ def _write_result(out, args, scene, result) -> None:
                    "decided_by_set": result.decided_by.index if result.decided_by is not None else None,
                    "nonfinite": list(result.nonfinite.values()), "where": result.where or None,
                    "scene": scene.name, "size": [scene.width, scene.height],
+                   "engine_inputs": {"attributes": scene.bound_attributes or {},
+                                     "uniforms": scene.bound_uniforms or {}},
                    "comparison": result.comparison.as_dict() if result.comparison else None,
                    "images": {k: str(v) for k, v in result.images.items()},
                    "seconds": {k: round(v, 3) for k, v in result.seconds.items()}}
@@ -216,6 +225,9 @@ def _write_result(out, args, scene, result) -> None:
         program = args.vertex if args.fragment is None else f"{args.vertex} + {args.fragment}"
         out.write(f"{program} on {scene.name} ({scene.width}x{scene.height}), "
                   f"GL: {result.renderer or 'n/a'}\n")
+        inputs = engine_inputs(scene)
+        if inputs:
+            out.write(f"engine inputs: {inputs}\n")
         for uset in result.uniform_sets:
             out.write(f"uniform set {uset.index} (--seed {uset.seed}): {uset.describe()}\n")
         if result.decided_by is not None:

@@ -138,3 +138,18 @@ def test_scene_tables_of_unknown_streams_or_matrices_say_what_to_use(table, mess
 def test_an_engine_uniform_of_the_wrong_type_is_a_scene_error():
     with pytest.raises(SceneError, match=r"\[engine_uniforms\] normalMatrix: modelview is a mat4"):
         bind(_scene(engine_uniforms={"normalMatrix": "modelview"}), _program(ENGINE_VERT))
+
+
+def test_verify_says_which_engine_inputs_it_bound(tmp_path, capsys):
+    import json
+
+    (tmp_path / "engine.vert").write_text(ENGINE_VERT)
+    (tmp_path / "engine.frag").write_text(FRAG)
+    args = [str(tmp_path / "engine.vert"), str(tmp_path / "engine.frag"), "--size", "16x16", "--sets", "1",
+            "--quiet", "--out", str(tmp_path / "out")]
+    assert main(args) == 0
+    assert ("engine inputs: attribute position = position; attribute aNormal = normal; attribute a_texcoord = "
+            "texcoord; uniform modelViewMatrix = modelview matrix;") in capsys.readouterr().out
+    assert main(args + ["--json"]) == 0
+    inputs = json.loads(capsys.readouterr().out.splitlines()[-1])["engine_inputs"]
+    assert inputs["uniforms"]["normalMatrix"] == "normal" and "weight" not in inputs["attributes"]

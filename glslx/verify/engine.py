@@ -3,7 +3,7 @@ matrices (WebGL 1, three.js): which mesh stream each user attribute reads
 and which fixed-function matrix each engine uniform holds.
 
 A scene names them itself (``[attributes]``: attribute -> ``position``,
-``normal`` or ``texcoord``; ``[engine_uniforms]``: uniform -> ``modelview``,
+``normal``, ``texcoord`` or ``color``; ``[engine_uniforms]``: uniform -> ``modelview``,
 ``projection``, ``normal``, ``model``, ``view`` or ``modelviewprojection``);
 the attributes and uniforms the program declares and the scene does not
 name follow the convention of the names engines use, found after an
@@ -11,7 +11,8 @@ name follow the convention of the names engines use, found after an
 ``Matrix`` suffix, case aside:
 
 * attributes: ``position``/``vertex``/``pos``/``vertexCoord`` -> position,
-  ``normal`` -> normal, ``uv``/``texcoord``/``texcoord0``/``st`` -> texcoord
+  ``normal`` -> normal, ``color``/``colour``/``vertexColor`` -> color (the
+  object's colour, its glColor, at every vertex), ``uv``/``texcoord``/``texcoord0``/``st`` -> texcoord
   (three.js: ``position``, ``normal``, ``uv``; tutorials: ``aPosition``,
   ``a_normal``, ``aTexCoord`` ...; libretro: ``VertexCoord``, ``TexCoord``);
 * uniforms: ``modelView`` (mat4), ``projection``, ``model``, ``view``,
@@ -34,12 +35,13 @@ from dataclasses import replace
 
 import numpy as np
 
-STREAMS = ("position", "normal", "texcoord")
+STREAMS = ("position", "normal", "texcoord", "color")
 MATRICES = {"modelview": 4, "projection": 4, "model": 4, "view": 4, "modelviewprojection": 4, "normal": 3}
 
 _ATTRIBUTE_NAMES = {"position": "position", "vertex": "position", "pos": "position", "vertexposition": "position",
                     "vertexcoord": "position",
                     "normal": "normal", "vertexnormal": "normal",
+                    "color": "color", "colour": "color", "vertexcolor": "color",
                     "uv": "texcoord", "uv0": "texcoord", "texcoord": "texcoord", "texcoord0": "texcoord",
                     "texcoords": "texcoord", "st": "texcoord"}
 _UNIFORM_NAMES = {"modelview": "modelview", "projection": "projection", "proj": "projection",
@@ -119,14 +121,16 @@ def bind(scene, program):
     return replace(scene, bound_attributes=bound_attributes, bound_uniforms=bound_uniforms)
 
 
-def stream_data(mesh, index: np.ndarray) -> dict:
-    """Per-corner (n, 4) data of each stream, padded with (0, 0, 0, 1)."""
+def stream_data(mesh, index: np.ndarray, color) -> dict:
+    """Per-corner (n, 4) data of each stream, padded with (0, 0, 0, 1);
+    ``color``: the object's colour (its glColor), the same at every vertex."""
     def padded(a):
         full = np.tile(np.array([0, 0, 0, 1.0]), (index.size, 1))
         full[:, :a.shape[1]] = a[index]
         return full
 
-    return {"position": padded(mesh.positions), "normal": padded(mesh.normals), "texcoord": padded(mesh.texcoords)}
+    return {"position": padded(mesh.positions), "normal": padded(mesh.normals), "texcoord": padded(mesh.texcoords),
+            "color": np.tile(np.asarray(color, float), (index.size, 1))}
 
 
 def matrices(state, model: np.ndarray, view: np.ndarray) -> dict:

@@ -44,7 +44,8 @@ A scene file::
     image = "checkerboard"          # or a PNG path (relative to the scene file)
     filter = "linear"               # or "nearest"
     [attributes]                    # a user attribute -> a mesh stream
-    position = "position"           # position, normal or texcoord (missing components 0, 0, 0, 1)
+    position = "position"           # position, normal, texcoord (missing components 0, 0, 0, 1)
+                                    # or color (the object's color at every vertex)
     [engine_uniforms]               # a user uniform -> an object's matrix
     modelViewMatrix = "modelview"   # modelview, projection, normal (mat3), model, view,
                                     # modelviewprojection
@@ -165,7 +166,8 @@ class Scene:
         if self.bound_attributes:
             from .engine import stream_data
 
-            streams = stream_data(obj.mesh, obj.mesh.triangles.reshape(-1))
+            color = obj.color if obj.color is not None else self.material.color
+            streams = stream_data(obj.mesh, obj.mesh.triangles.reshape(-1), color)
             attrs.update({name: streams[stream] for name, stream in self.bound_attributes.items()})
         return attrs
 

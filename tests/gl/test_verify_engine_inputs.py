@@ -153,3 +153,22 @@ def test_verify_says_which_engine_inputs_it_bound(tmp_path, capsys):
     assert main(args + ["--json"]) == 0
     inputs = json.loads(capsys.readouterr().out.splitlines()[-1])["engine_inputs"]
     assert inputs["uniforms"]["normalMatrix"] == "normal" and "weight" not in inputs["attributes"]
+
+
+@pytest.mark.parametrize("backend", ["interpreter", "gl"])
+def test_a_colour_attribute_reads_the_objects_colour_as_gl_color_does(backend):
+    from glslx.verify.run import render_gl, render_interpreter
+
+    vert = ("attribute vec3 position;\nattribute vec4 a_color;\nuniform mat4 modelViewMatrix, projectionMatrix;\n"
+            "varying vec4 c;\nvoid main() { c = a_color;\n"
+            "  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }\n")
+    fixed = "varying vec4 c;\nvoid main() { c = gl_Color; gl_Position = ftransform(); }\n"
+    frag = "varying vec4 c;\nvoid main() { gl_FragColor = c; }\n"
+    render = render_interpreter if backend == "interpreter" else render_gl
+    scene = _scene()
+    scene.objects[0].color = (0.9, 0.3, 0.6, 1.0)
+    bound = bind(scene, _program(vert, frag))
+    assert bound.bound_attributes["a_color"] == "color"
+    engine, twin = render(vert, frag, bound), render(fixed, frag, scene)
+    assert np.any(np.all(np.abs(twin.astype(int) - [230, 77, 153, 255]) <= 1, axis=-1))  # the colour, not black
+    assert np.abs(engine.astype(int) - twin.astype(int)).max() <= 1

@@ -102,7 +102,10 @@ def bind(scene, program):
         if name not in bound_attributes and _stem(name, ("a", "in")) in _ATTRIBUTE_NAMES:
             bound_attributes[name] = _ATTRIBUTE_NAMES[_stem(name, ("a", "in"))]
     bound_uniforms = {}
+    given = {n.split("[", 1)[0].split(".", 1)[0] for n in scene.uniforms}
     for name, kind in (scene.engine_uniforms or {}).items():
+        if name in given:
+            raise SceneError(f"[engine_uniforms] {name}: [uniforms] sets {name} too; keep one of the two")
         if name not in uniforms:
             have = ", ".join(sorted(uniforms)) or "none"
             raise SceneError(f"[engine_uniforms] {name}: the program declares no uniform {name!r} "
@@ -111,7 +114,6 @@ def bind(scene, program):
             raise SceneError(f"[engine_uniforms] {name}: {kind} is a mat{MATRICES[kind]}, "
                              f"but the program declares {name} as {uniforms[name]}")
         bound_uniforms[name] = kind
-    given = {n.split("[", 1)[0].split(".", 1)[0] for n in scene.uniforms}
     for name, t in uniforms.items():
         kind = _UNIFORM_NAMES.get(_stem(name, ("u",)))
         if name in bound_uniforms or name in given or kind is None:

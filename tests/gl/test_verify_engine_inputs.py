@@ -172,3 +172,10 @@ def test_a_colour_attribute_reads_the_objects_colour_as_gl_color_does(backend):
     engine, twin = render(vert, frag, bound), render(fixed, frag, scene)
     assert np.any(np.all(np.abs(twin.astype(int) - [230, 77, 153, 255]) <= 1, axis=-1))  # the colour, not black
     assert np.abs(engine.astype(int) - twin.astype(int)).max() <= 1
+
+
+def test_an_engine_uniform_the_scene_also_sets_is_a_scene_error():
+    scene = _scene(engine_uniforms={"uModelView": "modelview"})
+    scene.uniforms = {"uModelView": [1.0] * 16}
+    with pytest.raises(SceneError, match=r"\[engine_uniforms\] uModelView: \[uniforms\] sets uModelView too"):
+        bind(scene, _program(ENGINE_VERT))

@@ -17,67 +17,27 @@ built-ins are not implemented (see ``extensions_ext_gpu_shader4.txt``).
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import pytest
 
-from glslx.piglit import piglit_root
-
-from .expected import judge, load_expected_failures, require_piglit
+from .execution_suite import BACK_ENDS, ExecutionSuite
 
 pytestmark = pytest.mark.piglit
 
 TREES = ("tests/spec/arb_texture_rectangle", "tests/spec/arb_shader_texture_lod/execution",
          "tests/spec/ext_texture_array")
-MESA_RESULTS = Path(__file__).parent / "mesa_extensions_execution_results.json"
-BACK_ENDS = ("interp", "gl")
-
-
-def _collect():
-    root = piglit_root()
-    if root is None:
-        return None, []
-    return root, sorted(str(p.relative_to(root)) for tree in TREES for p in (root / tree).rglob("*.shader_test"))
-
-
-ROOT, TEST_IDS = _collect()
-_OUTCOMES: dict[tuple[str, str], str] = {}
-
-
-def _run(back_end: str, path: Path):
-    if back_end == "interp":
-        from glslx.shader_test.runner import run_shader_test
-        return run_shader_test(path)
-    from glslx.shader_test.gl_backend import run_shader_test
-    return run_shader_test(path)
+SUITE = ExecutionSuite("extensions_exec", TREES, "mesa_extensions_execution_results.json", least_mesa_passes=40)
 
 
 def test_the_extension_execution_tests_are_found():
-    require_piglit()
-    assert len(TEST_IDS) >= 40, TEST_IDS
+    SUITE.require_found(40)
 
 
 @pytest.mark.parametrize("back_end", BACK_ENDS)
-@pytest.mark.parametrize("test_id", TEST_IDS)
+@pytest.mark.parametrize("test_id", SUITE.test_ids)
 def test_piglit_extension_execution(test_id, back_end):
-    outcome = _run(back_end, ROOT / test_id)
-    _OUTCOMES[(back_end, test_id)] = outcome.result
-    suite = f"extensions_exec_{back_end}"
-    if outcome.result == "skip" and not load_expected_failures(suite).get(test_id, "").startswith("skip:"):
-        pytest.fail(f"skipped ({outcome.reason}); list it as 'skip: ...' or make it run")
-    judge(suite, test_id, outcome.result == "pass", f"{outcome.result}: {outcome.reason}")
+    SUITE.check(test_id, back_end)
 
 
 @pytest.mark.parametrize("back_end", BACK_ENDS)
 def test_each_back_end_passes_97_percent_of_what_mesa_passes(back_end):
-    require_piglit()
-    mesa = json.loads(MESA_RESULTS.read_text())
-    mesa_passes = [t for t, r in mesa.items() if r == "pass" and t in TEST_IDS]
-    assert len(mesa_passes) >= 40, "the Mesa baseline names too few of the tests found"
-    for test_id in mesa_passes:
-        if (back_end, test_id) not in _OUTCOMES:
-            _OUTCOMES[(back_end, test_id)] = _run(back_end, ROOT / test_id).result
-    passed = [t for t in mesa_passes if _OUTCOMES[(back_end, t)] == "pass"]
-    rate = len(passed) / len(mesa_passes)
-    assert rate >= 0.97, f"{back_end} passes {len(passed)} of Mesa's {len(mesa_passes)} passes ({rate:.1%})"
+    SUITE.check_mesa_share(back_end)

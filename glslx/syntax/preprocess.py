@@ -623,8 +623,13 @@ class _Preprocessor:
         self.copy_from = line_end
         span = self.span(hash_pos, line_end)
         name = tokens[0].text if tokens else ""
-        if name not in ("error", "pragma", "include"):
-            for start, end in bad:
+        # The text of #error, #pragma and #include is free; the characters
+        # before the name are not: GLSL 1.10 §3.3, the "#" "may also be
+        # followed by spaces and horizontal tabs, preceding the directive".
+        name_start = tokens[0].start if tokens else line_end
+        free_text = name in ("error", "pragma", "include")
+        for start, end in bad:
+            if not free_text or start < name_start:
                 self.report_bad_characters(start, end)
         first = not self.seen_content
         self.seen_content = True

@@ -397,3 +397,16 @@ def test_lone_carriage_returns_count_lines_in_diagnostics():
     src = "void main()\r{\r  gl_FragColor = vec4(1.0)\r}\r"
     (d,) = check(src, stage="fragment")
     assert d.code == "S001" and d.location().line == 4
+
+
+@pytest.mark.parametrize("line", ["#\udcffpragma optimize(off)", "#\udcffpragma", "# \udcffdefine A 1"])
+def test_invalid_character_between_the_hash_and_the_directive_name_is_an_error(line):
+    """Found by a fuzz run on seed 21 (glslang: "invalid directive"): GLSL
+    1.10 §3.3, the "#" "may also be followed by spaces and horizontal tabs,
+    preceding the directive"; only a #pragma's, #error's and #include's
+    own text is free."""
+    assert "P001" in _codes("void main() { gl_Position = gl_Vertex; }\n" + line + "\n", "vertex")
+
+
+def test_a_pragmas_own_text_may_hold_any_character():
+    assert "P001" not in _codes("void main() { gl_Position = gl_Vertex; }\n#pragma note \udcff\n", "vertex")

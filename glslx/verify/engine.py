@@ -30,10 +30,12 @@ upper leftmost 3x3 of gl_ModelViewMatrix"), handed over column-major as
 
 from __future__ import annotations
 
+import copy
 import re
-from dataclasses import replace
 
 import numpy as np
+
+from .errors import SceneError
 
 STREAMS = ("position", "normal", "texcoord", "color")
 MATRICES = {"modelview": 4, "projection": 4, "model": 4, "view": 4, "modelviewprojection": 4, "normal": 3}
@@ -88,8 +90,6 @@ def bind(scene, program):
     ``bound_uniforms`` (uniform -> matrix) for ``program``.
     :class:`~glslx.verify.scene.SceneError` when the scene's own tables
     name what the program does not declare."""
-    from .scene import SceneError
-
     attributes, uniforms = declared(program)
     bound_attributes = {}
     for name, stream in (scene.attributes or {}).items():
@@ -120,7 +120,9 @@ def bind(scene, program):
             continue
         if _matrix_size(t) == MATRICES[kind]:
             bound_uniforms[name] = kind
-    return replace(scene, bound_attributes=bound_attributes, bound_uniforms=bound_uniforms)
+    bound = copy.copy(scene)  # the scene as given, with what it binds for this program
+    bound.bound_attributes, bound.bound_uniforms = bound_attributes, bound_uniforms
+    return bound
 
 
 def stream_data(mesh, index: np.ndarray, color) -> dict:

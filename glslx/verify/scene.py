@@ -67,12 +67,9 @@ import numpy as np
 
 from . import meshes
 from .engine import MATRICES, STREAMS
+from .errors import SceneError
 
 LECTURE_LIGHT = (-1.0, 2.0, 3.0)
-
-
-class SceneError(ValueError):
-    """A scene file that cannot be used; the message says what to fix."""
 
 
 @dataclass

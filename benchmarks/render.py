@@ -107,15 +107,19 @@ def _bench_pairs(size: int, ctx):
     import numpy as np
 
     from glslx.bench.methods import METHODS
-    from glslx.bench.render import GLRenderer, InterpreterRenderer, draw_list
+    from glslx.bench.render import BenchRenderer, draw_list
     from glslx.bench.shapes import default_bench_scene
+    from glslx.gl.renderer import GLRenderer
+    from glslx.interp.renderer import InterpreterRenderer
 
     scene = default_bench_scene(size).at_level(BENCH_LEVEL)
     triangles = sum(obj.mesh.triangle_count for obj in scene.objects)
     for label, name in BENCH_METHODS.items():
         method = METHODS[name]
         draws = draw_list(scene, method)  # vertex arrays prepared once, as an application would
-        interp, gl = InterpreterRenderer(method, np.float32), GLRenderer(method, ctx)
+        # each back end's Renderer under the one bench driver, as `glslx bench` builds them
+        interp = BenchRenderer(method, InterpreterRenderer(np.float32, levels=False))
+        gl = BenchRenderer(method, GLRenderer(ctx), check=False)
         yield (label, f"bench method {name}", triangles, lambda r=interp, d=draws: r.frame(scene, d),
                lambda r=gl, d=draws: r.frame(scene, d), gl.close)
 

@@ -33,12 +33,10 @@ from . import commands as C
 from .execute import Session
 from .runner import (
     FAIL,
-    FIXED_FUNCTION_FRAGMENT,
-    FIXED_FUNCTION_VERTEX,
     PASS,
     Outcome,
+    add_stand_in_stages,
     load_test,
-    passthrough_vertex,
     shader_runner_verdict,
     with_version,
 )
@@ -49,20 +47,12 @@ TARGET = "330 core"
 def test_sources(test, glsl_version: int) -> list[tuple[str, str, str]]:
     """(name, text, stage) of the program a test links, the runner's way."""
     sources = []
-    stages = set()
     for number, section in enumerate(test.shaders):
         if section.stage not in ("vertex", "fragment"):
             raise ProgramError(f"{section.stage} shaders are not supported")
         ext = "vert" if section.stage == "vertex" else "frag"
         sources.append((f"{test.path.stem}-{number}.{ext}", with_version(section.text, glsl_version), section.stage))
-        stages.add(section.stage)
-    if test.passthrough_vertex:
-        sources.append(("passthrough.vert", passthrough_vertex(glsl_version), "vertex"))
-        stages.add("vertex")
-    if "vertex" not in stages:
-        sources.append(("fixed-function.vert", FIXED_FUNCTION_VERTEX, "vertex"))
-    if "fragment" not in stages:
-        sources.append(("fixed-function.frag", FIXED_FUNCTION_FRAGMENT, "fragment"))
+    add_stand_in_stages(sources, test, glsl_version)
     return sources
 
 

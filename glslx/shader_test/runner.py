@@ -83,6 +83,15 @@ def program_sources(test: ShaderTest, glsl_version: int) -> tuple[list[tuple[str
             return [], f"{section.stage} shaders are not supported"
         sources.append((f"{test.path.name}:{section.stage}{number}", with_version(section.text, glsl_version),
                         section.stage))
+    add_stand_in_stages(sources, test, glsl_version)
+    return sources, None
+
+
+def add_stand_in_stages(sources: list, test, glsl_version) -> None:
+    """Append the stages a test leaves to shader_runner: its pass-through
+    vertex shader (``[vertex shader passthrough]``), else the fixed-function
+    stand-ins for a missing vertex or fragment stage.  Both back ends'
+    runners build their programs with it."""
     stages = {stage for _, _, stage in sources}
     if test.passthrough_vertex:
         sources.append(("passthrough.vert", passthrough_vertex(glsl_version), "vertex"))
@@ -91,7 +100,6 @@ def program_sources(test: ShaderTest, glsl_version: int) -> tuple[list[tuple[str
         sources.append(("fixed-function.vert", FIXED_FUNCTION_VERTEX, "vertex"))
     if "fragment" not in stages:
         sources.append(("fixed-function.frag", FIXED_FUNCTION_FRAGMENT, "fragment"))
-    return sources, None
 
 
 def compile_program(test: ShaderTest, glsl_version: int, options=None):

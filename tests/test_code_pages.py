@@ -20,7 +20,7 @@ from glslx.rules.registry import rule_for
 CODES = all_codes()
 PAGED = [code for code in CODES if rule_for(code) is None]
 FENCE = re.compile(r"^```(?P<info>[^\n]*)\n(?P<body>.*?)^```\s*$", re.MULTILINE | re.DOTALL)
-SUFFIX = {"vertex": "vert", "fragment": "frag"}
+SUFFIX = {"vertex": "vert", "fragment": "frag", "geometry": "geom"}
 
 
 def test_every_registered_code_has_a_page():

@@ -332,6 +332,12 @@ NOISE = (
 GEOMETRY_FUNCTIONS = (
     B("void EmitVertex()", since=150, es_since=320, stages=GEOMETRY, constant=False),
     B("void EndPrimitive()", since=150, es_since=320, stages=GEOMETRY, constant=False),
+    # GL_EXT_geometry_shader4 (GLSL 1.10/1.20): "void EmitVertex()" and
+    # "void EndPrimitive()", "only available in geometry shaders".
+    B("void EmitVertex()", since=110, until=150, stages=GEOMETRY, constant=False,
+      extension="GL_EXT_geometry_shader4"),
+    B("void EndPrimitive()", since=110, until=150, stages=GEOMETRY, constant=False,
+      extension="GL_EXT_geometry_shader4"),
     B("void EmitStreamVertex(int)", since=400, stages=GEOMETRY, constant=False),
     B("void EndStreamPrimitive(int)", since=400, stages=GEOMETRY, constant=False),
 )

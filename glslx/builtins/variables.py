@@ -152,6 +152,9 @@ class BuiltinVariable(Availability):
     legacy: str = ""
     redeclare: tuple[Redeclare, ...] = ()
     max_size: Optional[str] = None  # bound of an unsized array (a constant name)
+    #: Size of the inner dimension of an array of arrays (a constant name):
+    #: only GL_EXT_geometry_shader4's ``gl_TexCoordIn[][]``.
+    inner_size: Optional[str] = None
 
     @property
     def name(self) -> str:
@@ -180,6 +183,8 @@ class BuiltinVariable(Availability):
         constant's (minimum) value in ``version``."""
         base, _, size = self._parts()
         t = self.element_type
+        if self.inner_size is not None:
+            t = ArrayType(t, constant_value(self.inner_size, version))
         if size is None:
             return t
         if size == "":
@@ -342,7 +347,52 @@ UNIFORMS = (
     V("gl_FogParameters gl_Fog", legacy="glFog (color, density, start, end, 1/(end-start))", **_U),
 )
 
-VARIABLE_ROWS: tuple[BuiltinVariable, ...] = SPECIAL + ATTRIBUTES + VARYINGS + UNIFORMS
+# GL_EXT_geometry_shader4, "Additions to Chapter 7 of the OpenGL Shading
+# Language Specification": the geometry language's built-in inputs
+# ("varying in vec4 gl_FrontColorIn[gl_VerticesIn]; ... varying in vec4
+# gl_TexCoordIn[gl_VerticesIn][]; ... varying in vec4
+# gl_PositionIn[gl_VerticesIn]; varying in float gl_PointSizeIn[gl_VerticesIn];
+# varying in vec4 gl_ClipVertexIn[gl_VerticesIn];"), "int gl_PrimitiveIDIn"
+# and the constant "const int gl_VerticesIn" (its value comes from the
+# input primitive type the application sets with ProgramParameteriEXT, so
+# it is a constant whose value the shader text does not give); the outputs
+# "gl_Position, gl_PointSize, gl_ClipVertex", "varying out vec4
+# gl_FrontColor; ... varying out vec4 gl_TexCoord[]; varying out float
+# gl_FogFragCoord;", "int gl_PrimitiveID" and "int gl_Layer".  Arrays
+# sized by gl_VerticesIn are unsized here; ``max_size="gl_VerticesIn"``
+# marks them as per-vertex inputs, which may be indexed with a variable.
+_G4 = dict(since=110, until=150, stages=GEOMETRY, extension="GL_EXT_geometry_shader4")
+_G4_IN = dict(storage="varying", max_size="gl_VerticesIn", **_G4)
+_G4_OUT = dict(storage="varying", access=Access.WRITE, **_G4)
+GEOMETRY4 = (
+    V("int gl_VerticesIn", storage="const", legacy="vertices per input primitive (GEOMETRY_INPUT_TYPE_EXT)",
+      **_G4),
+    V("int gl_PrimitiveIDIn", legacy="primitive index", **_G4),
+    V("vec4 gl_FrontColorIn[]", legacy="front primary color of vertex i", **_G4_IN),
+    V("vec4 gl_BackColorIn[]", legacy="back primary color of vertex i", **_G4_IN),
+    V("vec4 gl_FrontSecondaryColorIn[]", legacy="front secondary color of vertex i", **_G4_IN),
+    V("vec4 gl_BackSecondaryColorIn[]", legacy="back secondary color of vertex i", **_G4_IN),
+    V("vec4 gl_TexCoordIn[]", inner_size="gl_MaxTextureCoords", legacy="texture coordinate set j of vertex i",
+      **_G4_IN),
+    V("float gl_FogFragCoordIn[]", legacy="fog coordinate of vertex i", **_G4_IN),
+    V("vec4 gl_PositionIn[]", legacy="clip-space position of vertex i", **_G4_IN),
+    V("float gl_PointSizeIn[]", legacy="point size of vertex i", **_G4_IN),
+    V("vec4 gl_ClipVertexIn[]", legacy="eye-space clip vertex of vertex i", **_G4_IN),
+    V("vec4 gl_Position", legacy="clip-space position of the emitted vertex", **_G4, **_OUT),
+    V("float gl_PointSize", legacy="point size of the emitted vertex", **_G4, **_OUT),
+    V("vec4 gl_ClipVertex", legacy="eye-space clip vertex of the emitted vertex", **_G4, **_OUT),
+    V("vec4 gl_FrontColor", legacy="front primary color", **_G4_OUT),
+    V("vec4 gl_BackColor", legacy="back primary color", **_G4_OUT),
+    V("vec4 gl_FrontSecondaryColor", legacy="front secondary color", **_G4_OUT),
+    V("vec4 gl_BackSecondaryColor", legacy="back secondary color", **_G4_OUT),
+    V("vec4 gl_TexCoord[]", max_size="gl_MaxTextureCoords", legacy="texture coordinate set i",
+      redeclare=(SIZE,), **_G4_OUT),
+    V("float gl_FogFragCoord", legacy="fog coordinate", **_G4_OUT),
+    V("int gl_PrimitiveID", legacy="primitive index", **_G4, **_OUT),
+    V("int gl_Layer", legacy="layered render target", **_G4, **_OUT),
+)
+
+VARIABLE_ROWS: tuple[BuiltinVariable, ...] = SPECIAL + ATTRIBUTES + VARYINGS + UNIFORMS + GEOMETRY4
 
 
 def _index() -> dict[str, tuple[BuiltinVariable, ...]]:

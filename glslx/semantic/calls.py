@@ -13,6 +13,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from ..ast import nodes as ast
+from ..builtins.signatures import as_stage
 from ..types import ERROR_TYPE, ArrayType, StructType, Type
 from .exprs import _describe
 
@@ -158,7 +159,12 @@ class CallChecks:
         if overloads:
             rows = [s.row for s in overloads]
             in_version = [r for r in rows if r.in_version(self.version)]
-            if in_version and all(r.extension for r in in_version):
+            in_stage = [r for r in in_version if as_stage(self.stage) in r.stages]
+            if in_version and not in_stage:
+                stages = sorted({str(s) for r in in_version for s in r.stages})
+                self.error("E075", node.callee.span, f"`{name}` is not available in {self.stage} shaders",
+                           help=f"`{name}` exists only in {', '.join(stages)} shaders")
+            elif in_version and all(r.extension for r in in_version):
                 ext = in_version[0].extension
                 self.error("E076", node.callee.span, f"`{name}` needs the extension {ext}",
                            help=f"add `#extension {ext} : enable` at the top of the shader")

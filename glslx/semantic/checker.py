@@ -28,6 +28,7 @@ from .analysis import Analysis, FunctionInfo, Symbol, Use
 from .calls import CallChecks
 from .decls import DeclarationChecks
 from .exprs import ExpressionChecks
+from .geometry import GeometryChecks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
 from .stmts import StatementChecks
@@ -35,7 +36,7 @@ from .stmts import StatementChecks
 #: Extension behaviours that make an extension's features available.
 
 
-class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, HelpFixes):
+class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, HelpFixes, GeometryChecks):
     """State of one analysis; the check methods live in the mixins."""
 
     def __init__(self, stage: str, version: Version, source: Optional[SourceFile],

@@ -101,6 +101,12 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "E400": ("extension-use-warned", "a feature of an extension under `#extension NAME : warn` is used (warning)"),
     "E158": ("no-return-statement", "a non-void function has no return statement at all"),
     "E157": ("builtin-from-later-version", "a call resolves only to a built-in overload of the translation target's later version"),
+    # -- GL_EXT_geometry_shader4 (glslx.semantic.geometry) ----------------
+    "E430": ("geometry-shader4-not-enabled", "a geometry shader uses `varying in`/`varying out` or a built-in of GL_EXT_geometry_shader4 without enabling it"),
+    "E431": ("geometry-input-not-array", "a geometry shader's `varying in` is not an array"),
+    "E432": ("geometry-input-size", "a geometry input array's size is no vertex count of an input primitive, or differs from another input's"),
+    "E433": ("geometry-varying-outside-geometry", "`varying in`/`varying out` in a vertex or fragment shader"),
+    "E435": ("geometry-plain-varying", "`varying` without `in`/`out` in a geometry shader, read as `varying out` (warning)"),
     # -- constants -------------------------------------------------------
     "E200": ("constant-expression-error", "a constant expression cannot be evaluated (e.g. division by zero)"),
     # -- internal --------------------------------------------------------

@@ -277,6 +277,8 @@ class DeclarationChecks:
                 self.error("E020", q.span, "layout qualifiers need GLSL 1.40 or ES 3.00",
                            help="remove the layout qualifier")
         storage = [w for w in words if w in STORAGE_WORDS]
+        if len(storage) == 2 and where == "global" and self.geometry_varying_words(full, words):
+            storage = storage[:1]  # GL_EXT_geometry_shader4 `varying in` / `varying out`
         if len(storage) > 1 and where != "parameter":
             span = full.qualifiers[words.index(storage[1])].span
             self.error("E040", span, f"`{storage[0]}` and `{storage[1]}` cannot be combined",
@@ -318,6 +320,7 @@ class DeclarationChecks:
                              help="add a variable name, or remove the declaration")
             return
         self.check_storage(full, words, storage, is_global, base)
+        self.check_plain_geometry_varying(full, words)
         for declarator in decl.declarators:
             self.variable_declarator(decl, declarator, words, storage, base, is_global)
 
@@ -374,7 +377,10 @@ class DeclarationChecks:
         full = decl.type
         name = declarator.name
         vtype = base
-        if declarator.array is not None and not base.is_error:
+        per_vertex = self.geometry_input_type(declarator, words, base)
+        if per_vertex is not None:
+            vtype = per_vertex
+        elif declarator.array is not None and not base.is_error:
             if base.is_array:
                 self.array_type(base, declarator.array, allow_unsized=True)
                 vtype = ERROR_TYPE

@@ -159,6 +159,8 @@ class ExpressionChecks:
         rows = variable_rows(node.name)
         if not rows:
             return False
+        if self.geometry_builtin_without_extension(node, rows):
+            return True
         stages = sorted({str(s) for r in rows if r.in_version(self.version) for s in r.stages})
         if stages:
             where = ", ".join(stages)
@@ -561,6 +563,9 @@ class ExpressionChecks:
                     "copy it into a local variable and modify the copy")
         if symbol.kind not in ("variable", "parameter"):
             return ("E104", node.span, f"`{name}` is not a variable", "write to a variable")
+        geometry_input = self.geometry_input_written(symbol, node)
+        if geometry_input is not None:
+            return geometry_input
         if "const" in symbol.qualifiers:
             return ("E105", node.span, f"`{name}` is const and cannot be written",
                     "remove `const`, or write to a copy")
@@ -708,7 +713,7 @@ class ExpressionChecks:
                 return ERROR_TYPE
             if isinstance(base, ArrayType) and size is None:
                 self.note_unsized_index(node.base, index, node.index.span)
-        elif isinstance(base, ArrayType) and size is None and not constant:
+        elif isinstance(base, ArrayType) and size is None and not constant and not self.per_vertex_index(node.base):
             # 1.10 §4.1.9: "If an array is indexed with an expression that is
             # not an integral constant expression ... then its size must be
             # declared before any such references."

@@ -202,6 +202,9 @@ def builtin_variable_info(name: str, version: Version, stage: str, extensions: f
             size_word = row.decl.split("[", 1)[1].rstrip("]")
             if size_word and not size_word.isdigit():
                 type_ = ArrayType(type_.element, constant_limit(size_word, version, extensions))
+            if row.inner_size is not None:  # gl_TexCoordIn[][gl_MaxTextureCoords]
+                inner = ArrayType(type_.element.element, constant_limit(row.inner_size, version, extensions))
+                type_ = ArrayType(inner, type_.size)
         writable = row.access is not Access.READ_ONLY
         return type_, (row.storage,), writable, row
     const = lookup_constant(name, version)

@@ -28,6 +28,7 @@ KNOWN_EXTENSIONS: dict[str, tuple[bool, bool]] = {
     "GL_ARB_gpu_shader5": (True, False),
     "GL_EXT_gpu_shader4": (True, False),
     "GL_EXT_texture_array": (True, False),
+    "GL_EXT_geometry_shader4": (True, False),
     "GL_OES_standard_derivatives": (False, True),
     "GL_OES_texture_3D": (False, True),
     "GL_OES_EGL_image_external": (False, True),

@@ -31,7 +31,7 @@ Lookups are never constant expressions (``constant=False``).
 
 from __future__ import annotations
 
-from .signatures import FRAGMENT, VERTEX, Builtin
+from .signatures import FRAGMENT, GEOMETRY, VERTEX, Builtin
 
 
 def T(signature: str, **columns) -> Builtin:
@@ -45,7 +45,13 @@ _OLD = dict(deprecated_in=130, removed_in=140)
 _OLD_ES = dict(_OLD, es_since=100, es_until=300)
 _BIAS = dict(stages=FRAGMENT)
 # "Lod" rows: vertex only below 1.30 (and in ES 1.00), every stage from 1.30.
-_LOD_110 = dict(until=130, stages=VERTEX)
+# GL_EXT_geometry_shader4 (and ARB_geometry_shader4) extend §8.7 to geometry
+# shaders: the Lod built-ins "are allowed only in a vertex or geometry
+# shader" (piglit arb_geometry_shader4 ext_texture_array.geom,
+# arb_shader_texture_lod.geom); a geometry shader below 1.50 exists only
+# with that extension, so the geometry stage needs no extension column here.
+_VERTEX_GEOMETRY = VERTEX | GEOMETRY
+_LOD_110 = dict(until=130, stages=_VERTEX_GEOMETRY)
 _LOD_110_ES = dict(_LOD_110, es_since=100, es_until=300)
 _LOD_130 = dict(since=130, **_OLD)
 
@@ -148,13 +154,13 @@ EXTENSIONS = (
     # in vertex shaders (as the 1.10 Lod names), shadow2DArray without bias.
     T("vec4 texture1DArray(sampler1DArray, vec2)", **_ARRAY),
     T("vec4 texture1DArray(sampler1DArray, vec2, float)", **_ARRAY, **_BIAS),
-    T("vec4 texture1DArrayLod(sampler1DArray, vec2, float)", **_ARRAY, stages=VERTEX),
+    T("vec4 texture1DArrayLod(sampler1DArray, vec2, float)", **_ARRAY, stages=_VERTEX_GEOMETRY),
     T("vec4 texture2DArray(sampler2DArray, vec3)", **_ARRAY),
     T("vec4 texture2DArray(sampler2DArray, vec3, float)", **_ARRAY, **_BIAS),
-    T("vec4 texture2DArrayLod(sampler2DArray, vec3, float)", **_ARRAY, stages=VERTEX),
+    T("vec4 texture2DArrayLod(sampler2DArray, vec3, float)", **_ARRAY, stages=_VERTEX_GEOMETRY),
     T("vec4 shadow1DArray(sampler1DArrayShadow, vec3)", **_ARRAY),
     T("vec4 shadow1DArray(sampler1DArrayShadow, vec3, float)", **_ARRAY, **_BIAS),
-    T("vec4 shadow1DArrayLod(sampler1DArrayShadow, vec3, float)", **_ARRAY, stages=VERTEX),
+    T("vec4 shadow1DArrayLod(sampler1DArrayShadow, vec3, float)", **_ARRAY, stages=_VERTEX_GEOMETRY),
     T("vec4 shadow2DArray(sampler2DArrayShadow, vec4)", **_ARRAY),
     # GL_EXT_shader_texture_lod (ES 1.00, fragment shaders)
     T("vec4 texture2DLodEXT(sampler2D, vec2, float)", **_EXT_LOD),

@@ -21,7 +21,12 @@ from typing import Iterable, Optional
 from ..ast import nodes as ast
 from ..diagnostics import DiagnosticSink, Label
 from ..source import SourceFile, Span
-from ..syntax.pp_extensions import FEATURES_NOT_IMPLEMENTED, enabled_extensions, warned_extensions
+from ..syntax.pp_extensions import (
+    FEATURES_NOT_IMPLEMENTED,
+    enabled_extensions,
+    warned_extensions,
+    with_same_language,
+)
 from ..types import Type
 from ..version import Version
 from .analysis import Analysis, FunctionInfo, Symbol, Use
@@ -48,11 +53,11 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         self.version = version
         self.es = version.is_es
         self.number = version.number
-        enabled = set(enabled_extensions(extensions, version))
+        enabled = set(with_same_language(enabled_extensions(extensions, version)))
         #: Extensions under ``warn``: GLSL 1.10 §3.3 "warn: Behave as
         #: specified by the extension extension_name, except issue warnings
         #: on any detectable use of that extension" (E400 at each use).
-        self.warned_extensions = warned_extensions(extensions, version)
+        self.warned_extensions = with_same_language(warned_extensions(extensions, version))
         self.extensions = frozenset(enabled)
         self.sink = DiagnosticSink(source)
         for directive in extensions or ():
@@ -88,6 +93,7 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         #: Largest constant index used on each unsized array symbol.
         self.max_index: dict[Symbol, tuple[int, Span]] = self.analysis.max_index
         self._builtin_symbols_seen: set[Symbol] = set()
+        self.per_vertex_declarators: set[ast.Declarator] = set()
 
     # -- version helpers ------------------------------------------------
     def at_least(self, desktop: Optional[int], es: Optional[int] = None) -> bool:

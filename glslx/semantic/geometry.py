@@ -32,7 +32,7 @@ from typing import Optional
 from ..ast import nodes as ast
 from ..diagnostics import Label
 from ..source import Span
-from ..types import ArrayType, Type
+from ..types import ERROR_TYPE, ArrayType, Type
 
 EXTENSION = "GL_EXT_geometry_shader4"
 
@@ -53,12 +53,15 @@ def is_geometry_varying(words: tuple[str, ...]) -> Optional[str]:
     return None
 
 
-def is_per_vertex_symbol(symbol) -> bool:
-    """A geometry input array: ``varying in`` or a built-in ``gl_*In[]``."""
+def is_per_vertex_symbol(symbol, declarators=()) -> bool:
+    """A geometry input array (``varying in`` or a built-in ``gl_*In[]``),
+    or an array sized by gl_VerticesIn (its declarator in ``declarators``)."""
     if symbol is None:
         return False
     row = getattr(symbol, "row", None)
     if row is not None and getattr(row, "max_size", None) == "gl_VerticesIn":
+        return True
+    if getattr(symbol, "declaration", None) in declarators:
         return True
     qualifiers = getattr(symbol, "qualifiers", ()) or ()
     return "varying" in qualifiers and "in" in qualifiers
@@ -66,6 +69,9 @@ def is_per_vertex_symbol(symbol) -> bool:
 
 class GeometryChecks:
     """Mixin of :class:`~glslx.semantic.checker.Checker`."""
+
+    #: Declarators of arrays implicitly sized by gl_VerticesIn.
+    per_vertex_declarators: set
 
     @property
     def geometry4(self) -> bool:
@@ -104,8 +110,19 @@ class GeometryChecks:
 
     def geometry_input_type(self, declarator: ast.Declarator, words: tuple[str, ...], base: Type) -> Optional[Type]:
         """The type of a ``varying in`` declarator in a geometry shader
-        (E431, E432), or None when the declarator is not one."""
-        if not (self.geometry4 and is_geometry_varying(words) == "in") or base.is_error:
+        (E431, E432), or of any array sized ``[gl_VerticesIn]`` there; None
+        when the declarator is neither.
+
+        A per-vertex input may itself be an array, one dimension more than
+        the vertex shader's output: ``varying in float x[][2];`` reads the
+        vertex shader's ``varying float x[2];`` (piglit's
+        arb_geometry_shader4 ``2darray-basic``)."""
+        if not self.geometry4 or base.is_error:
+            return None
+        is_input = is_geometry_varying(words) == "in"
+        sizes = declarator.array.sizes if declarator.array is not None else []
+        by_vertices = bool(sizes) and isinstance(sizes[0], ast.Identifier) and sizes[0].name == "gl_VerticesIn"
+        if not is_input and not by_vertices:
             return None
         if isinstance(base, ArrayType) or declarator.array is None:
             if isinstance(base, ArrayType):
@@ -113,13 +130,23 @@ class GeometryChecks:
             self.error("E431", declarator.name_span, f"geometry input `{declarator.name}` must be an array",
                        help=f"declare `varying in {base} {declarator.name}[];` (one element per input vertex)")
             return ArrayType(base, None)
-        sizes = declarator.array.sizes
+        element = base
+        if len(sizes) == 2 and is_input:
+            inner = self.array_type(base, ast.ArraySpecifier(sizes[1:], declarator.array.span),
+                                    allow_unsized=False)
+            if inner.is_error:
+                return ERROR_TYPE
+            element = inner
+        elif len(sizes) > 2 or (len(sizes) == 2 and not is_input):
+            return None  # arrays of arrays: the ordinary checks report them
+        self.per_vertex_declarators.add(declarator)
         size_expr = sizes[0] if sizes else None
         if size_expr is None:
-            return ArrayType(base, None)
-        if isinstance(size_expr, ast.Identifier) and size_expr.name == "gl_VerticesIn":
+            return ArrayType(element, None)
+        if by_vertices:
             self.expr(size_expr)
-            return ArrayType(base, None)
+            return ArrayType(element, None)
+        base = element
         size = self.constant_int(size_expr, "an array size")
         if size is None:
             return ArrayType(base, None)
@@ -145,11 +172,12 @@ class GeometryChecks:
             base = base.base
         if not isinstance(base, ast.Identifier):
             return False
-        return is_per_vertex_symbol(self.analysis.symbol_of.get(base))
+        return is_per_vertex_symbol(self.analysis.symbol_of.get(base), self.per_vertex_declarators)
 
     def geometry_input_written(self, symbol, node: ast.Identifier) -> Optional[tuple[str, Span, str, str]]:
         """E105 for a write to a ``varying in``."""
-        if self.stage == "geometry" and is_per_vertex_symbol(symbol) and symbol.kind != "builtin":
+        qualifiers = symbol.qualifiers or ()
+        if self.stage == "geometry" and "varying" in qualifiers and "in" in qualifiers:
             return ("E105", node.span, f"geometry input `{symbol.name}` is read-only",
                     "copy it into a local variable and modify the copy")
         return None

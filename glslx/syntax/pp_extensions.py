@@ -29,6 +29,7 @@ KNOWN_EXTENSIONS: dict[str, tuple[bool, bool]] = {
     "GL_EXT_gpu_shader4": (True, False),
     "GL_EXT_texture_array": (True, False),
     "GL_EXT_geometry_shader4": (True, False),
+    "GL_ARB_geometry_shader4": (True, False),
     "GL_OES_standard_derivatives": (False, True),
     "GL_OES_texture_3D": (False, True),
     "GL_OES_EGL_image_external": (False, True),
@@ -46,6 +47,20 @@ FEATURES_NOT_IMPLEMENTED = {
     "GL_EXT_gpu_shader4": "`unsigned int`, `flat`/`noperspective varying`, `varying out`, integer "
                           "operators, samplers and built-ins",
 }
+
+
+#: Extensions that bring the language of another: ARB_geometry_shader4 is
+#: EXT_geometry_shader4 promoted ("ARB_geometry_shader4 ... is functionally
+#: identical to EXT_geometry_shader4" in its language additions: the same
+#: ``varying in``/``varying out``, built-ins and functions), so its rows are
+#: the EXT rows.
+SAME_LANGUAGE = {"GL_ARB_geometry_shader4": "GL_EXT_geometry_shader4"}
+
+
+def with_same_language(extensions: frozenset[str]) -> frozenset[str]:
+    """``extensions`` with the extensions whose language they bring."""
+    extra = {SAME_LANGUAGE[name] for name in extensions if name in SAME_LANGUAGE}
+    return extensions | extra if extra else extensions
 
 
 def is_supported(name: str, version: Version) -> bool:

@@ -26,17 +26,25 @@ pytestmark = pytest.mark.piglit
 SUITES = (
     "arb_texture_rectangle", "arb_shader_texture_lod", "arb_draw_buffers", "oes_standard_derivatives",
     "ext_frag_depth", "ext_texture_array", "ext_gpu_shader4", "ext_shader_texture_lod", "ext_draw_buffers",
-    "oes_texture_3d", "oes_egl_image_external", "ext_geometry_shader4",
+    "oes_texture_3d", "oes_egl_image_external", "ext_geometry_shader4", "arb_geometry_shader4",
 )
 VERSIONS = ("1.00", "1.10", "1.20")
 STAGES = ("vertex", "fragment")
+#: Suites whose geometry-stage tests apply too: ARB_geometry_shader4 has the
+#: language of EXT_geometry_shader4 (piglit has no ext_geometry_shader4
+#: tree; its arb_geometry_shader4 tests are the geometry stage's targets).
+GEOMETRY_SUITES = {"ext_geometry_shader4", "arb_geometry_shader4"}
 #: Suites whose lists are longer than 1 % of their tests: the extension is
 #: only partly implemented (the list says what is missing).
-PARTIAL = {"ext_gpu_shader4"}
+PARTIAL = {"ext_gpu_shader4",
+           # 1 of its 15 tests combines the geometry stage with
+           # ARB_uniform_buffer_object, which glslx does not know (listed).
+           "arb_geometry_shader4"}
 
 
-def applies(test) -> bool:
-    return (test.glsl_version in VERSIONS and test.stage in STAGES
+def applies(test, suite: str = "") -> bool:
+    stages = STAGES + ("geometry",) if suite in GEOMETRY_SUITES else STAGES
+    return (test.glsl_version in VERSIONS and test.stage in stages
             and not any(ext.startswith("!") for ext in test.required_extensions))
 
 
@@ -47,7 +55,7 @@ def _collect():
     found = {}
     for suite in SUITES:
         trees = [t for t in (f"tests/spec/{suite}", f"generated_tests/spec/{suite}") if (root / t).is_dir()]
-        found[suite] = [t for t in compiler_tests(root, *trees) if applies(t)]
+        found[suite] = [t for t in compiler_tests(root, *trees) if applies(t, suite)]
     return root, found
 
 

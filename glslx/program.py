@@ -90,6 +90,10 @@ class Program:
     options: object = field(default=None, repr=False)
     #: the link diagnostics, once :attr:`link_diagnostics` ran the linker
     linked: Optional[list] = field(default=None, repr=False)
+    #: the geometry stage's primitive types and vertex count, which
+    #: GL_EXT_geometry_shader4 takes from the API
+    #: (:class:`~glslx.geometry_layout.GeometryLayout`); None: not given
+    geometry_layout: object = field(default=None, repr=False)
 
     # -- building -------------------------------------------------------
     @classmethod

@@ -10,7 +10,8 @@
 * :mod:`.globals` -- globals shared by the shaders of one stage;
 * :mod:`.functions` -- ``main``, functions defined twice or nowhere;
 * :mod:`.stage_rules` -- gl_Position, fragment outputs, versions;
-* :mod:`.builtin_varyings` -- fixed-function varyings read but never written.
+* :mod:`.builtin_varyings` -- fixed-function varyings read but never written;
+* :mod:`.geometry` -- the vertex -> geometry interface (GL_EXT_geometry_shader4).
 
 A program whose shaders did not all get a semantic analysis (a shader with
 a syntax error, say) is not linked: its compile errors come first, and
@@ -26,6 +27,7 @@ from ..diagnostics import Diagnostic
 from .builtin_varyings import check_builtin_varyings
 from .codes import CODES
 from .functions import check_functions
+from .geometry import check_geometry_interface
 from .globals import check_stage_globals
 from .invariance import check_builtin_invariance
 from .limits import check_resource_limits
@@ -35,7 +37,7 @@ from .varyings import check_varyings
 
 CHECKS = (check_versions, check_functions, check_stage_globals, check_uniforms,
           check_varyings, check_builtin_invariance, check_position_written, check_fragment_outputs,
-          check_builtin_varyings, check_resource_limits)
+          check_builtin_varyings, check_resource_limits, check_geometry_interface)
 
 if TYPE_CHECKING:  # the program model imports the link checks
     from ..program import Program

@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Optional
 from ..ast import nodes as ast
 from ..ast.visit import walk
 from ..diagnostics import Diagnostic
-from .report import label, start_of, warning
+from .report import label, stage_word, start_of, warning
 
 if TYPE_CHECKING:  # the program model imports the link checks
     from ..program import Program
@@ -74,6 +74,11 @@ def _shown(name: str, element) -> str:
 
 def check_builtin_varyings(program: Program) -> list[Diagnostic]:
     vertex, fragment = program.shaders_of("vertex"), program.shaders_of("fragment")
+    geometry = program.shaders_of("geometry")
+    if geometry:
+        # GL_EXT_geometry_shader4: the geometry shader's "varying out vec4
+        # gl_FrontColor; ..." feed the fragment stage instead.
+        vertex = geometry
     if not vertex or not fragment or program.is_es:
         return []
     written: dict[str, set] = {}
@@ -99,12 +104,13 @@ def check_builtin_varyings(program: Program) -> list[Diagnostic]:
             shown = _shown(name, element)
             sources = " or ".join(f"`{s}`" for s in SOURCES[name])
             write = _shown(SOURCES[name][0], element)
+            src = stage_word(target)
             found.append(warning(
                 "L007", target, start_of(target),
-                f"the fragment shader reads `{shown}`, which the vertex shader never writes "
-                f"({sources}): fixed function filled it, a vertex shader does not",
+                f"the fragment shader reads `{shown}`, which the {src} shader never writes "
+                f"({sources}): fixed function filled it, a {src} shader does not",
                 labels=[label(shader, node.span, "read in the fragment shader")],
-                help=f"write `{write} = ...;` in the vertex shader's main() (GLSL 1.10 §7.6: without it "
+                help=f"write `{write} = ...;` in the {src} shader's main() (GLSL 1.10 §7.6: without it "
                      "the value is undefined)",
             ))
     return found

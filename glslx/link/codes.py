@@ -43,4 +43,10 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "L051": ("varying-limit", "more varying floats/vectors than gl_MaxVaryingFloats/Vectors guarantees"),
     "L052": ("uniform-limit", "more uniform components/vectors than a stage's minimum guarantees"),
     "L053": ("sampler-limit", "more samplers than gl_Max(Vertex|Combined)TextureImageUnits guarantees"),
+    # -- the vertex -> geometry interface (GL_EXT_geometry_shader4) ----------
+    "L060": ("geometry-without-vertex-shader", "a program has a geometry shader but no vertex shader"),
+    "L061": ("geometry-input-not-declared", "a geometry `varying in` is read but the vertex stage declares no varying of its name"),
+    "L062": ("geometry-input-type-mismatch", "a geometry `varying in` array's element type differs from the vertex varying's type"),
+    "L063": ("geometry-input-not-written", "the geometry stage reads an input whose vertex output is never written (warning)"),
+    "L064": ("geometry-input-index-out-of-range", "a geometry input is indexed or sized past the input primitive's vertex count"),
 })

@@ -27,6 +27,11 @@ written.
 
 The checks run only when the program has both a vertex and a fragment
 stage: a fragment-only program is fed by fixed-function vertex processing.
+With a geometry stage (GL_EXT_geometry_shader4) the fragment inputs come
+from the geometry shader's ``varying out`` variables instead ("varying out
+... the geometry shader's outputs ... are interpolated ... and read by the
+fragment shader"), and the messages name the geometry shader;
+:mod:`.geometry` checks the vertex -> geometry side.
 """
 
 from __future__ import annotations
@@ -35,7 +40,7 @@ from typing import TYPE_CHECKING
 
 from ..diagnostics import Diagnostic, Severity
 from .program import first_read, first_write, globals_by_name
-from .report import diagnostic, error, label, start_of, warning
+from .report import diagnostic, error, label, stage_word, start_of, warning
 from .type_match import describe_pair, same_type
 
 if TYPE_CHECKING:  # the program model imports the link checks
@@ -44,6 +49,9 @@ if TYPE_CHECKING:  # the program model imports the link checks
 
 def check_varyings(program: Program) -> list[Diagnostic]:
     vertex, fragment = program.shaders_of("vertex"), program.shaders_of("fragment")
+    geometry = program.shaders_of("geometry")
+    if geometry:
+        vertex = geometry  # the fragment stage's inputs are the geometry stage's outputs
     if not vertex or not fragment:
         return []
     outputs = _interface(vertex, "out")
@@ -77,6 +85,9 @@ def _interface(shaders, modern: str) -> dict:
     """The varyings of one side: ``varying`` and, from GLSL 1.30, ``out``
     (vertex) or ``in`` (fragment) globals, by name."""
     table = globals_by_name(shaders, "varying")
+    if modern == "out":  # a geometry shader's `varying in` inputs are no outputs
+        table = {name: kept for name, declared in table.items()
+                 if (kept := [d for d in declared if "in" not in d.qualifiers])}
     for name, declarations in globals_by_name(shaders, modern).items():
         table.setdefault(name, []).extend(declarations)
     return table
@@ -87,23 +98,26 @@ def _not_declared(name, frag, vertex) -> Diagnostic:
     ``main``): a program checked through the vertex file alone reports it."""
     use = frag.symbol.uses[0]
     shader = next((s for s in vertex if s.analysis.main is not None), vertex[0])
+    src = stage_word(shader)
+    qualifier = "varying out" if src == "geometry" else ('out' if frag.symbol.storage == 'in' else 'varying')
     return error(
         "L001", frag.shader, use.span,
-        f"varying `{name}` is read by the fragment shader but not declared in the vertex shader",
+        f"varying `{name}` is read by the fragment shader but not declared in the {src} shader",
         labels=[label(frag.shader, frag.span, "fragment declaration"),
-                label(shader, start_of(shader), f"declare and write `{name}` in this vertex shader")],
-        help=f"declare `{'out' if frag.symbol.storage == 'in' else 'varying'} {frag.type} {name};` in the vertex "
+                label(shader, start_of(shader), f"declare and write `{name}` in this {src} shader")],
+        help=f"declare `{qualifier} {frag.type} {name};` in the {src} "
              "shader and assign it there "
-             "(GLSL 1.10 §4.3.6: varyings read in the fragment shader must be declared in the vertex shader)",
+             f"(GLSL 1.10 §4.3.6: varyings read in the fragment shader must be declared in the {src} shader)",
     )
 
 
 def _type_mismatch(name, vert, frag) -> Diagnostic:
     vert_type, frag_type = describe_pair(vert.type, frag.type)
+    src = stage_word(vert.shader)
     return error(
         "L002", frag.shader, frag.span,
-        f"varying `{name}` is {vert_type} in the vertex shader, {frag_type} in the fragment shader",
-        labels=[label(vert.shader, vert.span, f"vertex declaration ({vert_type})")],
+        f"varying `{name}` is {vert_type} in the {src} shader, {frag_type} in the fragment shader",
+        labels=[label(vert.shader, vert.span, f"{src} declaration ({vert_type})")],
         help="declare the varying with the same type and array size in both stages",
     )
 
@@ -127,11 +141,12 @@ def _qualifier_mismatches(program, name, vert, frag) -> list[Diagnostic]:
         in_vert, in_frag = word in vert.qualifiers, word in frag.qualifiers
         if in_vert == in_frag or (word == "invariant" and outputs_only):
             continue
-        where, missing = ("vertex", "fragment") if in_vert else ("fragment", "vertex")
+        src = stage_word(vert.shader)
+        where, missing = (src, "fragment") if in_vert else ("fragment", src)
         found.append(error(
             code, frag.shader, frag.span,
             f"varying `{name}` is `{word}` in the {where} shader but not in the {missing} shader",
-            labels=[label(vert.shader, vert.span, "vertex declaration" + (f" (`{word}`)" if in_vert else f" (not `{word}`)"))],
+            labels=[label(vert.shader, vert.span, f"{src} declaration" + (f" (`{word}`)" if in_vert else f" (not `{word}`)"))],
             help=f"use `{word}` on both declarations of `{name}`, or on neither",
         ))
     return found
@@ -148,11 +163,12 @@ def _not_written(program, name, vert, frag, use) -> Diagnostic:
     version = program.version
     modern = version is not None and version.is_desktop and version.number >= 130
     severity = Severity.WARNING if program.is_es or modern else Severity.ERROR
+    src = stage_word(vert.shader)
     return diagnostic(
         "L003", severity, frag.shader, use.span,
-        f"varying `{name}` is read by the fragment shader but never written by the vertex shader",
-        labels=[label(vert.shader, vert.span, "vertex declaration, never assigned")],
-        help=f"assign `{name}` in the vertex shader's `main` (its value is undefined otherwise)",
+        f"varying `{name}` is read by the fragment shader but never written by the {src} shader",
+        labels=[label(vert.shader, vert.span, f"{src} declaration, never assigned")],
+        help=f"assign `{name}` in the {src} shader's `main` (its value is undefined otherwise)",
     )
 
 
@@ -162,7 +178,7 @@ def _not_read(name, write, frag) -> Diagnostic:
     where = "declares but never reads it" if frag is not None else "does not declare it"
     return warning(
         "L004", vert.shader, use.span,
-        f"varying `{name}` is written by the vertex shader but the fragment shader {where}",
+        f"varying `{name}` is written by the {stage_word(vert.shader)} shader but the fragment shader {where}",
         labels=labels,
         help="remove the varying, or read it in the fragment shader; an unused varying still takes "
              "interpolator slots (gl_MaxVaryingFloats)",

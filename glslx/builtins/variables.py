@@ -61,6 +61,10 @@ STRUCTS: dict[str, StructType] = {s.name: s for s in (
     _struct("gl_LightProducts", (_V4, "ambient"), (_V4, "diffuse"), (_V4, "specular")),
     _struct("gl_FogParameters", (_V4, "color"), ("float", "density"), ("float", "start"),
             ("float", "end"), ("float", "scale")),
+    # GLSL 1.50 §7.1: "in gl_PerVertex { vec4 gl_Position; float
+    # gl_PointSize; float gl_ClipDistance[]; } gl_in[];" in the geometry
+    # language, read here as a struct (gl_ClipDistance is not modelled).
+    _struct("gl_PerVertex", (_V4, "gl_Position"), ("float", "gl_PointSize")),
 )}
 
 #: The GL state behind each field of the built-in structs (GLSL 1.10 §7.5).
@@ -392,7 +396,22 @@ GEOMETRY4 = (
     V("int gl_Layer", legacy="layered render target", **_G4, **_OUT),
 )
 
-VARIABLE_ROWS: tuple[BuiltinVariable, ...] = SPECIAL + ATTRIBUTES + VARYINGS + UNIFORMS + GEOMETRY4
+# GLSL 1.50 §7.1: the geometry language's "in gl_PerVertex { ... } gl_in[];"
+# (one element per input vertex, sized by the input layout: marked as a
+# per-vertex input, like GL_EXT_geometry_shader4's arrays) and the outputs
+# "out gl_PerVertex { vec4 gl_Position; float gl_PointSize; float
+# gl_ClipDistance[]; };".
+_G15 = dict(since=150, es_since=320, stages=GEOMETRY)
+GEOMETRY_150 = (
+    V("gl_PerVertex gl_in[]", max_size="gl_VerticesIn", legacy="per-vertex inputs", **_G15),
+    V("vec4 gl_Position", legacy="clip-space position of the emitted vertex", **_G15, **_OUT),
+    V("float gl_PointSize", legacy="point size of the emitted vertex", **_G15, **_OUT),
+    V("float gl_ClipDistance[]", max_size="gl_MaxClipDistances", legacy="user clip distances",
+      redeclare=(SIZE,), since=150, stages=GEOMETRY, **_OUT),
+)
+
+VARIABLE_ROWS: tuple[BuiltinVariable, ...] = (SPECIAL + ATTRIBUTES + VARYINGS + UNIFORMS + GEOMETRY4
+                                              + GEOMETRY_150)
 
 
 def _index() -> dict[str, tuple[BuiltinVariable, ...]]:

@@ -11,7 +11,9 @@ geometry stage between the vertex and the fragment stage:
   link ("LinkProgram NO LONGER generates an INVALID_OPERATION if the program
   object has a geometry shader attached and no vertex shader attached as
   long as the geometry shader uses only built-in varying input
-  variables"), so L060 is a warning there.
+  variables"), so L060 is a warning there.  A geometry shader checked on
+  its own (no other stage in the program) is not reported: its program is
+  not known.
 * Each ``varying in`` array reads, per vertex of the input primitive, the
   vertex shader's varying of the same name ("the varying in variables ...
   get the per-vertex values written out by vertex shader varying variables
@@ -78,6 +80,8 @@ def check_geometry_interface(program: Program) -> list[Diagnostic]:
         return []
     vertex = program.shaders_of("vertex")
     if not vertex:
+        if not program.shaders_of("fragment"):
+            return []  # a geometry shader on its own: its program is not known
         shader = next((s for s in geometry if s.analysis.main is not None), geometry[0])
         user_inputs = [d for declared in _geometry_inputs(geometry).values() for d in declared if d.symbol.uses]
         severity = Severity.ERROR if user_inputs else Severity.WARNING

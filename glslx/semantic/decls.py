@@ -570,6 +570,8 @@ class DeclarationChecks:
         """1.20 §4.6.1: "invariant gl_Position;" makes already declared
         varyings (built-in or user) invariant."""
         words = [q.word for q in decl.qualifiers if isinstance(q, ast.Qualifier)]
+        if self.geometry_layout_declaration(decl, words):
+            return
         others = [w for w in words if w != "invariant"]
         if (others or len(words) != len(decl.qualifiers)) and not self.at_least(400, 310):
             # 1.20 §4.6.1 and the grammar (ES 3.00 §9 too): a declaration of

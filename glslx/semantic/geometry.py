@@ -182,6 +182,16 @@ class GeometryChecks:
                     "copy it into a local variable and modify the copy")
         return None
 
+    def geometry_layout_declaration(self, decl: ast.QualifierDeclaration, words: list[str]) -> bool:
+        """GLSL 1.50 §4.3.8: a geometry shader's "layout(triangles) in;" and
+        "layout(triangle_strip, max_vertices = 60) out;" declare the
+        primitive types and vertex count (what GL_EXT_geometry_shader4 takes
+        from the API); glslx accepts them and does not check their values."""
+        if self.stage != "geometry" or not self.at_least(150, 320) or decl.names:
+            return False
+        layouts = [q for q in decl.qualifiers if isinstance(q, ast.LayoutQualifier)]
+        return bool(layouts) and words in (["in"], ["out"]) and len(layouts) + 1 == len(decl.qualifiers)
+
     def geometry_builtin_without_extension(self, node: ast.Identifier, rows) -> bool:
         """E430 for a GL_EXT_geometry_shader4 built-in used in a geometry
         shader that does not enable the extension."""

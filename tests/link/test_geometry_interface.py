@@ -136,3 +136,7 @@ def test_an_input_sized_for_another_primitive_is_a_link_error():
     geom = GEOM.replace("varying in vec3 normal[];", "varying in vec3 normal[3];")
     assert "L064" in codes(geom=geom, layout=layout_from("points"))
     assert codes(geom=geom, layout=layout_from("triangles")) == []
+
+
+def test_a_geometry_shader_checked_on_its_own_is_not_a_program_without_a_vertex_shader():
+    assert link(vert=None, frag=None) == []

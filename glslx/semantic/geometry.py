@@ -116,8 +116,19 @@ class GeometryChecks:
         A per-vertex input may itself be an array, one dimension more than
         the vertex shader's output: ``varying in float x[][2];`` reads the
         vertex shader's ``varying float x[2];`` (piglit's
-        arb_geometry_shader4 ``2darray-basic``)."""
-        if not self.geometry4 or base.is_error:
+        arb_geometry_shader4 ``2darray-basic``); GLSL 4.30 writes the same
+        as ``in float x[][2];`` (arrays of arrays), which the translation to
+        450 core emits."""
+        if base.is_error:
+            return None
+        if not self.geometry4:
+            sizes = declarator.array.sizes if declarator.array is not None else []
+            if (self.stage == "geometry" and self.at_least(430, None) and words == ("in",) and len(sizes) == 2
+                    and not isinstance(base, ArrayType)):
+                inner = self.array_type(base, ast.ArraySpecifier(sizes[1:], declarator.array.span),
+                                        allow_unsized=False)
+                outer = self.constant_int(sizes[0], "an array size") if sizes[0] is not None else None
+                return ERROR_TYPE if inner.is_error else ArrayType(inner, outer)
             return None
         is_input = is_geometry_varying(words) == "in"
         sizes = declarator.array.sizes if declarator.array is not None else []

@@ -42,7 +42,7 @@ SourceList = Union[Mapping[str, str], Iterable[tuple]]
 
 def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, clamp_colors: bool = True,
               synthesize: bool = True, format: bool = False, pipeline=None, merge_stages: bool | None = None,
-              textures_1d_as_2d: bool = False, options=None, configurations=None,
+              textures_1d_as_2d: bool = False, options=None, configurations=None, geometry_layout=None,
               _contexts: list | None = None, _locations: dict | None = None) -> Translation:
     """Translate a program: ``sources`` is a dict name -> text or a list of
     ``(name, text[, stage])``; the stage comes from the name when not given.
@@ -66,7 +66,8 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
         return translate_configurations(
             sources, target, configurations, translate_one=translate, options=options, format=format,
             keywords=dict(clamp_colors=clamp_colors, synthesize=synthesize, pipeline=pipeline,
-                          merge_stages=merge_stages, textures_1d_as_2d=textures_1d_as_2d))
+                          merge_stages=merge_stages, textures_1d_as_2d=textures_1d_as_2d,
+                          geometry_layout=geometry_layout))
     from ..program import Program, read_shader
     from . import finalise
     from . import manifest as manifest_module
@@ -76,7 +77,8 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
 
     tgt = Target.named(target) if isinstance(target, str) else target
     program = ProgramContext(tgt, clamp_colors=clamp_colors,
-                             textures_1d_as_2d=textures_1d_as_2d or not tgt.HAS_TEXTURE_1D)
+                             textures_1d_as_2d=textures_1d_as_2d or not tgt.HAS_TEXTURE_1D,
+                             geometry_layout=geometry_layout)
     if _locations:  # locations a caller fixes in advance (the configurations' shared attribute locations)
         program.plan.locations = dict(_locations)
     merge = tgt.ONE_SHADER_PER_STAGE if merge_stages is None else merge_stages
@@ -112,7 +114,14 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
             program.diagnostics.append(Diagnostic("M001", Severity.ERROR, f"{name} does not compile; not translated",
                                                   Span(0, 0), front.source))
             continue
-        if stage not in ("vertex", "fragment"):
+        if stage == "geometry" and not tgt.HAS_GEOMETRY_STAGE:
+            # GLSL ES 3.00 has vertex and fragment stages only (geometry
+            # shaders come with ES 3.20).
+            program.diagnostics.append(Diagnostic(
+                "M065", Severity.ERROR, f"{tgt.name} has no geometry stage; {name} cannot be translated",
+                Span(0, 0), front.source, help="translate the program to 330 core or later"))
+            continue
+        if stage not in ("vertex", "fragment", "geometry"):
             program.diagnostics.append(Diagnostic("M007", Severity.ERROR, f"{stage} shaders are not translated",
                                                   Span(0, 0), front.source))
             continue
@@ -131,7 +140,9 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
     if synthesize and program.stages:
         kinds = {s.stage for s in program.stages}
         stem = stem_of(program.stages[0].name)
-        if "vertex" not in kinds:
+        if "geometry" in kinds:
+            pass  # a geometry stage's neighbours are not generated
+        elif "vertex" not in kinds:
             text = vertex_for([s.front for s in program.of("fragment")])
             generated.append(_add_generated(program, stem + ".vert", text, "vertex"))
         elif "fragment" not in kinds:

@@ -62,6 +62,15 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                         help="merge the shaders of each stage into one source (always for ES targets)")
     parser.add_argument("--1d-as-2d", dest="textures_1d_as_2d", action="store_true",
                         help="rewrite 1D textures as 2D textures of height 1 (always for ES targets)")
+    geometry = parser.add_argument_group(
+        "geometry stage", "GL_EXT_geometry_shader4 takes these from glProgramParameteriEXT; the translation writes "
+                          "them as layout(...) lines (not given: assumed, and the manifest's `geometry` says so)")
+    geometry.add_argument("--geometry-input", metavar="PRIMITIVE",
+                          help="points, lines, lines_adjacency, triangles or triangles_adjacency (default: triangles)")
+    geometry.add_argument("--geometry-output", metavar="PRIMITIVE",
+                          help="points, line_strip or triangle_strip (default: triangle_strip)")
+    geometry.add_argument("--geometry-vertices-out", metavar="N",
+                          help="the most vertices one invocation emits (default: 3)")
     configurations = parser.add_argument_group("configurations")
     configurations.add_argument(
         "--variant", action="append", default=[], metavar="NAME=DEF,...",
@@ -118,9 +127,16 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
     except ValueError as error:
         print(f"glslx: error: {error}", file=err)
         return EXIT_USAGE
+    try:
+        geometry_layout = _geometry_layout(args)
+    except ValueError as error:
+        print(f"glslx: error: {error}", file=err)
+        return EXIT_USAGE
     options = dict(configurations=configurations, format=args.format, clamp_colors=not args.no_clamp_colors, synthesize=not args.no_synthesize,
                    merge_stages=args.merge, textures_1d_as_2d=args.textures_1d_as_2d,
                    options=options_for_args(args).for_path)
+    if geometry_layout is not None:
+        options["geometry_layout"] = geometry_layout
     if len(programs) == 1:
         result, manifests = translate(programs[0][1], args.target, **options), None
     else:
@@ -178,6 +194,17 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
         print(f"glslx: error: cannot write: {error.strerror or error}; nothing was written", file=err)
         return EXIT_USAGE
     return EXIT_CLEAN
+
+
+def _geometry_layout(args):
+    """The ``--geometry-*`` options as a GeometryLayout (None: none given)."""
+    from ..geometry_layout import layout_from
+
+    given = (getattr(args, "geometry_input", None), getattr(args, "geometry_output", None),
+             getattr(args, "geometry_vertices_out", None))
+    if all(value is None for value in given):
+        return None
+    return layout_from(*given)
 
 
 def _configurations(args):

@@ -30,6 +30,11 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
              "a shader shared by several programs of one run translates differently in each"),
     "M017": ("uniform-initializer-not-expressible", "a uniform initializer the ES target cannot take nor the manifest carry"),
     "M018": ("implicit-conversion-not-expressible", "a 1.20 implicit conversion the ES target cannot spell (an out argument, a macro)"),
+    "M065": ("no-geometry-stage-in-target", "the target (GLSL ES 3.00) has no geometry stage"),
+    "M066": ("geometry-input-needs-arrays-of-arrays",
+             "a geometry input that is an array per vertex needs arrays of arrays (GLSL 4.30) in the target"),
+    "M067": ("geometry-stage-not-executed",
+             "the interpreter and the GL back end do not execute geometry shaders; nothing was rendered"),
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "
                                       "which the translation of this file cannot change"),
 })

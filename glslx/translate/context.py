@@ -33,7 +33,9 @@ from .target import SourceLanguage, Target
 
 #: Order of the generated header: precision, constants, structs, uniforms,
 #: inputs, outputs, private globals.
-RANKS = {"precision": 0, "const": 1, "struct": 2, "uniform": 3, "in": 4, "out": 5, "global": 6}
+RANKS = {"precision": 0, "const": 1, "struct": 2, "uniform": 3, "in": 4, "out": 5, "global": 6,
+         # a geometry shader's `layout(triangles) in;` / `layout(...) out;`
+         "layout": 3.5}
 
 
 @record(eq=False)
@@ -198,6 +200,9 @@ class ProgramContext:
     textures_1d_as_2d: bool = False
     #: manifest entries of the stages whose shaders were merged
     merged: list[Merged] = field(default_factory=list)
+    #: the geometry stage's primitive types and vertex count
+    #: (:class:`~glslx.geometry_layout.GeometryLayout`; None: assumed)
+    geometry_layout: object = None
     _taken: Optional[set[str]] = None
 
     def of(self, stage: str) -> list[StageContext]:

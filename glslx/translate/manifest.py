@@ -15,12 +15,20 @@ Only when they apply::
      "clip_planes": {"uniform": "glx_ClipPlane", "count": 8, "method": "gl_ClipDistance" | "emulated", ...}
      "uniform_values": [{"stage": "fragment", "name": "m", "type": "mat2", "value": [...]}]
 
+     "geometry": {"input": "triangles", "output": "triangle_strip", "vertices_out": 3,
+                  "assumed": ["input", ...], "obligation": "..."}
+
 ``merged``: the shaders of a stage translated as one source (named like
 the first); the stage's ``files`` lists the output.  ``clip_planes``: how
 gl_ClipVertex clipping is expressed (:mod:`.rewrite.clip_vertex`).
 ``uniform_values``: initial values of uniforms whose initializer the ES target
 cannot take, for the application to upload after linking
-(:mod:`.rewrite.uniform_initializers`).  A user
+(:mod:`.rewrite.uniform_initializers`).  ``geometry``: the primitive types
+and vertex count a GL_EXT_geometry_shader4 program took from
+``glProgramParameteriEXT``, now written as the geometry shader's
+``layout(...)`` lines; ``assumed`` lists those glslx assumed because they
+were not given (``--geometry-input`` ...), which the application must match
+(:mod:`.rewrite.geometry`).  A user
 sampler whose texture target changed has ``declared`` (the legacy type)
 and ``texture`` (what to bind) in the stage's ``uniforms``.
 
@@ -115,6 +123,15 @@ def build(program) -> dict:
         manifest["clip_planes"] = program.plan.clip.to_json()
     if program.plan.uniform_values:
         manifest["uniform_values"] = [value.to_json() for value in program.plan.uniform_values]
+    if program.plan.geometry is not None:
+        layout = program.plan.geometry
+        manifest["geometry"] = {
+            "input": layout.input, "output": layout.output, "vertices_out": layout.vertices_out,
+            "assumed": list(layout.assumed),
+            "obligation": f"draw {layout.input} (the shader's layout({layout.input}) in); the "
+                          "GL_GEOMETRY_INPUT_TYPE/OUTPUT_TYPE/VERTICES_OUT program parameters are now in the "
+                          "shader and glProgramParameteriEXT is not called",
+        }
     manifest["notes"] = program.notes
     return manifest
 

@@ -13,6 +13,7 @@ from .rewrite.explicit_conversions import explicit_conversions
 from .rewrite.extensions import drop_core_extensions
 from .rewrite.frag_outputs import frag_outputs
 from .rewrite.ftransform import ftransform
+from .rewrite.geometry import geometry_stage
 from .rewrite.global_initializers import global_initializers
 from .rewrite.implicit_arrays import implicit_array_sizes
 from .rewrite.precision import precision_defaults
@@ -42,6 +43,7 @@ PIPELINE = (
     builtin_attributes,
     attribute_to_in,
     varying_to_in_out,
+    geometry_stage,
     builtin_varyings,
     builtin_uniforms,
     removed_constants,

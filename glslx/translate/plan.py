@@ -37,6 +37,11 @@ class VaryingPlan:
     clamp: list[str]
     two_sided: bool
     two_sided_secondary: bool
+    #: with a geometry stage: legacy name -> the geometry output / fragment
+    #: input name (``new`` is then the vertex output / geometry input); the
+    #: colours the geometry stage writes, clamped before each EmitVertex()
+    fragment_new: dict[str, str] | None = None
+    geometry_clamp: list[str] | None = None
 
 
 @record(eq=False)
@@ -98,3 +103,5 @@ class TranslationPlan:
     #: uniform or varying name -> the largest size any stage implies (:mod:`.rewrite.implicit_arrays`)
     implicit_array_sizes: dict[str, int] | None = None
     uniform_values: list[UniformValue] = field(default_factory=list)
+    #: the geometry stage's layout the translation wrote (:mod:`.rewrite.geometry`)
+    geometry: object = None

@@ -102,6 +102,12 @@ class Target:
 
     #: words the keyword tables leave out for this target
     EXTRA_RESERVED = ""
+    #: A geometry stage (GLSL 1.50 §4.3.4); ES 3.00 has vertex and fragment
+    #: shaders only.
+    HAS_GEOMETRY_STAGE = True
+    #: Arrays of arrays (GLSL 4.30 §4.1.9): a geometry input that is an array
+    #: per vertex (``in float x[3][2]``).
+    HAS_ARRAYS_OF_ARRAYS = False
 
     def reserved_words(self) -> frozenset[str]:
         """Keywords, reserved words and built-in function names of the
@@ -137,6 +143,7 @@ class Glsl410Core(Target):
 class Glsl450Core(Target):
     VERSION = Version(450, "core")
     HAS_LINE_CONTINUATION = True
+    HAS_ARRAYS_OF_ARRAYS = True
     INVARIANT_INPUTS = False
 
 
@@ -149,6 +156,7 @@ class Essl300(Target):
     HAS_TEXTURE_RECT = False
     HAS_TEXTURE_1D_ARRAY = False
     EXTERNAL_IMAGE_EXTENSION = "GL_OES_EGL_image_external_essl3"
+    HAS_GEOMETRY_STAGE = False
     HAS_LINE_CONTINUATION = True
     IMPLICIT_CONVERSIONS = False
     WRITES_PRECISION = True

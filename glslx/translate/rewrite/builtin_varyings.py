@@ -79,8 +79,14 @@ def plan(program: ProgramContext) -> VaryingPlan:
         return program.plan.varyings
     vertex = [s for s in program.of("vertex")]
     fragment = [s for s in program.of("fragment")]
+    geometry = [s for s in program.of("geometry")]
     v_used = {n for s in vertex for n in VERTEX_OUT if s.uses(n)}
     v_written = {n for s in vertex for n in VERTEX_OUT if (sym := s.builtin(n)) is not None and sym.is_written}
+    # GL_EXT_geometry_shader4: the geometry stage reads gl_FrontColorIn[] ...
+    # (the vertex outputs) and writes gl_FrontColor ... (the fragment inputs);
+    # both interfaces carry every quantity either side names.
+    g_written = {n for s in geometry for n in VERTEX_OUT if (sym := s.builtin(n)) is not None and sym.is_written}
+    v_used |= {n for s in geometry for n in VERTEX_OUT if s.uses(n) or s.uses(n + "In")}
     f_used = {n for s in fragment for n in ("gl_Color", "gl_SecondaryColor", "gl_TexCoord", "gl_FogFragCoord")
               if s.uses(n)}
     names: list[str] = []
@@ -96,7 +102,9 @@ def plan(program: ProgramContext) -> VaryingPlan:
         names.append("gl_BackSecondaryColor")
     texcoords = 0
     if "gl_TexCoord" in v_used or "gl_TexCoord" in f_used:
-        texcoords = max([_texcoord_size(s)[0] for s in vertex + fragment] + [1])
+        texcoords = max([_texcoord_size(s)[0] for s in vertex + fragment + geometry] + [1])
+        if any(s.uses("gl_TexCoordIn") for s in geometry):
+            texcoords = max(texcoords, MAX_TEXTURE_COORDS)  # gl_TexCoordIn[i][j]: every set
         names.append("gl_TexCoord")
     if "gl_FogFragCoord" in v_used or "gl_FogFragCoord" in f_used:
         names.append("gl_FogFragCoord")
@@ -104,15 +112,20 @@ def plan(program: ProgramContext) -> VaryingPlan:
         names=names,
         texcoords=texcoords,
         new={n: program.fresh("glx_" + VERTEX_OUT[n][0]) for n in names},
-        clamp=[n for n in names if VERTEX_OUT[n][2] and n in v_written],
+        # with a geometry stage, colours are clamped after it ("Geometry
+        # shaders are run after vertices are transformed, but prior to color
+        # clamping"), not at the vertex stage
+        clamp=[] if geometry else [n for n in names if VERTEX_OUT[n][2] and n in v_written],
         two_sided="gl_BackColor" in v_used,
         two_sided_secondary="gl_BackSecondaryColor" in v_used,
+        fragment_new={n: program.fresh("glx_Geometry" + VERTEX_OUT[n][0]) for n in names} if geometry else None,
+        geometry_clamp=[n for n in names if VERTEX_OUT[n][2] and n in g_written] if geometry else None,
     )
     program.plan.varyings = result
     if result.two_sided or result.two_sided_secondary:
         program.note("two-sided colour: the fragment stage picks front or back colour by gl_FrontFacing "
                      "(GL_VERTEX_PROGRAM_TWO_SIDE is assumed enabled)")
-    if result.clamp and program.clamp_colors:
+    if (result.clamp or result.geometry_clamp) and program.clamp_colors:
         program.note("vertex colour outputs are clamped to [0, 1] as GL_CLAMP_VERTEX_COLOR did by default")
     return result
 
@@ -128,8 +141,9 @@ def builtin_varyings(stage: StageContext, program: ProgramContext) -> None:
         return
     p = plan(program)
     word = "out" if stage.stage == "vertex" else "in"
+    names = p.new if stage.stage == "vertex" or p.fragment_new is None else p.fragment_new
     for legacy in p.names:
-        new = p.new[legacy]
+        new = names[legacy]
         stage.declare(_declaration(new, legacy, p.texcoords, word, stage), word)
         kind = VERTEX_OUT[legacy][1] + (f"[{p.texcoords}]" if legacy == "gl_TexCoord" else "")
         row = lookup_variable(legacy, GLSL_110, "vertex")
@@ -151,7 +165,7 @@ def builtin_varyings(stage: StageContext, program: ProgramContext) -> None:
                 new = p.new[legacy]
                 stage.epilogue(f"{new} = clamp({new}, 0.0, 1.0);")
         return
-    new = p.new
+    new = p.new if p.fragment_new is None else p.fragment_new
     spelled = {
         "gl_Color": (f"(gl_FrontFacing ? {new['gl_FrontColor']} : {new['gl_BackColor']})"
                      if p.two_sided else new.get("gl_FrontColor")),

@@ -30,6 +30,10 @@ CORE_SINCE: dict[str, tuple[int | None, int | None]] = {
     "GL_ARB_draw_instanced": (140, 300),
     "GL_EXT_draw_instanced": (140, 300),
     "GL_ARB_fragment_coord_conventions": (150, None),
+    # GLSL 1.50 has the geometry stage (in/out arrays, gl_in[], layout);
+    # ES 3.00 has none (the translator refuses the stage there, M065).
+    "GL_EXT_geometry_shader4": (150, None),
+    "GL_ARB_geometry_shader4": (150, None),
     "GL_ARB_shader_bit_encoding": (330, 300),
     "GL_ARB_gpu_shader5": (400, None),
     "GL_ARB_texture_query_lod": (400, None),

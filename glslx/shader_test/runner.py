@@ -160,10 +160,19 @@ def load_test(path: Path) -> LoadedTest:
                       [ln for ln in lines if ln and not ln.startswith("#")])
 
 
+#: Neither back end runs a geometry stage (GL_EXT_geometry_shader4 or GLSL
+#: 1.50): a test with one fails with this reason rather than drawing
+#: without it, so no geometry test passes unexecuted.
+GEOMETRY_NOT_EXECUTED = ("M067 geometry shaders are not executed: neither the interpreter nor the GL back end "
+                         "runs a geometry stage (glslx checks, links and translates them only)")
+
+
 def shader_runner_verdict(loaded: LoadedTest) -> Outcome | None:
     """The verdict shader_runner reaches before drawing anything, or None
     when the ``[test]`` commands decide.  Both back ends apply it:
 
+    * a geometry shader section: fail (M067, glslx does not execute that
+      stage), before the requirements (a skip would hide why);
     * a ``[require]`` that this back end cannot meet: skip;
     * a ``[vertex shader file]``, ``[fragment program]`` or similar section
       (a shader glslx does not read): fail, rather than run the
@@ -177,6 +186,8 @@ def shader_runner_verdict(loaded: LoadedTest) -> Outcome | None:
       says so, so the pass is not read as more than it is.
     """
     test, req = loaded.test, loaded.requirements
+    if any(section.stage == "geometry" for section in test.shaders):
+        return Outcome(FAIL, GEOMETRY_NOT_EXECUTED)
     if req.skip_reason:
         return Outcome(SKIP, req.skip_reason)
     unsupported = [name for name in test.sections if name.endswith("shader file") or name.endswith(" program")]

@@ -75,6 +75,9 @@ def _order_by_extension(args) -> str | None:
     from ..stages import stage_from_filename
 
     stages = (stage_from_filename(args.vertex), stage_from_filename(args.fragment))
+    if "geometry" in stages:
+        return ("M067 geometry shaders are not executed: neither the interpreter nor the GL back end runs a "
+                "geometry stage, so verify cannot render this program (check and translate it instead)")
     if stages == ("fragment", "vertex"):
         args.vertex, args.fragment = args.fragment, args.vertex
     elif None not in stages and stages != ("vertex", "fragment"):

@@ -140,3 +140,19 @@ def test_an_input_sized_for_another_primitive_is_a_link_error():
 
 def test_a_geometry_shader_checked_on_its_own_is_not_a_program_without_a_vertex_shader():
     assert link(vert=None, frag=None) == []
+
+
+def test_check_links_a_vert_geom_frag_stem_from_its_files(tmp_path, capsys):
+    # .geom / .gs / .gsh name the geometry stage as .vert / .frag name theirs.
+    from glslx.cli import main
+
+    for suffix in (".geom", ".gs", ".gsh"):
+        directory = tmp_path / suffix.strip(".")
+        directory.mkdir()
+        (directory / "p.vert").write_text(VERT)
+        (directory / f"p{suffix}").write_text(GEOM.replace("varying in vec3 normal[]", "varying in vec4 normal[]")
+                                              .replace("n = normal[i];", "n = normal[i].xyz;"))
+        (directory / "p.frag").write_text(FRAG)
+        code = main(["check", "--no-summary", "--isolated", "--output-format", "concise", str(directory)])
+        out = capsys.readouterr().out
+        assert code == 1 and "L062" in out, out

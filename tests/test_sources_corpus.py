@@ -203,8 +203,8 @@ def test_every_corpus_program_has_expected_results():
 #: attributes and matrices (WebGL, libretro), the streams and matrices verify
 #: binds to the names engines use (glslx.verify.engine); gles-compat's
 #: full-screen pass names its corner in a scene file, terrain's height field
-#: a grid in the x,z-plane (under generated uniforms and textures it draws
-#: two colours; a sphere's hemispheres fold onto one another in it).
+#: a grid in the x,z-plane under a textured (checkerboard) detail map
+#: repeated 32 times (a sphere's hemispheres fold onto one another in it).
 #: Not here: threejs-material (the attributes its engine prelude declares do
 #: not translate: M019) and the broken-* programs (they do not compile).
 RENDERED = {

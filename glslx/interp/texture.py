@@ -292,10 +292,22 @@ def shadow_compare(tex: Texture, depth_rgba: np.ndarray, r: np.ndarray) -> np.nd
     return np.stack([value, value, value, one], 1)
 
 
+def rgba8(image) -> np.ndarray:
+    """``image`` (floats) as an ``RGBA8`` texture holds it: each component
+    clamped to [0, 1] and rounded to the nearest of the 256 levels (§3.8.1:
+    a texture's components are converted to the internal format's component
+    resolution, 8 bits each for ``RGBA8``; the GL back end uploads this very
+    rounding, :func:`glslx.gl.render.upload_texture`)."""
+    return np.round(np.clip(np.asarray(image, np.float64), 0.0, 1.0) * 255.0) / 255.0
+
+
 def scene_textures(scene) -> dict | None:
-    """The 2D textures of a scene by texture unit (None: the scene has none)."""
+    """The 2D textures of a scene by texture unit (None: the scene has none),
+    ``RGBA8`` as both back ends store them: a seeded texture's random
+    components are rounded to 8 bits before the interpreter samples them,
+    as they are on upload to GL."""
     textures = getattr(scene, "textures", None)
     if not textures:
         return None
-    return {t.unit: Texture("2D", [np.asarray(t.image, float)[None]], min_filter=t.filter, mag_filter=t.filter,
+    return {t.unit: Texture("2D", [rgba8(t.image)[None]], min_filter=t.filter, mag_filter=t.filter,
                             wrap=["repeat"] * 3) for t in textures}

@@ -51,6 +51,7 @@ PHASES = (
     "glslx.source_options",
     "glslx.variants",
     "glslx.translate.configurations",
+    "glslx.translate.preludes",
 )
 
 

@@ -82,6 +82,14 @@ class SourceOptions:
         version = None if self.default_version is None else str(self.default_version)
         return (_rebuild, (version, self.defines, self.include_dirs, self.preludes))
 
+    def with_preludes(self, texts: dict) -> "SourceOptions":
+        """These options with the text of each prelude named in ``texts``
+        replaced (a translation's preludes, :mod:`glslx.translate.preludes`)."""
+        if not texts or not self.preludes:
+            return self
+        return SourceOptions(self.default_version, self.defines, self.include_dirs,
+                             tuple((name, texts.get(name, text)) for name, text in self.preludes))
+
     def without(self, names) -> "SourceOptions":
         """These options with the macros ``names`` undefined."""
         gone = set(names)
@@ -98,11 +106,13 @@ def _rebuild(version, defines, include_dirs, preludes) -> SourceOptions:
 
 def for_driver(text: str, path: str, options: "SourceOptions | None") -> str:
     """A (translated) source as an engine hands it to a GL driver under
-    ``options``: the ``-D`` macros as ``#define`` lines after ``#version``
-    and the ``#include`` lines expanded (drivers have no ``#include``).
-    Preludes are legacy text the translation did not see; they are not
-    added.  Once the lines are expanded, the include extensions' own
-    ``#extension`` lines go (Mesa, for one, refuses
+    ``options``: the ``-D`` macros as ``#define`` lines after ``#version``,
+    then the preludes (as glslx reads them: after ``#version``), and the
+    ``#include`` lines expanded (drivers have no ``#include``).  The
+    preludes of ``options`` are put in as they are: for a translation, pass
+    the translated ones (:meth:`SourceOptions.with_preludes` with
+    ``Translation.preludes``).  Once the lines are expanded, the include
+    extensions' own ``#extension`` lines go (Mesa, for one, refuses
     ``GL_GOOGLE_include_directive``, glslang's extension)."""
     if options is None:
         return text
@@ -112,9 +122,10 @@ def for_driver(text: str, path: str, options: "SourceOptions | None") -> str:
     # the lines are expanded: the include extensions' directives go too (a
     # driver without GL_GOOGLE_include_directive refuses `require`)
     text = _INCLUDE_EXTENSION.sub("", text)
-    if not options.defines:
+    if not options.defines and not options.preludes:
         return text
     lines = "".join(f"#define {name} {value}\n" for name, value in options.defines)
+    lines += "".join(body if body.endswith("\n") else body + "\n" for _, body in options.preludes)
     match = re.search(r"^[ \t]*#[ \t]*version[^\n]*\n", text, re.M)  # comments may come first
     at = match.end() if match else 0
     return text[:at] + lines + text[at:]

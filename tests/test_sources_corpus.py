@@ -22,6 +22,7 @@ rewrites the outputs and exit statuses.
 from __future__ import annotations
 
 import io
+import json
 import os
 import shlex
 import shutil
@@ -31,7 +32,7 @@ from pathlib import Path
 import pytest
 
 from glslx.cli import main
-from glslx.source_cli import SourceOptionsFor
+from glslx.source_cli import options_for_args
 from glslx.source_options import for_driver
 from glslx.stages import stage_from_filename
 
@@ -94,11 +95,11 @@ def _configurations(command: str, given: set[str]) -> list[tuple[str, dict, list
     return [(v.name, dict(v.defines), builds) for v in variants]
 
 
-def _validate_translation(command: str, out_dir: Path) -> int:
+def _validate_translation(command: str, out_dir: Path, no_gl: list) -> int:
     """glslangValidator (strict, the target version) compiles and links the
     translation in ``out_dir`` under every configuration, and so does the
-    driver of a GL core context (Mesa llvmpipe here); the number of
-    configurations checked."""
+    driver of a GL core context (Mesa llvmpipe here; without one, the
+    command goes to ``no_gl``); the number of configurations checked."""
     from glslx.translate.validate import validate
 
     if shutil.which("glslangValidator") is None:
@@ -110,29 +111,50 @@ def _validate_translation(command: str, out_dir: Path) -> int:
     parser = argparse.ArgumentParser()
     add_arguments(parser)
     known, _ = parser.parse_known_args([a for a in shlex.split(command)[1:]])
+    # the engine's preludes as the translation wrote them (the manifest names
+    # each output and the stages it goes before, after their #version)
+    manifest = json.loads((out_dir / "interface.json").read_text())
+    prelude_files = {entry["output"] for entry in manifest.get("preludes", [])}
+    translated = {entry["file"]: (out_dir / entry["output"]).read_text() for entry in manifest.get("preludes", [])}
+    beside = tuple(sorted({str(p.parent) for p in _inputs_of(command)}))
+    input_of = {p.name: p for p in _inputs_of(command)}
     cwd = os.getcwd()
     os.chdir(ROOT)
     try:
-        options = SourceOptionsFor(known).for_path("x")
-        # an #include "lib/x.glsl" relative to the input is found next to it
-        # (the translation is written elsewhere, {out})
-        beside = tuple(sorted({str(p.parent) for p in _inputs_of(command)}))
-        options = type(options)(options.default_version, options.defines,
-                                tuple(os.path.abspath(d) for d in options.include_dirs) + beside, options.preludes)
+        finder = options_for_args(known)  # the nearest configuration of each file, as translate reads it
+
+        def options_of(name: str, preludes: dict):
+            given = finder.for_path(os.path.relpath(input_of[name], ROOT) if name in input_of else "x")
+            # an #include "lib/x.glsl" relative to the input is found next to it
+            # (the translation is written elsewhere, {out})
+            return type(given)(given.default_version, given.defines,
+                               tuple(os.path.abspath(d) for d in given.include_dirs) + beside,
+                               given.preludes).with_preludes(preludes)
+        options = options_of("x", {})
+        per_file = {path.name: options_of(path.name, translated) for path in sorted(out_dir.iterdir())}
+        legacy = {path.name: options_of(path.name, {}) for path in _inputs_of(command)}
     finally:
         os.chdir(cwd)
+    if any(p for o in per_file.values() for p in o.preludes):
+        assert translated, "the inputs have preludes, the translation wrote none"
     configurations = _configurations(command, {n for n, _ in options.defines})
     context = _gl_context()  # Mesa takes `#version 300 es` in a core context too (ARB_ES3_compatibility)
+    if context is None:
+        no_gl.append(command)
     checked = 0
     for name, macros, builds in configurations:
         here = options.merged(type(options)(defines=tuple(macros.items())))
-        if not _compiles_before(command, here, builds):
+        if not _compiles_before(command, {n: o.merged(type(o)(defines=tuple(macros.items()))) for n, o in legacy.items()},
+                                builds):
             continue  # the contract covers the configurations that compile before translation (note M051)
         sources = []
         for path in sorted(out_dir.iterdir()):
             stage = stage_from_filename(path.name)
+            if path.name in prelude_files:
+                continue  # put before its stages by for_driver
             if stage is not None:
-                sources.append((stage, for_driver(path.read_text(), str(path), here)))
+                file_options = per_file[path.name].merged(type(options)(defines=tuple(macros.items())))
+                sources.append((stage, for_driver(path.read_text(), str(path), file_options)))
             elif builds and path.suffix == ".glsl":
                 for build in builds:
                     built = here.merged(type(options)(defines=build.defines))
@@ -146,18 +168,21 @@ def _validate_translation(command: str, out_dir: Path) -> int:
             stages = dict(sources)
             link_on_context(context, stages["vertex"], stages["fragment"])  # raises with the driver's log
         checked += 1
+    assert checked, f"no configuration of `glslx {command}` compiles before translation: nothing was checked"
     return checked
 
 
-def _compiles_before(command: str, options, builds) -> bool:
-    """Whether glslx compiles the inputs of ``command`` under ``options``
-    (a one-file program: under each stage build's macros too)."""
+def _compiles_before(command: str, options_of: dict, builds) -> bool:
+    """Whether glslx compiles the inputs of ``command`` under their options
+    (``options_of``: by file name, the engine's legacy preludes in them; a
+    one-file program: under each stage build's macros too)."""
     from glslx.frontend import run_front_end
     from glslx.source import SourceFile
 
     for path in _inputs_of(command):
         text = path.read_text()
         stage = stage_from_filename(path.name)
+        options = options_of[path.name]
         runs = [(stage, options)] if stage else [
             (b.stage, options.merged(type(options)(defines=b.defines))) for b in builds]
         for stage_name, here in runs:
@@ -180,6 +205,7 @@ def test_corpus_program_gives_its_expected_results(program, tmp_path, request):
     assert blocks, f"{expected_path} lists no command"
     update = request.config.getoption("--update-goldens")
     written = []
+    no_gl: list[str] = []
     for number, (command, output, status) in enumerate(blocks):
         out_dir = tmp_path / f"out{number}"
         out_dir.mkdir()
@@ -188,9 +214,12 @@ def test_corpus_program_gives_its_expected_results(program, tmp_path, request):
         if not update:
             assert (got, code) == (output, status), f"{program}: `glslx {command}`"
         if command.startswith("translate") and code == 0 and "{out}" in command:
-            _validate_translation(command, out_dir)
+            _validate_translation(command, out_dir, no_gl)
     if update:
         expected_path.write_text("\n".join(written))
+    if no_gl:  # glslangValidator compiled and linked them; the driver's half was not done
+        pytest.skip(f"no GL core context (Mesa EGL; scripts/setup installs it): {len(no_gl)} translation(s) of "
+                    f"{program} compiled and linked by glslangValidator only")
 
 
 def test_every_corpus_program_has_expected_results():
@@ -205,9 +234,11 @@ def test_every_corpus_program_has_expected_results():
 #: full-screen pass names its corner in a scene file, terrain's height field
 #: a grid in the x,z-plane under a textured (checkerboard) detail map
 #: repeated 32 times (a sphere's hemispheres fold onto one another in it).
-#: Not here: threejs-material (the attributes its engine prelude declares do
-#: not translate: M019) and the broken-* programs (they do not compile).
+#: threejs-material's attributes and matrices come from its engine preludes
+#: (the configuration's per-file-options), translated with it.
+#: Not here: the broken-* programs (they do not compile).
 RENDERED = {
+    "threejs-material": ["corpus/sources/threejs-material/rim.vert", "corpus/sources/threejs-material/rim.frag"],
     "webgl-toon": ["corpus/sources/webgl-toon/toon.vert", "corpus/sources/webgl-toon/toon.frag"],
     "webgl-phong": ["corpus/sources/webgl-phong/phong.vert", "corpus/sources/webgl-phong/phong.frag"],
     "uber": ["corpus/sources/uber/surface.vert", "corpus/sources/uber/surface.frag"],

@@ -118,13 +118,16 @@ class GLProgram:
         from ..source_options import for_driver
 
         files = {kind: stages.get(kind, {}).get("files", []) for kind in texts}
-        built = {kind: options for kind in texts}
+        built = {kind: options(files[kind][0]) if callable(options) else options for kind in texts}
         if one_file is not None:
             from ..source_options import SourceOptions
 
             for build in one_file[2].builds:
-                built[build.stage] = (options or SourceOptions()).merged(SourceOptions(defines=build.defines))
+                base = options(one_file[0]) if callable(options) else options
+                built[build.stage] = (base or SourceOptions()).merged(SourceOptions(defines=build.defines))
             files = {kind: [one_file[0]] for kind in texts}
+        # the engine's preludes go first, translated with the sources (glslx.translate.preludes)
+        built = {kind: o.with_preludes(self.translation.preludes) if o is not None else None for kind, o in built.items()}
         self.vertex_source = for_driver(texts["vertex"][0], files["vertex"][0], built["vertex"])
         self.fragment_source = for_driver(texts["fragment"][0], files["fragment"][0], built["fragment"])
         if flat_colors:

@@ -148,20 +148,33 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
             program.diagnostics.append(Diagnostic("M006", Severity.ERROR, f"internal: {error}", error.second.span,
                                                   stage.source))
             out[stage.name] = stage.text
+    from .preludes import manifest_entries, translate_preludes
+
+    preludes = translate_preludes(program)
+    manifest = manifest_module.build(program)
+    if preludes:
+        manifest["preludes"] = manifest_entries(program, preludes)
     if _contexts is not None:  # one configuration of several: merged and checked by the caller
         _contexts.append(program)
-        return Translation(out, manifest_module.build(program), _remapped(program.diagnostics, merges), generated,
-                           {m.name: list(m.inputs) for m in merges})
+        return Translation(out, manifest, _remapped(program.diagnostics, merges), generated,
+                           {m.name: list(m.inputs) for m in merges}, preludes)
     if format:
         out = {name: _formatted(name, text, stage.stage)
                for (name, text), stage in zip(out.items(), program.stages)}
     out = {name: _line_ends_like(stage.text, text) for (name, text), stage in zip(out.items(), program.stages)}
     if not any(d.is_error for d in program.diagnostics):
+        # read as the engine hands it over: after the translated preludes
         program.diagnostics.extend(self_check(
             [(name, text, stage.stage) for (name, text), stage in zip(out.items(), program.stages)], tgt,
-            options_of if options is not None else None))
-    return Translation(out, manifest_module.build(program), _remapped(program.diagnostics, merges), generated,
-                       {m.name: list(m.inputs) for m in merges})
+            (lambda name: (options_of(name) or _plain()).with_preludes(preludes)) if options is not None else None))
+    return Translation(out, manifest, _remapped(program.diagnostics, merges), generated,
+                       {m.name: list(m.inputs) for m in merges}, preludes)
+
+
+def _plain():
+    from ..source_options import SourceOptions
+
+    return SourceOptions()
 
 
 def _remapped(diagnostics: list[Diagnostic], merges: list) -> list[Diagnostic]:

@@ -3,8 +3,11 @@
 ``glslx translate a.vert a.frag --target "330 core" (-o DIR | --in-place | --diff)``
 
 * ``-o DIR`` writes each translated stage under its file name (a generated
-  stage too) and ``interface.json``, the manifest;
-* ``--in-place`` replaces the input files all or nothing
+  stage too), each engine prelude (``--prelude``) translated with them
+  under its file name (:mod:`glslx.translate.preludes`), and
+  ``interface.json``, the manifest;
+* ``--in-place`` replaces the input files (and the preludes the
+  translation changed) all or nothing
   (:mod:`glslx.fileio`: every temporary file complete before the first
   rename; a file edited since it was read is refused; symbolic links are
   written through, hard links noted; modes kept);
@@ -143,6 +146,14 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
             os.makedirs(args.output_dir, exist_ok=True)
             files = [(os.path.join(args.output_dir, os.path.basename(name)), text)
                      for name, text in result.sources.items()]
+            taken = {path for path, _ in files}
+            for name, text in result.preludes.items():
+                path = os.path.join(args.output_dir, os.path.basename(name))
+                if path in taken:
+                    print(f"glslx: error: the translated prelude {name} and a translated source are both "
+                          f"named {os.path.basename(name)}; nothing was written", file=err)
+                    return EXIT_USAGE
+                files.append((path, text))
             if manifests is None:
                 files.append((os.path.join(args.output_dir, "interface.json"), dumps(result.manifest)))
             else:
@@ -156,6 +167,8 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
                     os.path.dirname(args.files[0]), os.path.basename(name))
                 if originals.get(name) != text:
                     files.append((target_path, text))
+            # the engine's preludes too: the translated sources need theirs
+            files += [(name, text) for name, text in result.preludes.items() if _text_of(name) != text]
             # every file of the program or none, and none edited since it was read
             _notes(write_files(files, expected=read), err)
         elif args.diff:
@@ -164,10 +177,17 @@ def run(args: argparse.Namespace, out=None, err=None) -> int:
                 out.writelines(difflib.unified_diff(
                     before.splitlines(keepends=True), text.splitlines(keepends=True),
                     fromfile=name if name in originals else "/dev/null", tofile=name))
+            for name, text in result.preludes.items():
+                out.writelines(difflib.unified_diff(
+                    (_text_of(name) or "").splitlines(keepends=True), text.splitlines(keepends=True),
+                    fromfile=name, tofile=name))
         else:
             for name, text in result.sources.items():
-                if len(result.sources) > 1:
+                if len(result.sources) > 1 or result.preludes:
                     out.write(f"// ==== {name}\n")
+                out.write(text)
+            for name, text in result.preludes.items():
+                out.write(f"// ==== {name} (prelude)\n")
                 out.write(text)
     except BrokenPipeError:
         raise  # the reader went away (| head): glslx.cli ends quietly
@@ -202,6 +222,15 @@ def _configurations(args):
     except ConfigError as error:
         raise ValueError(str(error)) from None
     return list(config.variants) if config is not None and config.variants else "auto"
+
+
+def _text_of(path: str) -> str | None:
+    """A prelude's text on disk (None: unreadable)."""
+    try:
+        with open(path, encoding="utf-8", errors="surrogateescape", newline="") as f:
+            return f.read()
+    except OSError:
+        return None
 
 
 def _notes(notes: list[str], err) -> None:

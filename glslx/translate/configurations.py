@@ -130,12 +130,13 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     per_config: list[tuple[_Config, list[Diagnostic], bool]] = []
     generated: dict[str, dict[str, str]] = {}
     manifests: list[tuple[_Config, dict]] = []
+    preludes: list[tuple[str, dict]] = []  # (configuration, its translated preludes)
     names_of: dict[str, str] = {}  # a build's name -> the file's
     mismatched: list[tuple[str, str]] = []  # (file, configuration) whose text to edit differs
     failed_active: dict[str, list] = {}  # file -> skipped ranges of each configuration that does not compile
 
     def translate_each(facts):
-        for table in (files, per_config, generated, manifests, mismatched, failed_active):
+        for table in (files, per_config, generated, manifests, mismatched, failed_active, preludes):
             table.clear()
         locations = []
         for variant in variants:
@@ -167,6 +168,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
                 _active_in_failed(program, options_for, names_of, failed_active)
                 continue
             manifests.append((config, result.manifest))
+            preludes.append((label, result.preludes))
             locations.append(_locations(contexts[0]))
             for stage in contexts[0].stages:
                 real = names_of.get(stage.name, stage.name)
@@ -213,8 +215,13 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
         if error is not None:
             diagnostics.append(error)
         out[name] = text
+    from .preludes import merge_preludes
+
+    translated_preludes = merge_preludes(preludes, diagnostics)
     if not any(d.is_error for d in diagnostics):
-        diagnostics += _check_every_configuration(out, items, convention, variants, per_config, options_of, tgt)
+        diagnostics += _check_every_configuration(
+            out, items, convention, variants, per_config,
+            lambda name: (options_of(name) or SourceOptions()).with_preludes(translated_preludes), tgt)
     if format:
         diagnostics.append(Diagnostic(
             "M052", Severity.NOTE, "--format normalises the text of one configuration; the merge of "
@@ -224,7 +231,8 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     ok = not any(d.is_error for d in diagnostics)
     manifest = _manifest(manifests)
     stages = {names_of.get(n, n) for n, _, _ in items}
-    return Translation(out if ok else {}, manifest, diagnostics, [n for n in out if n not in stages and n in generated])
+    return Translation(out if ok else {}, manifest, diagnostics, [n for n in out if n not in stages and n in generated],
+                       preludes=translated_preludes if ok else {})
 
 
 def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict]) -> tuple[str, Diagnostic | None]:

@@ -65,6 +65,8 @@ class StageContext:
     #: the edits :func:`~glslx.translate.finalise.finish` applied, the header
     #: insertion left out (read when configurations are merged)
     body_edits: list[Edit] = field(default_factory=list)
+    #: prelude name -> (its SourceFile, the edits in its own text) (:mod:`.preludes`)
+    prelude_edits: dict = field(default_factory=dict)
     _parents: Optional[dict] = None
 
     # -- what the front end found ------------------------------------

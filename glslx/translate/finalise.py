@@ -253,9 +253,13 @@ def finish(stage: StageContext) -> str:
 
 
 def _own_edits(stage: StageContext, edits: list) -> list:
-    """The edits inside this file's own text; an edit inside an included
-    file or prelude (a :class:`~glslx.source.Region`) is reported (M014),
+    """The edits inside this file's own text; an edit inside a prelude goes
+    to that prelude's translation (:mod:`.preludes`), one inside an
+    included file (a :class:`~glslx.source.Region`) is reported (M019),
     once per file, and dropped."""
+    from .preludes import split_prelude_edits
+
+    edits = split_prelude_edits(stage, edits)
     limit = len(stage.text)
     outside = [e for e in edits if e.span.start > limit]
     reported = set()

@@ -62,10 +62,17 @@ def translate_programs(programs: list[tuple[str, list[tuple[str, str]]]], target
                     help="translate each program on its own (glslx translate a.vert a.frag; "
                          "glslx translate a.vert b.frag) or write them as one with --program"))
             combined.sources.setdefault(path, text)
+        for path, text in result.preludes.items():
+            if path in combined.preludes and combined.preludes[path] != text:
+                combined.diagnostics.append(Diagnostic(
+                    "M053", Severity.ERROR, f"the prelude {path} translates differently in program `{name}`",
+                    Span(0, 0), SourceFile(path, text), help="give each program's stages preludes of their own"))
+            combined.preludes.setdefault(path, text)
         combined.generated += [g for g in result.generated if g not in combined.generated]
         combined.merged.update(result.merged)
         manifests[name] = result.manifest
     if not combined.ok:
         combined.sources = {}
+        combined.preludes = {}
     combined.manifest = next(iter(manifests.values())) if len(manifests) == 1 else {}
     return combined, manifests

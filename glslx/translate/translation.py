@@ -22,6 +22,8 @@ class Translation:
     generated: list[str] = field(default_factory=list)
     #: output name -> the input shaders merged into it
     merged: dict[str, list[str]] = field(default_factory=dict)
+    #: prelude name -> its translated text (:mod:`glslx.translate.preludes`)
+    preludes: dict[str, str] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:

@@ -171,7 +171,7 @@ def run(args, out=None) -> int:
     from ..conventions import parameters
     from .run import stderr_progress, verify
 
-    shared = program if same else None  # verify reads both with the vertex shader's options
+    shared = program if same else None  # else each back end reads each file with its own options
     several = len(scenes) > 1
     verdicts = []
     for number, (stem, scene) in enumerate(scenes, 1):
@@ -186,7 +186,7 @@ def run(args, out=None) -> int:
                 if several else stderr_progress
         out_dir = Path(args.out) / stem if several else args.out
         result = verify(texts[0], texts[1], scene, out_dir, tolerance, progress, names=names, seed=args.seed,
-                        sets=args.sets, options=options, program=shared)
+                        sets=args.sets, options=options if same else source_options.for_path, program=shared)
         verdicts.append("fail" if result.error else result.verdict)
         _write_result(out, args, scene, result)
     if several:
@@ -201,7 +201,8 @@ def run(args, out=None) -> int:
 def engine_inputs(scene) -> str:
     """The user attributes and engine uniforms bound (:mod:`.engine`), in words; "" when none."""
     parts = [f"attribute {name} = {stream}" for name, stream in (scene.bound_attributes or {}).items()]
-    parts += [f"uniform {name} = {kind} matrix" for name, kind in (scene.bound_uniforms or {}).items()]
+    parts += [f"uniform {name} = " + ("camera position" if kind == "camera" else f"{kind} matrix")
+              for name, kind in (scene.bound_uniforms or {}).items()]
     return "; ".join(parts)
 
 

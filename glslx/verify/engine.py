@@ -18,7 +18,10 @@ name follow the convention of the names engines use, found after an
 * uniforms: ``modelView`` (mat4), ``projection``, ``model``, ``view``,
   ``modelViewProjection``/``mvp`` (mat4) and ``normal`` (mat3): three.js's
   ``modelViewMatrix``, ``projectionMatrix``, ``normalMatrix``,
-  ``modelMatrix``, ``viewMatrix``; ``uModelView``, ``u_projection``, libretro's ``MVPMatrix`` ...
+  ``modelMatrix``, ``viewMatrix``; ``uModelView``, ``u_projection``, libretro's ``MVPMatrix`` ...;
+  and ``cameraPosition``/``eyePosition``/``viewPos`` (vec3): ``camera``, the
+  camera's position in world space (three.js's ``cameraPosition``: the
+  translation of the inverse of the view matrix).
 
 Streams are the mesh's, padded as GL pads a vertex attribute (OpenGL 2.1
 §2.7: "the first component is x, the second y ... missing components
@@ -39,6 +42,10 @@ from .errors import SceneError
 
 STREAMS = ("position", "normal", "texcoord", "color")
 MATRICES = {"modelview": 4, "projection": 4, "model": 4, "view": 4, "modelviewprojection": 4, "normal": 3}
+#: the engine uniforms that are vectors: kind -> size
+VECTORS = {"camera": 3}
+#: every kind an ``[engine_uniforms]`` entry may name
+KINDS = (*MATRICES, *VECTORS)
 
 _ATTRIBUTE_NAMES = {"position": "position", "vertex": "position", "pos": "position", "vertexposition": "position",
                     "vertexcoord": "position",
@@ -48,7 +55,9 @@ _ATTRIBUTE_NAMES = {"position": "position", "vertex": "position", "pos": "positi
                     "texcoords": "texcoord", "st": "texcoord"}
 _UNIFORM_NAMES = {"modelview": "modelview", "projection": "projection", "proj": "projection",
                   "model": "model", "world": "model", "view": "view", "normal": "normal",
-                  "modelviewprojection": "modelviewprojection", "mvp": "modelviewprojection"}
+                  "modelviewprojection": "modelviewprojection", "mvp": "modelviewprojection",
+                  "cameraposition": "camera", "camerapos": "camera", "eyeposition": "camera", "eyepos": "camera",
+                  "viewposition": "camera", "viewpos": "camera"}
 
 
 def _stem(name: str, prefixes: tuple[str, ...]) -> str:
@@ -68,6 +77,17 @@ def _matrix_size(t) -> int | None:
     if getattr(t, "is_matrix", False) and t.col_count == t.row_count:
         return t.col_count
     return None
+
+
+def _fits(kind: str, t) -> bool:
+    """Whether a uniform of type ``t`` takes the engine value ``kind``."""
+    if kind in VECTORS:
+        return bool(getattr(t, "is_vector", False)) and t.size == VECTORS[kind] and str(t).startswith("vec")
+    return _matrix_size(t) == MATRICES[kind]
+
+
+def _type_name(kind: str) -> str:
+    return f"vec{VECTORS[kind]}" if kind in VECTORS else f"mat{MATRICES[kind]}"
 
 
 def declared(program) -> tuple[dict, dict]:
@@ -110,15 +130,15 @@ def bind(scene, program):
             have = ", ".join(sorted(uniforms)) or "none"
             raise SceneError(f"[engine_uniforms] {name}: the program declares no uniform {name!r} "
                              f"(its uniforms: {have}); remove the key or fix its name")
-        if _matrix_size(uniforms[name]) != MATRICES[kind]:
-            raise SceneError(f"[engine_uniforms] {name}: {kind} is a mat{MATRICES[kind]}, "
+        if not _fits(kind, uniforms[name]):
+            raise SceneError(f"[engine_uniforms] {name}: {kind} is a {_type_name(kind)}, "
                              f"but the program declares {name} as {uniforms[name]}")
         bound_uniforms[name] = kind
     for name, t in uniforms.items():
         kind = _UNIFORM_NAMES.get(_stem(name, ("u",)))
         if name in bound_uniforms or name in given or kind is None:
             continue
-        if _matrix_size(t) == MATRICES[kind]:
+        if _fits(kind, t):
             bound_uniforms[name] = kind
     bound = copy.copy(scene)  # the scene as given, with what it binds for this program
     bound.bound_attributes, bound.bound_uniforms = bound_attributes, bound_uniforms
@@ -143,11 +163,12 @@ def matrices(state, model: np.ndarray, view: np.ndarray) -> dict:
     modelview = state.modelview
     return {"modelview": modelview, "projection": state.projection, "model": model, "view": view,
             "modelviewprojection": state.projection @ modelview,
-            "normal": np.linalg.inv(modelview[:3, :3]).T}
+            "normal": np.linalg.inv(modelview[:3, :3]).T,
+            "camera": np.linalg.inv(view)[:3, 3]}
 
 
 def uniform_values(bound: dict, state, model: np.ndarray, view: np.ndarray) -> dict:
-    """Uniform -> numbers (column-major) of the engine uniforms ``bound``."""
+    """Uniform -> numbers (matrices column-major) of the engine uniforms ``bound``."""
     if not bound:
         return {}
     all_matrices = matrices(state, model, view)

@@ -48,7 +48,8 @@ A scene file::
                                     # or color (the object's color at every vertex)
     [engine_uniforms]               # a user uniform -> an object's matrix
     modelViewMatrix = "modelview"   # modelview, projection, normal (mat3), model, view,
-                                    # modelviewprojection
+                                    # modelviewprojection, or camera (vec3: the
+                                    # camera's position in world space)
 
 Attributes and matrix uniforms the tables leave out follow the names
 engines use (three.js's ``position``/``normal``/``uv`` and
@@ -66,7 +67,7 @@ from pathlib import Path
 import numpy as np
 
 from . import meshes
-from .engine import MATRICES, STREAMS
+from .engine import KINDS, STREAMS
 from .errors import SceneError
 
 LECTURE_LIGHT = (-1.0, 2.0, 3.0)
@@ -422,7 +423,7 @@ def scene_from_dict(data: dict, base: Path = Path("."), where: str = "scene") ->
     if "attributes" in data:
         scene.attributes = _names("[attributes]", data["attributes"], STREAMS)
     if "engine_uniforms" in data:
-        scene.engine_uniforms = _names("[engine_uniforms]", data["engine_uniforms"], tuple(MATRICES))
+        scene.engine_uniforms = _names("[engine_uniforms]", data["engine_uniforms"], KINDS)
     if "objects" in data:
         if not isinstance(data["objects"], list) or not data["objects"]:
             raise SceneError(f"{where}: objects must be one or more [[objects]] tables")

@@ -179,3 +179,37 @@ def test_an_engine_uniform_the_scene_also_sets_is_a_scene_error():
     scene.uniforms = {"uModelView": [1.0] * 16}
     with pytest.raises(SceneError, match=r"\[engine_uniforms\] uModelView: \[uniforms\] sets uModelView too"):
         bind(scene, _program(ENGINE_VERT))
+
+
+CAMERA_FRAG = """
+uniform vec3 cameraPosition;
+varying vec3 n;
+varying vec2 t;
+void main() { gl_FragColor = vec4(cameraPosition * 0.2, 1.0); }
+"""
+
+
+def test_camera_position_binds_to_the_cameras_place_in_world_space():
+    """three.js's ``cameraPosition`` is the eye in world coordinates: the
+    translation of the inverse view matrix, whatever the object's model."""
+    scene = bind(_scene(), _program(ENGINE_VERT, CAMERA_FRAG))
+    assert scene.bound_uniforms["cameraPosition"] == "camera"
+    obj = scene.objects[0]
+    values = scene.object_uniforms(obj, scene.fixed_function_state(obj))
+    assert np.allclose(values["cameraPosition"], (0.5, 0.4, 4.0))
+
+
+def test_a_camera_position_of_the_wrong_type_is_a_scene_error():
+    frag = "uniform vec4 eye;\nvoid main() { gl_FragColor = eye; }\n"
+    with pytest.raises(SceneError, match=r"\[engine_uniforms\] eye: camera is a vec3"):
+        bind(_scene(engine_uniforms={"eye": "camera"}), _program(ENGINE_VERT, frag))
+
+
+@pytest.mark.parametrize("backend", ["interpreter", "gl"])
+def test_both_back_ends_draw_with_the_bound_camera_position(backend):
+    from glslx.verify.run import render_gl, render_interpreter
+
+    render = render_interpreter if backend == "interpreter" else render_gl
+    image = render(ENGINE_VERT, CAMERA_FRAG, bind(_scene(), _program(ENGINE_VERT, CAMERA_FRAG)))
+    drawn = image[np.any(image[..., :3] > 0, axis=-1)]
+    assert len(drawn) and np.all(np.abs(drawn.astype(int) - [26, 20, 204, 255]) <= 1)

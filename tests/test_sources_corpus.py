@@ -24,6 +24,7 @@ from __future__ import annotations
 import io
 import json
 import os
+import re
 import shlex
 import shutil
 from contextlib import redirect_stderr, redirect_stdout
@@ -280,3 +281,134 @@ def test_verify_passes_on_a_configuration_of_each_program_that_renders(program, 
     assert code == 0 and result["verdict"] == "pass", result
     image = np.asarray(Image.open(result["images"]["original"]))
     assert len(np.unique(image.reshape(-1, 4), axis=0)) > 10, "the original renders (next to) nothing"
+
+
+#: the programs that are broken on purpose (their expected results are the
+#: errors); every other program must check clean and translate
+BROKEN = {"broken-include", "broken-uber"}
+
+
+def test_every_program_checks_clean_translates_to_330_core_and_renders():
+    """The acceptance of the real-world sources, per program: a check with
+    no error (exit 0), a translation to 330 core (the default target, or
+    named) that exits 0 (and so is compiled and linked above), and a verify
+    configuration (:data:`RENDERED`)."""
+    for program in PROGRAMS:
+        blocks = _commands((CORPUS / program / "expected.txt").read_text())
+        checks = [(c, out, s) for c, out, s in blocks if c.startswith("check")]
+        translations = [(c, s) for c, _, s in blocks if c.startswith("translate") and "{out}" in c]
+        if program in BROKEN:
+            assert any(s == 1 for _, _, s in checks), f"{program} is broken on purpose: a check must say so"
+            continue
+        # (a check may show an error on purpose first: terrain's without -I)
+        assert any(s == 0 and " error: " not in out for _, out, s in checks), f"{program}: no clean check"
+        assert any(s == 0 and ("--target" not in c or '--target "330 core"' in c) for c, s in translations), \
+            f"{program}: no translation to 330 core that exits 0"
+        assert program in RENDERED, f"{program}: no configuration that verify renders"
+
+
+#: the programs of ES 1.00 files without #version (WebGL 1, three.js)
+ES_PROGRAMS = {"webgl-toon", "webgl-phong", "threejs-material"}
+
+
+def test_es_files_without_version_check_clean_by_detection():
+    """Each program of ES 1.00 files with no ``#version`` has a check with
+    no ``--default-version`` that exits 0, P080 saying it read ES 1.00; a
+    file of another program with no ``#version`` and precision qualifiers
+    outside any ``GL_ES`` test belongs to this list."""
+    for program in sorted(set(PROGRAMS) - BROKEN - ES_PROGRAMS):
+        for path in (CORPUS / program).rglob("*"):
+            if path.suffix in (".vert", ".frag", ".glsl"):
+                text = path.read_text()
+                assert re.search(r"^\s*#\s*version", text, re.M) or "GL_ES" in text or \
+                    not re.search(r"\bprecision\s+(lowp|mediump|highp)\b", text), f"{path}: an ES program?"
+    for program in sorted(ES_PROGRAMS):
+        blocks = _commands((CORPUS / program / "expected.txt").read_text())
+        assert any(c.startswith("check") and "--default-version" not in c and s == 0 and "P080" in out
+                   and " error: " not in out for c, out, s in blocks), f"{program}: no clean check by detection"
+
+
+def _check_programs():
+    """(program, first check command) of each corpus program."""
+    out = []
+    for program in PROGRAMS:
+        blocks = _commands((CORPUS / program / "expected.txt").read_text())
+        checks = [(c, s) for c, _, s in blocks if c.startswith("check")]
+        out += [(program, c) for c, s in checks if s == 0 or program in BROKEN][:1]
+    return out
+
+
+_PASS_THROUGH = "#version 110\nvoid main() { gl_Position = gl_Vertex; }\n"
+
+
+@pytest.mark.parametrize("program, command", _check_programs(), ids=[p for p, _ in _check_programs()])
+def test_no_false_error_on_a_configuration_mesa_compiles(program, command):
+    """Every configuration of each corpus program (each combination of the
+    macros it tests and never defines; a one-file program's stage builds)
+    that Mesa compiles and links as the engine hands it over (``-D`` lines,
+    includes expanded, the legacy preludes first; ES 1.00 files with
+    ``#version 100``) is one ``glslx check`` reports no error in."""
+    import argparse
+
+    from glslx.conventions import convention_for
+    from glslx.gl.backend import ProgramError, link_on_context
+    from glslx.source_cli import add_arguments
+    from glslx.variants import derive
+
+    context = _gl_context()
+    if context is None:
+        pytest.skip("no GL core context (Mesa EGL; scripts/setup installs it): Mesa cannot judge the corpus")
+    words = shlex.split(command)
+    plain = [w for w in words if w != "--all-configurations"]
+    parser = argparse.ArgumentParser()
+    add_arguments(parser)
+    known, _ = parser.parse_known_args(words[1:])
+    inputs = _inputs_of(command)
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        finder = options_for_args(known)
+        legacy = {p: finder.for_path(os.path.relpath(p, ROOT)) for p in inputs}
+    finally:
+        os.chdir(cwd)
+    texts = {p: p.read_text() for p in inputs}
+    one_file = convention_for(str(inputs[0]), texts[inputs[0]]) if len(inputs) == 1 and \
+        stage_from_filename(inputs[0].name) is None else None
+    given = {n for o in legacy.values() for n, _ in o.defines}
+    if one_file:
+        given |= {n for b in one_file.builds for n, _ in b.defines}
+    variants, _ = derive(list(texts.values()), given)
+    # one file read as ES 1.00 makes the program's files without #version ES (P080)
+    es = any(_read_as_es(p, texts[p], stage_from_filename(p.name) or "vertex", legacy[p]) for p in inputs)
+    judged = 0
+    for variant in variants:
+        stages = {}
+        for path in inputs:
+            here = legacy[path].merged(type(legacy[path])(defines=variant.defines))
+            builds = [(b.stage, here.merged(type(here)(defines=b.defines))) for b in one_file.builds] \
+                if one_file else [(stage_from_filename(path.name), here)]
+            for stage, options in builds:
+                text = for_driver(texts[path], str(path), options)
+                if not re.search(r"^\s*#\s*version", text, re.M) and es:
+                    text = "#version 100\n" + text
+                stages[stage] = text
+        stages.setdefault("vertex", _PASS_THROUGH)
+        try:
+            link_on_context(context, stages["vertex"], stages["fragment"])
+        except ProgramError:
+            continue  # Mesa refuses this configuration: glslx may report what it likes
+        args = [*plain[1:]] + [f"-D{name}={value}" for name, value in variant.defines]
+        got, code = _run("check " + shlex.join(args), ROOT)
+        assert " error: " not in got, f"{program} [{variant.name}]: Mesa compiles it, glslx says\n{got}"
+        judged += 1
+    if program not in BROKEN:
+        assert judged, f"{program}: Mesa compiles no configuration of it"
+
+
+def _read_as_es(path, text: str, stage: str, options) -> bool:
+    """Whether glslx reads a file without #version as ES 1.00 (P080)."""
+    from glslx.frontend import run_front_end
+    from glslx.source import SourceFile
+
+    front = run_front_end(SourceFile(str(path), text), stage, options=options, semantic=False)
+    return front.version is not None and front.version.is_es

@@ -66,8 +66,8 @@ def _report(front, selection: FileSelection, diagnostics: list[Diagnostic], *, r
         return rules_ran or code not in rule_codes
 
     # Findings inside included files and preludes are not governed by this
-    # file's suppression comments; they are named after their own file.  A
-    # prelude is the engine's text, not the author's: lint rules (an unused
+    # file's suppression comments but by their own file's (named after it);
+    # a prelude is the engine's text, not the author's: lint rules (an unused
     # engine uniform) are not reported inside it; errors are.
     source = front.source
     if source.regions:
@@ -78,8 +78,35 @@ def _report(front, selection: FileSelection, diagnostics: list[Diagnostic], *, r
         diagnostics = [d for d in diagnostics if not (d.source is source and source.region_at(d.span.start))]
     kept, suppressed = apply_suppressions(
         source, diagnostics, table=table, is_enabled=selection.is_enabled, report_unused=could_report)
-    kept = [relocate(d) for d in kept + included]
-    return FileReport(front.source.path, sorted(kept, key=sort_key), suppressed)
+    inside, silenced = _suppressed_in_own_file([relocate(d) for d in included], table)
+    kept = [relocate(d) for d in kept] + inside
+    return FileReport(front.source.path, sorted(kept, key=sort_key), suppressed + silenced)
+
+
+def _suppressed_in_own_file(diagnostics: list[Diagnostic], table: dict) -> tuple[list[Diagnostic], int]:
+    """The diagnostics inside included files and preludes (relocated to
+    them) that their own file's suppression comments leave, and how many
+    those silenced.  A suppression there that silences nothing is not
+    reported: the file is read into other shaders, whose findings it may be
+    for."""
+    from .suppress import parse_suppressions
+
+    kept: list[Diagnostic] = []
+    silenced = 0
+    parsed: dict[int, object] = {}
+    for diagnostic in diagnostics:
+        inner = diagnostic.source
+        if inner is None:
+            kept.append(diagnostic)
+            continue
+        suppressions = parsed.get(id(inner))
+        if suppressions is None:
+            suppressions = parsed[id(inner)] = parse_suppressions(inner, table)
+        if suppressions.suppresses(diagnostic):
+            silenced += 1
+        else:
+            kept.append(diagnostic)
+    return kept, silenced
 
 
 def _in_prelude(source, offset: int) -> bool:

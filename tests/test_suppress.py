@@ -155,3 +155,29 @@ def test_unused_rule_suppressions_are_not_reported_in_files_with_errors(tmp_path
     path.write_text("uniform bool a; // glslx: ignore[W007]\nvoid main() { gl_FragColor = vec4(1.0) }\n")
     main(["check", "--output-format", "concise", "--no-summary", str(path)])
     assert [line.split(": ")[2].split()[0] for line in capsys.readouterr().out.splitlines()] == ["S001"]
+
+
+_INCLUDING = ('#version 120\n#extension GL_GOOGLE_include_directive : require\n#include "k.glsl"\n'
+              'void main() { gl_FragColor = vec4(f()); }\n')
+
+
+@pytest.mark.parametrize("comment", ["// glslx: ignore[W007]", "// noqa: W007", "// noqa"])
+def test_a_suppression_inside_an_included_file_silences_its_line(tmp_path, capsys, comment):
+    (tmp_path / "a.frag").write_text(_INCLUDING)
+    (tmp_path / "k.glsl").write_text(f"uniform bool flag; {comment}\nuniform bool other;\n"
+                                     "float f() { return flag || other ? 1.0 : 0.0; }\n")
+    assert main(["check", "--output-format", "concise", "--no-summary", "--no-link", str(tmp_path / "a.frag")]) == 1
+    assert capsys.readouterr().out.splitlines() == [
+        f"{tmp_path / 'k.glsl'}:2:14: warning: W007 `other` is a `uniform bool`: set it with glUniform1i"]
+
+
+def test_an_included_files_suppressions_are_its_own_not_the_including_files(tmp_path, capsys):
+    (tmp_path / "a.frag").write_text(_INCLUDING.replace('#include "k.glsl"', '#include "k.glsl" // noqa: W007'))
+    (tmp_path / "k.glsl").write_text("// glslx: file-ignore[W001]\nuniform bool flag;\n"
+                                     "float f() { return flag ? 1.0 : 0.0; }\n")
+    main(["check", "--output-format", "concise", "--no-summary", "--no-link", str(tmp_path / "a.frag")])
+    out = capsys.readouterr().out
+    # the including line's noqa does not reach into k.glsl (it is reported as unused there), and
+    # k.glsl's own unused file-ignore is not reported: other shaders include it too
+    assert "k.glsl:2:14: warning: W007" in out and "a.frag:3:" in out and "W090" in out
+    assert "k.glsl:1:" not in out

@@ -89,11 +89,13 @@ def _in_prelude(source, offset: int) -> bool:
     return region is not None and region.kind == "prelude"
 
 
-def _own_diagnostics(front, selection: FileSelection) -> tuple[list[Diagnostic], bool]:
+def _own_diagnostics(front, selection: FileSelection, programs=()) -> tuple[list[Diagnostic], bool]:
+    """The front end's findings and the selected rules' (``programs``: the
+    linked programs the shader is part of, whose other stages the rules read)."""
     diagnostics = list(front.diagnostics)
     rules_ran = not front.has_errors and front.unit is not None
     if rules_ran:
-        diagnostics += run_rules([rule for rule in all_rules() if selection.is_enabled(rule.code)], front)
+        diagnostics += run_rules([rule for rule in all_rules() if selection.is_enabled(rule.code)], front, programs)
     return diagnostics, rules_ran
 
 
@@ -124,7 +126,7 @@ def _check_single_file(path: str, data: bytes, stage: str, selection: FileSelect
     per_build = []
     rules_ran = True
     for front in fronts:
-        found, ran = _own_diagnostics(front, selection)
+        found, ran = _own_diagnostics(front, selection, (program,))
         rules_ran = rules_ran and ran
         per_build.append(found)
     linked = all(f.analysis is not None and not f.has_errors for f in fronts)
@@ -214,10 +216,14 @@ def check_files(
                       for path, found in link_found.items()}
     if fronts_out is not None:
         fronts_out.update(fronts)
+    programs_with: dict[int, list[Program]] = {}  # the programs each shader is linked in
+    for program in programs:
+        for shader in program.shaders:
+            programs_with.setdefault(id(shader), []).append(program)
     reports = []
     for path, front in fronts.items():
         selection = selection_for(path)
-        diagnostics, rules_ran = _own_diagnostics(front, selection)
+        diagnostics, rules_ran = _own_diagnostics(front, selection, programs_with.get(id(front), ()))
         diagnostics = _drop_uniforms_read_elsewhere(diagnostics, read_elsewhere.get(path, set()))
         diagnostics += link_found.get(path, [])
         reports.append(_report(front, selection, diagnostics, rules_ran=rules_ran, linked=path in linked,

@@ -22,7 +22,10 @@ class RuleContext:
     ``unit`` is the AST (:class:`glslx.ast.nodes.TranslationUnit`); rules
     only run on shaders without errors, so it is sound.  ``analysis`` is the
     semantic checker's result (types and symbols) when it ran, else None:
-    a rule that needs it must return quietly without it.
+    a rule that needs it must return quietly without it.  ``programs`` are
+    the linked programs (:class:`glslx.program.Program`) the shader is part
+    of, empty when it is checked alone: what another stage wrote to a
+    varying comes from there (:mod:`glslx.rules.upstream`).
     """
 
     source: SourceFile
@@ -31,6 +34,7 @@ class RuleContext:
     unit: object
     analysis: object | None = None
     rule: "Rule | None" = None
+    programs: tuple = ()
     diagnostics: list[Diagnostic] = field(default_factory=list)
 
     def report(
@@ -60,14 +64,16 @@ class RuleContext:
         return walk(self.unit)
 
 
-def run_rules(rules: "Iterable[Rule]", front) -> list[Diagnostic]:
-    """Run ``rules`` on the front end's result ``front`` (which must have a unit)."""
+def run_rules(rules: "Iterable[Rule]", front, programs=()) -> list[Diagnostic]:
+    """Run ``rules`` on the front end's result ``front`` (which must have a
+    unit); ``programs``: the linked programs it is part of."""
     context = RuleContext(
         source=front.source,
         stage=front.stage,
         version=front.version,
         unit=front.unit,
         analysis=getattr(front, "analysis", None),
+        programs=tuple(programs),
     )
     for rule in rules:
         context.rule = rule

@@ -121,6 +121,11 @@ _ROLE_FACTS = frozenset({NORMAL, LIGHT_DIRECTION, TRANSFORMED_BY_MODELVIEW, TRAN
 
 #: Tagged facts (tuples) ride along with a value through every operation.
 INPUT = "input"  # (INPUT, symbol): derived from this user stage input
+#: (DIRECT, symbol): the user stage input itself, up to what keeps a direction
+#: (``normalize``, a sign, a scale, a whole swizzle, a local): the roles of
+#: inputs are inferred from these only, not from every value an input went into
+#: (a normal made with a tangent-space matrix ``mat3(t, b, n) * m`` is no tangent).
+DIRECT = "direct"
 XYZ = "xyz"  # (XYZ, node): derived from this undivided ``p.xyz``
 LAMBERT = "lambert"  # (LAMBERT, node): derived from this Lambert cosine ``dot(L, N)``
 MATRIX = "matrix"  # (MATRIX, inverted, transposed): the model-view matrix, possibly inverted/transposed
@@ -194,6 +199,11 @@ def matrix_states(facts: Facts) -> set[tuple[bool, bool]]:
 
 def inputs_of(facts: Facts) -> set[Symbol]:
     return {f[1] for f in facts if isinstance(f, tuple) and f[0] == INPUT}
+
+
+def direct_inputs_of(facts: Facts) -> set[Symbol]:
+    """The inputs a value *is* (see :data:`DIRECT`), not merely derives from."""
+    return {f[1] for f in facts if isinstance(f, tuple) and f[0] == DIRECT}
 
 
 def lamberts_of(facts: Facts) -> set[ast.Node]:

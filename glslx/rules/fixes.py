@@ -35,11 +35,11 @@ def _operand(ctx: RuleContext, node) -> str:
 def _in_lambert_only(ctx: RuleContext, operand) -> bool:
     """Whether every ``dot()`` that has ``operand`` as an argument is a Lambert
     cosine (a normal and a light direction), where only the angle matters."""
-    from .flow import flow_of
+    from .lecture._common import shader_flow
 
     if ctx.analysis is None:
         return False
-    uses = [use for use in flow_of(ctx.analysis, ctx.unit).dots if any(arg is operand for arg in use.node.arguments)]
+    uses = [use for use in shader_flow(ctx).dots if any(arg is operand for arg in use.node.arguments)]
     return bool(uses) and all(use.is_lambert for use in uses)
 
 

@@ -18,25 +18,32 @@ __all__ = ["flow_of"]
 
 #: The flows of the last shaders whose rules ran (a few, not every shader of a
 #: run: the rules of one shader run together, and a flow kept for every file
-#: of a large check only makes the garbage collector's work grow).
+#: of a large check only makes the garbage collector's work grow; a fragment
+#: shader's rules also read the flow of the vertex shader before it).
 _CACHE: list = []
-_CACHED = 2
+_CACHED = 3
 
 
-def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
+def flow_of(analysis: Analysis, unit: ast.TranslationUnit, upstream: dict[Symbol, Facts] | None = None) -> Flow:
     """The data flow of a checked shader (computed once per analysis and
-    shared by every rule)."""
-    flow = next((f for a, f in _CACHE if a() is analysis), None)
+    shared by every rule); ``upstream``: facts of its inputs written by the
+    previous stage of its program (:mod:`glslx.rules.upstream`)."""
+    key = frozenset(upstream.items()) if upstream else None
+    flow = next((f for a, k, f in _CACHE if a() is analysis and k == key), None)
     if flow is None:
-        evaluator = Evaluator(analysis, unit, {})
+        given = dict(upstream or {})
+        evaluator = Evaluator(analysis, unit, given)
         flow = evaluator.run()
         seeds = _seeds_from(flow, analysis)
-        if seeds:
+        for symbol, facts in given.items():
+            seeds[symbol] = seeds.get(symbol, frozenset()) | facts
+        changed = {symbol for symbol, facts in seeds.items() if given.get(symbol) != facts}
+        if changed:
             # The second pass goes on from the first: only the summaries that
             # read a seeded input (or a global that grows) are computed again.
             evaluator.seeds = seeds
-            flow = evaluator.run(changed=set(seeds))
-        _CACHE.insert(0, (weakref.ref(analysis), flow))
+            flow = evaluator.run(changed=changed)
+        _CACHE.insert(0, (weakref.ref(analysis), key, flow))
         del _CACHE[_CACHED:]
     return flow
 

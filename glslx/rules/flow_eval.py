@@ -22,6 +22,7 @@ from .dataflow import (
     _NOT_A_POINT,
     _POSITIONS,
     _ROLE_FACTS,
+    DIRECT,
     INPUT,
     INTERPOLATED,
     INVERSE_LENGTH,
@@ -51,6 +52,7 @@ from .dataflow import (
     MatrixProduct,
     builtin_facts,
     carried,
+    direct_inputs_of,
     inputs_of,
     is_position,
     lamberts_of,
@@ -425,6 +427,10 @@ class Evaluator:
         if node.op == "+":
             return operand
         if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
+            if POSITION_XYZ in operand:
+                # The view vector ``-p.xyz`` (three.js's ``-mvPosition.xyz``): the
+                # direction from the point to the eye, the same for any w > 0.
+                record.divided |= _xyz_of(operand)
             return operand - _NOT_A_POINT
         if node.op in ("++", "--"):
             return operand - {NORMALIZED}
@@ -478,7 +484,7 @@ class Evaluator:
             key = (symbol, self.seeds.get(symbol))
             facts = self.input_facts.get(key)
             if facts is None:
-                facts = {(INPUT, symbol)} | self.seeds.get(symbol, frozenset())
+                facts = {(INPUT, symbol), (DIRECT, symbol)} | self.seeds.get(symbol, frozenset())
                 if self.stage == "fragment":
                     facts = (facts - {NORMALIZED}) | {INTERPOLATED}
                 facts = self.input_facts[key] = frozenset(facts)
@@ -510,7 +516,9 @@ class Evaluator:
 
     def swizzle(self, node, base: Facts, size: int, components: str, record: Flow) -> Facts:
         count = len(components)
-        facts = set(carried(base)) | (base & _ROLE_FACTS)
+        # One component of a normal or a light direction is a number, not a
+        # direction (``0.5 + 0.5 * n.y`` blends a hemisphere's colours).
+        facts = set(carried(base)) | (base & _ROLE_FACTS if count >= 2 else _EMPTY)
         if count == size:
             facts |= base
         if POSITION_HOMOGENEOUS in base and size == 4:
@@ -571,6 +579,10 @@ class Evaluator:
             both = (left | right) - _scalar_positions(left_type, right_type)
             if op == "-" and is_position(left) and is_position(right):
                 return tags
+            if left_type.is_scalar or right_type.is_scalar:
+                # A vector moved along (1, 1, 1) is no longer a direction:
+                # ``n * 0.5 + 0.5`` is a colour made from a normal.
+                both -= _ROLE_FACTS
             return both - {NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL} - _LENGTHS - _matrices(both)
         return tags
 
@@ -593,11 +605,11 @@ class Evaluator:
     def product(self, node, matrix: Facts, vector: Facts, matrix_type, *, vector_first: bool, record: Flow) -> Facts:
         event = MatrixProduct(node, matrix, vector, vector_first)
         record.products.append(event)
-        facts = set(carried(matrix) | carried(vector)) | {THROUGH_MATRIX}
+        facts = set(carried(matrix) | carried(vector)) | {THROUGH_MATRIX} | _directs(vector)
         states = event.states
         if (True, True) in states:
             facts |= {NORMAL, TRANSFORMED_BY_NORMAL_MATRIX}
-            record.normal_inputs |= {s for s in inputs_of(vector) if self.is_role_input(s)}
+            record.normal_inputs |= {s for s in direct_inputs_of(vector) if self.is_role_input(s)}
         if NORMAL in vector:
             facts.add(NORMAL)
             if states - {(True, True)}:
@@ -658,6 +670,10 @@ class Evaluator:
 
     def builtin_call(self, node: ast.Call, name: str, args: list[Facts], tags: Facts, record: Flow) -> Facts:
         if name == "normalize" and args:
+            if POSITION_XYZ in args[0]:
+                # normalize(p.xyz) is the direction from the eye (the origin of
+                # eye space) to the point: dividing by w > 0 would not change it.
+                record.divided |= _xyz_of(args[0])
             return (args[0] - _POSITIONS - {LENGTH, POSITION_W_UNKNOWN, PROJECTIVE}) | {NORMALIZED}
         if name == "faceforward" and args:
             return args[0]
@@ -701,7 +717,7 @@ class Evaluator:
         record.dots.append(use)
         for one, other in ((left, right), (right, left)):
             if LIGHT_DIRECTION in one and LIGHT_DIRECTION not in other:
-                record.normal_inputs |= {s for s in inputs_of(other) if self.is_role_input(s)}
+                record.normal_inputs |= {s for s in direct_inputs_of(other) if self.is_role_input(s)}
         return tags | {(LAMBERT, node)} if use.is_lambert else tags
 
     def fixed_direction(self, facts: Facts, node: ast.Expr) -> bool:
@@ -759,6 +775,12 @@ def _scalar_positions(left_type, right_type) -> frozenset:
     if left_type.is_scalar or right_type.is_scalar:
         return _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
     return frozenset()
+
+
+def _directs(facts: Facts) -> set:
+    """The :data:`DIRECT` tags of a vector, which a product with a matrix keeps
+    (``M * n`` is the input ``n`` transformed; the matrix's inputs are not kept)."""
+    return {f for f in facts if isinstance(f, tuple) and f[0] == DIRECT}
 
 
 def _matrices(facts: Facts) -> set:

@@ -7,15 +7,19 @@ from typing import Optional
 from ..context import RuleContext
 from ..dataflow import Flow
 from ..flow import flow_of
+from ..upstream import upstream_of
 
 _LONGEST = 40
 
 
 def shader_flow(ctx: RuleContext) -> Optional[Flow]:
-    """The data flow of the shader, or None when the semantic checker did not run."""
+    """The data flow of the shader, or None when the semantic checker did not
+    run; in a linked program its inputs carry what the previous stage wrote
+    to them (:mod:`glslx.rules.upstream`)."""
     if ctx.analysis is None:
         return None
-    return flow_of(ctx.analysis, ctx.unit)
+    upstream = upstream_of(ctx)
+    return flow_of(ctx.analysis, ctx.unit, upstream.seeds(ctx.analysis) if upstream else None)
 
 
 def text_of(ctx: RuleContext, node) -> str:

@@ -45,6 +45,7 @@ from __future__ import annotations
 from .. import fixes
 from ..context import RuleContext
 from ..dataflow import NORMAL
+from ..upstream import upstream_of
 from ._common import once, shader_flow, text_of
 
 CODE = "W003"
@@ -74,6 +75,7 @@ def check(ctx: RuleContext) -> None:
         else:
             wrong.setdefault(product.node, set()).update(states)
             vector_first[product.node] = product
+    upstream = upstream_of(ctx)
     for node in once(n for n in wrong if n not in right):
         operand = node.left if vector_first[node].vector_first else node.right
         what = " or ".join(sorted(_DESCRIBE[s] for s in wrong[node]))
@@ -81,6 +83,7 @@ def check(ctx: RuleContext) -> None:
             node.span,
             f"normal `{text_of(ctx, operand)}` is transformed by {what}: use gl_NormalMatrix",
             help=_normal_matrix_help(ctx.version),
+            labels=upstream.labels(vector_first[node].vector, frozenset({NORMAL})) if upstream else [],
         )
         ctx.diagnostics[-1].fix = fixes.normal_matrix(ctx, vector_first[node], wrong[node])
 

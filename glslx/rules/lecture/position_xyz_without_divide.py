@@ -43,7 +43,8 @@ from __future__ import annotations
 from ...ast.nodes import Identifier
 from .. import fixes
 from ..context import RuleContext
-from ..dataflow import PROJECTIVE
+from ..dataflow import POSITION_HOMOGENEOUS, PROJECTIVE
+from ..upstream import upstream_of
 from ._common import once, shader_flow, text_of
 
 CODE = "W002"
@@ -54,6 +55,7 @@ def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
     if flow is None or flow.bounded:  # past the work bound a missing fact proves nothing
         return
+    upstream = upstream_of(ctx)
     for node in once(flow.position_swizzles):
         if node in flow.divided:
             continue
@@ -65,4 +67,5 @@ def check(ctx: RuleContext) -> None:
             f"`{text_of(ctx, node)}` drops the w of {kind}: divide by `{w}`",
             help="convert from homogeneous form with `p.xyz / p.w`; w is 1 only while every matrix is affine",
             fix=fixes.divide_by_w(ctx, node, base),
+            labels=upstream.labels(flow.position_swizzles[node], frozenset({POSITION_HOMOGENEOUS})) if upstream else [],
         )

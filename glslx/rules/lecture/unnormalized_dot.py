@@ -65,6 +65,7 @@ from ...ast.compare import structurally_equal
 from .. import fixes
 from ..context import RuleContext
 from ..dataflow import INTERPOLATED, LIGHT_DIRECTION, NORMAL, NORMALIZED, is_direction
+from ..upstream import upstream_of
 from ._common import shader_flow, text_of
 
 CODE = "W004"
@@ -90,11 +91,13 @@ def check(ctx: RuleContext) -> None:
                 normalized_somewhere.add(id(operand))
             else:
                 flagged.setdefault(id(operand), (operand, facts))
+    upstream = upstream_of(ctx)
     for key, (operand, facts) in sorted(flagged.items(), key=lambda item: item[1][0].span.start):
         if key in normalized_somewhere:
             continue
+        labels = upstream.labels(facts, frozenset({NORMAL, LIGHT_DIRECTION})) if upstream else []
         ctx.report(operand.span, _message(ctx, operand, facts), help=_help(facts),
-                   fix=fixes.normalize(ctx, operand))
+                   fix=fixes.normalize(ctx, operand), labels=labels)
 
 
 def _message(ctx: RuleContext, operand, facts) -> str:

@@ -35,9 +35,16 @@ _MAX_DEPTH = 150
 
 
 class Spaces:
-    def __init__(self, flow, trace):
+    def __init__(self, flow, trace, inputs=None):
         self.flow = flow
         self.trace = trace
+        #: The space the previous stage of a linked program wrote each varying
+        #: in, by name (:meth:`glslx.rules.upstream.Upstream.spaces`): a normal
+        #: written as ``gl_Normal`` arrives in object space.
+        self.inputs: dict[str, frozenset] = inputs or {}
+        #: The inputs whose space came from :attr:`inputs`, by name.
+        self.from_inputs: set[str] = set()
+        self._input_symbols = set(trace.analysis.inputs) if self.inputs else set()
         self.memo: dict[int, frozenset] = {}
         self.active: set[int] = set()
         #: ``(node, left, right)`` of every difference of two vectors of different known spaces
@@ -64,6 +71,9 @@ class Spaces:
             symbol = trace.analysis.symbol_of.get(node)
             if symbol is not None and symbol.kind == "builtin":
                 return frozenset({OBJECT}) if node.name in _OBJECT_BUILTINS else frozenset()
+            if symbol is not None and symbol in self._input_symbols and symbol.name in self.inputs:
+                self.from_inputs.add(symbol.name)
+                return self.inputs[symbol.name]
             values = trace.definitions(node)
             return frozenset().union(*(self.of(v) for v in values)) if values else frozenset()
         if isinstance(node, ast.FieldAccess):

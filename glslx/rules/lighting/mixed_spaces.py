@@ -42,8 +42,11 @@ shader works in.
 from __future__ import annotations
 
 from ...ast import nodes as ast
+from ...ast.visit import walk
 from ..context import RuleContext
+from ..dataflow import INPUT
 from ..lecture._common import shader_flow, text_of
+from ..upstream import upstream_of
 from ._spaces import OBJECT, Spaces
 from ._trace import trace_of
 
@@ -63,7 +66,8 @@ def check(ctx: RuleContext) -> None:
     if flow is None:
         return
     trace = trace_of(ctx.analysis, ctx.unit)
-    spaces = Spaces(flow, trace)
+    upstream = upstream_of(ctx)
+    spaces = Spaces(flow, trace, upstream.spaces() if upstream else None)
     findings: list[tuple[ast.Node, str]] = []
     for node in trace.nodes:
         if isinstance(node, ast.Call) and node.callee.name == "dot" and len(node.arguments) == 2:
@@ -82,4 +86,13 @@ def check(ctx: RuleContext) -> None:
         if id(node) in seen:
             continue
         seen.add(id(node))
-        ctx.report(node.span, message, help=_HELP)
+        ctx.report(node.span, message, help=_HELP, labels=_upstream_labels(ctx, upstream, spaces, node))
+
+
+def _upstream_labels(ctx: RuleContext, upstream, spaces: Spaces, node) -> list:
+    """Where the previous stage wrote the varyings of ``node`` whose space it decided."""
+    if upstream is None or not spaces.from_inputs:
+        return []
+    names = {n.name for n in walk(node) if isinstance(n, ast.Identifier)} & spaces.from_inputs
+    facts = frozenset(f for f in ctx.analysis.inputs if f.name in names)
+    return upstream.labels(frozenset((INPUT, symbol) for symbol in facts))

@@ -49,7 +49,10 @@ Choices, made to keep false positives low:
 * **Struct members one by one.**  A write to ``s.n`` (or
   ``lights[i].position``) records facts for that member; a read of it sees
   those, not its siblings' (array elements are not told apart).  A whole
-  struct passed to a function carries the union of its members.
+  struct read (passed to a function, returned, copied, written back through
+  an ``out`` parameter) carries each written member's facts as a
+  :data:`FIELDS` fact, so ``s.n`` inside the callee is still the normal and
+  ``s.p`` still the point.
 * **Directional lights.**  A uniform or constant ``vec3`` (facts at most
   :data:`NORMALIZED`) dotted with a normal is a light direction; a
   constant of length 1 is unit length.
@@ -130,6 +133,10 @@ XYZ = "xyz"  # (XYZ, node): derived from this undivided ``p.xyz``
 LAMBERT = "lambert"  # (LAMBERT, node): derived from this Lambert cosine ``dot(L, N)``
 MATRIX = "matrix"  # (MATRIX, inverted, transposed): the model-view matrix, possibly inverted/transposed
 MEMBER = "member"  # (MEMBER, symbol, path): a key of the facts written to one struct member
+#: (FIELDS, path, facts): what was written to the member ``path`` of a whole
+#: struct value (a struct passed to a function, returned, copied or written
+#: back through ``out``), so its members keep their own facts in the callee.
+FIELDS = "fields"
 
 _CARRIED_TAGS = (INPUT, XYZ, LAMBERT)
 _NOT_A_POINT = _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}

@@ -23,6 +23,7 @@ from .dataflow import (
     _POSITIONS,
     _ROLE_FACTS,
     DIRECT,
+    FIELDS,
     INPUT,
     INTERPOLATED,
     INVERSE_LENGTH,
@@ -128,12 +129,14 @@ class _Env(dict):
     anything (facts only grow), so the fixed point is reached in one pass
     for most bodies instead of a second, confirming one."""
 
-    __slots__ = ("reads", "stale")
+    __slots__ = ("reads", "stale", "members")
 
     def __init__(self):
         super().__init__()
         self.reads: set = set()
         self.stale = False
+        #: The member keys written of each local struct (for :data:`FIELDS`).
+        self.members: dict = {}
 
     def restart(self) -> None:
         self.reads = set()
@@ -165,6 +168,8 @@ class Evaluator:
         self.latest: dict[int, tuple] = {}
         #: The facts of a read of each user input (for its seed).
         self.input_facts: dict = {}
+        #: The member keys written of each global struct (for :data:`FIELDS`).
+        self.global_members: dict = {}
         #: Work counters (see :class:`Flow`) and what is left of the work bound.
         self.nodes_evaluated = 0
         self.summaries = 0
@@ -253,6 +258,13 @@ class Evaluator:
         env = _Env()
         for symbol, parameter, value in zip(symbols, info.parameters, args):
             if symbol is not None and parameter.qualifier != "out":
+                fields = _fields(value)
+                if fields:  # a struct argument: its members one by one
+                    value = value - fields
+                    for _, path, facts in fields:
+                        key = (MEMBER, symbol, path)
+                        env[key] = facts
+                        env.members.setdefault(symbol, set()).add(key)
                 env[symbol] = value
         returned: Facts = frozenset()
         events = Flow()
@@ -262,7 +274,8 @@ class Evaluator:
             returned = self.body(info.definition.body, env, events)
             if not env.stale or self.budget <= 0:  # no variable grew after a read: another pass would repeat this one
                 break
-        outs = tuple(env.get(symbol, frozenset()) if symbol is not None else frozenset() for symbol in symbols)
+        outs = tuple(env.get(symbol, frozenset()) | self.fields_of(symbol, env) if symbol is not None
+                     else frozenset() for symbol in symbols)
         self.active.discard(id(info))
         self.reading.pop()
         self.reading[-1] |= reads
@@ -314,9 +327,15 @@ class Evaluator:
         return returned
 
     # -- assignments ----------------------------------------------------------
-    def assign_symbol(self, symbol: Optional[Symbol], value: Facts, env: dict, *, whole: bool) -> None:
+    def assign_symbol(self, symbol: Optional[Symbol], value: Facts, env: dict, *, whole: bool,
+                      prefix: tuple = ()) -> None:
         if symbol is None:
             return
+        fields = _fields(value)
+        if fields:  # a whole struct: each member keeps its own facts
+            value = value - fields
+            for _, path, facts in fields:
+                self.assign_member((MEMBER, symbol, prefix + path), symbol, facts, env)
         if symbol.is_global or symbol.kind == BUILTIN:
             old = self.globals.get(symbol)
             if old is None or not value <= old:  # a write with no facts still records the symbol as written
@@ -339,9 +358,10 @@ class Evaluator:
             root = root.base
         if isinstance(root, ast.Identifier):
             symbol = self.analysis.symbol_of.get(root)
-            self.assign_symbol(symbol, value, env, whole=root is target)
+            prefix = self.member_key(target, symbol)[2] if symbol is not None and root is not target else ()
+            self.assign_symbol(symbol, value, env, whole=root is target, prefix=prefix)
             if member is not None and symbol is not None:
-                self.assign_member(self.member_key(member, symbol), symbol, value, env)
+                self.assign_member(self.member_key(member, symbol), symbol, value - _fields(value), env)
 
     def member_key(self, node: ast.FieldAccess, symbol: Symbol) -> tuple:
         """``s.n``, ``lights[i].position``, ``a.b.c`` as (MEMBER, symbol, field path):
@@ -356,6 +376,8 @@ class Evaluator:
 
     def assign_member(self, key: tuple, symbol: Symbol, value: Facts, env: dict) -> None:
         table = self.globals if symbol.is_global or symbol.kind == BUILTIN else env
+        members = self.global_members if table is self.globals else env.members
+        members.setdefault(symbol, set()).add(key)
         old = table.get(key)
         if old is None or not value <= old:
             table[key] = value if old is None else old | value
@@ -363,6 +385,26 @@ class Evaluator:
                 self.globals_stale = True
             elif value and table is env and key in env.reads:
                 env.stale = True
+
+    def fields_of(self, symbol: Symbol, env: dict, prefix: tuple = ()) -> Facts:
+        """:data:`FIELDS` facts of the members written below ``prefix`` of
+        ``symbol`` (a struct, or an array of structs), read as a whole."""
+        is_global = symbol.is_global or symbol.kind == BUILTIN
+        keys = (self.global_members if is_global else env.members).get(symbol)
+        if not keys:
+            return _EMPTY
+        table = self.globals if is_global else env
+        found = set()
+        for key in keys:
+            path = key[2]
+            if len(path) > len(prefix) and path[:len(prefix)] == prefix:
+                if is_global:
+                    self.global_reads.add(key)
+                    self.reading[-1].add(key)
+                else:
+                    env.reads.add(key)
+                found.add((FIELDS, path[len(prefix):], table.get(key, _EMPTY)))
+        return frozenset(found)
 
     def read_member(self, node: ast.FieldAccess, env: dict) -> Optional[Facts]:
         """The facts written to the struct member ``node`` reads, or None when
@@ -405,7 +447,11 @@ class Evaluator:
         return _EMPTY if handler is None else handler(self, node, values, env, record)
 
     def _identifier(self, node, values, env, record) -> Facts:
-        return self.read(node, env)
+        facts = self.read(node, env)
+        symbol = self.analysis.symbol_of.get(node)
+        if symbol is not None and (symbol in env.members or symbol in self.global_members):
+            facts = facts | self.fields_of(symbol, env)  # a whole struct: its members' own facts
+        return facts
 
     def _field(self, node, values, env, record) -> Facts:
         facts = self.field(node, values.get(node.base, _EMPTY), record)
@@ -415,7 +461,14 @@ class Evaluator:
         if self.type(node.base).is_struct:
             member = self.read_member(node, env)
             if member is not None:  # written member by member: its own facts, not its siblings'
-                return (facts - carried(values.get(node.base, _EMPTY))) | member
+                facts = (facts - carried(values.get(node.base, _EMPTY))) | member
+            if self.type(node).is_struct:  # a struct inside a struct, read as a whole
+                root = node.base
+                while isinstance(root, (ast.FieldAccess, ast.Index)):
+                    root = root.base
+                symbol = self.analysis.symbol_of.get(root) if isinstance(root, ast.Identifier) else None
+                if symbol is not None:
+                    facts = facts | self.fields_of(symbol, env, self.member_key(node, symbol)[2])
         return facts
 
     def _index(self, node, values, env, record) -> Facts:
@@ -775,6 +828,11 @@ def _scalar_positions(left_type, right_type) -> frozenset:
     if left_type.is_scalar or right_type.is_scalar:
         return _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
     return frozenset()
+
+
+def _fields(facts: Facts) -> frozenset:
+    """The :data:`FIELDS` facts of a whole struct value."""
+    return frozenset(f for f in facts if isinstance(f, tuple) and f[0] == FIELDS)
 
 
 def _directs(facts: Facts) -> set:

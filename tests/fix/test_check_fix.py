@@ -241,19 +241,20 @@ def test_broken_lambert_with_unsafe_fixes_compiles_and_links(tmp_path, capsys):
 
 
 def test_normalize_fix_outside_a_lambert_cosine_is_unsafe(tmp_path, capsys):
-    # Gram-Schmidt in the large corpus: the projection needs the tangent's length, so --fix leaves it.
-    large = CORPUS.parent / "large"
-    for name in ("forward-lights.vert", "forward-lights.frag"):
-        shutil.copyfile(large / name, tmp_path / name)
-    frag = tmp_path / "forward-lights.frag"
-    projection = "normalize(vEyeTangent - n * dot(n, vEyeTangent))"
-    assert projection in frag.read_text() and "W004" in _codes(frag)
-    main(["check", "--fix", str(tmp_path / "forward-lights.vert"), str(frag)])
+    # Gram-Schmidt with an axis that is not unit length: the projection is no
+    # cosine (the length of what is projected is meant), so --fix leaves it.
+    vert = tmp_path / "frame.vert"
+    vert.write_text("attribute vec3 tangent;\nvarying vec3 vTangent;\nvoid main() {\n"
+                    "    vec3 n = gl_NormalMatrix * gl_Normal;\n    vec3 t = gl_NormalMatrix * tangent;\n"
+                    "    vTangent = normalize(t - n * dot(n, t));\n    gl_Position = ftransform();\n}\n")
+    projection = "normalize(t - n * dot(n, t))"
+    assert "W004" in _codes(vert)
+    main(["check", "--fix", str(vert)])
     capsys.readouterr()
-    assert projection in frag.read_text()
-    main(["check", "--fix", "--unsafe-fixes", str(tmp_path / "forward-lights.vert"), str(frag)])
+    assert projection in vert.read_text()
+    main(["check", "--fix", "--unsafe-fixes", str(vert)])
     capsys.readouterr()
-    assert "dot(n, normalize(vEyeTangent))" in frag.read_text()
+    assert "dot(normalize(n), t)" in vert.read_text()
 
 
 def test_json_output_places_each_edit_of_a_two_stage_fix_in_its_file(tmp_path, capsys):

@@ -61,6 +61,7 @@ the length may be meant (a projection `t - n * dot(n, t)`).
 
 from __future__ import annotations
 
+from ...ast import nodes as ast
 from ...ast.compare import structurally_equal
 from .. import fixes
 from ..context import RuleContext
@@ -78,14 +79,16 @@ def check(ctx: RuleContext) -> None:
         return
     flagged: dict[int, tuple] = {}
     normalized_somewhere: set[int] = set()
+    axes = _projection_axes(ctx) if flow.dots else {}
     for use in flow.dots:
         left, right = use.node.arguments
         if structurally_equal(left, right):
             continue
         if not (is_direction(use.left) or is_direction(use.right)):
             continue
+        axis = axes.get(id(use.node))
         for operand, facts in ((left, use.left), (right, use.right)):
-            if not is_direction(facts):
+            if not is_direction(facts) or (axis is not None and operand is not axis):
                 continue
             if NORMALIZED in facts:
                 normalized_somewhere.add(id(operand))
@@ -98,6 +101,32 @@ def check(ctx: RuleContext) -> None:
         labels = upstream.labels(facts, frozenset({NORMAL, LIGHT_DIRECTION})) if upstream else []
         ctx.report(operand.span, _message(ctx, operand, facts), help=_help(facts),
                    fix=fixes.normalize(ctx, operand), labels=labels)
+
+
+def _projection_axes(ctx: RuleContext) -> dict[int, object]:
+    """``n * dot(n, t)`` (either order): the projection of ``t`` onto the axis
+    ``n``, as in Gram-Schmidt's ``t - n * dot(n, t)``.  Only the axis must be
+    unit length there; the length of ``t`` is meant (``normalize(n)`` is the
+    same axis as ``n``).  dot node id -> axis."""
+    from ..lighting._trace import trace_of
+
+    axes: dict[int, object] = {}
+    for node in trace_of(ctx.analysis, ctx.unit).nodes:
+        if type(node) is not ast.BinaryOp or node.op != "*":
+            continue
+        for dot, other in ((node.left, node.right), (node.right, node.left)):
+            if isinstance(dot, ast.Call) and dot.callee.name == "dot" and len(dot.arguments) == 2:
+                axis = next((a for a in dot.arguments if structurally_equal(_bare(a), _bare(other))), None)
+                if axis is not None:
+                    axes[id(dot)] = axis
+    return axes
+
+
+def _bare(node):
+    """``normalize(x)`` as ``x`` (the same axis)."""
+    while isinstance(node, ast.Call) and node.callee.name == "normalize" and len(node.arguments) == 1:
+        node = node.arguments[0]
+    return node
 
 
 def _message(ctx: RuleContext, operand, facts) -> str:

@@ -44,8 +44,15 @@ Choices, made to keep false positives low:
 * **Roles of user inputs are inferred in a first pass.**  A user
   ``attribute`` that flows into ``gl_Position`` is a position; an
   ``attribute`` (vertex) or ``varying`` (fragment) that is multiplied by
-  ``gl_NormalMatrix`` or dotted with a light direction is a normal.  A second
-  pass seeds those inputs with the role.  Names are never looked at.
+  ``gl_NormalMatrix`` or dotted with a light direction is a normal.  Only the
+  input itself counts (:data:`DIRECT`: up to ``normalize``, a sign, a scale,
+  a product of it with a matrix), not the inputs a matrix was built of
+  (``mat3(t, b, n) * m``).  A second pass seeds those inputs with the role.
+  Names are never looked at.
+* **Across the stages.**  In a linked program the inputs of the fragment
+  (or geometry) stage start with the facts the stage before wrote to the
+  output of the same name (:mod:`glslx.rules.upstream`): roles, spaces
+  and the form of a point, never unit length.
 * **Struct members one by one.**  A write to ``s.n`` (or
   ``lights[i].position``) records facts for that member; a read of it sees
   those, not its siblings' (array elements are not told apart).  A whole
@@ -60,6 +67,9 @@ Choices, made to keep false positives low:
   inverse/transpose variants and ``gl_NormalMatrix`` are tracked through
   ``mat3()``, ``inverse()``, ``transpose()`` and locals; a user
   ``uniform mat4`` is an unknown matrix (it might be a projection).
+* **Not every vector is a direction.**  One component of a normal
+  (``n.y``) or a vector moved by a scalar (``n * 0.5 + 0.5``) loses the
+  role: a luminance or a colour is not lit as if it were a normal.
 * **Interpolation.**  In the fragment stage every stage input carries
   :data:`INTERPOLATED` and never :data:`NORMALIZED`: "interpolate normals,
   and then do the lighting computations at the fragment level" -- a

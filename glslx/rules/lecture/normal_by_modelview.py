@@ -19,7 +19,10 @@ Accepted as the normal matrix: `gl_NormalMatrix`,
 `inverse(transpose(M))` of the model-view (or its `mat3`), and `n * Minv`
 (a row vector times the inverse is the inverse transpose times the column
 vector).  User matrices (`uniform mat4 modelView`) are unknown and not
-flagged.
+flagged.  When the stages are linked, a varying the vertex shader wrote as
+a normal (`vNormal = gl_Normal;`) is one in the fragment shader too, so
+`mat3(gl_ModelViewMatrix) * vNormal` per fragment is flagged, with the
+write in the vertex shader labelled.
 
 ## Example
 ```glsl

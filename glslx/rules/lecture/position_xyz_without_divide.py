@@ -14,7 +14,12 @@ and the point lands somewhere else.
 Only products with a matrix are flagged: `gl_Vertex.xyz` is left alone, since
 vertex positions are normally sent with `w = 1`.  A division anywhere counts,
 also through a local (`vec3 q = p.xyz; q /= p.w;`) or a reciprocal
-(`p.xyz * (1.0 / p.w)`).
+(`p.xyz * (1.0 / p.w)`).  A direction from the eye (the origin of eye
+space) needs no divide, since w > 0 only scales it: `normalize(p.xyz)` and
+the view vector `-p.xyz` (three.js's `vViewPosition = -mvPosition.xyz`)
+are not flagged.  When the stages are linked, a `vec4` varying written
+with such a product (W001) is a homogeneous point in the fragment shader
+too: its `.xyz` there without `/ v.w` is flagged, with the write labelled.
 
 ## Example
 ```glsl

@@ -14,8 +14,11 @@ ambient term) added.
 The cosine is recognised for point lights (`lightpos - vertexpos`,
 `gl_LightSource[i].position - p`), directional lights (a uniform or
 constant direction, `gl_LightSource[i].position` with w = 0), values
-passed through user functions, struct members and arrays of lights, per
-vertex (Gouraud) and per fragment (Phong).
+passed through user functions, struct members and arrays of lights
+(a `Light` or `Surface` struct passed to the function that takes the
+cosine, `light(lights[i], s)` in a loop), per vertex (Gouraud) and per
+fragment (Phong): when the stages are linked, a normal and a light vector
+computed per vertex and used per fragment through varyings.
 
 Accepted as clamping, anywhere the value flows (through locals and user
 functions): `max(x, c)` or `max(c, x)` with a constant `c >= 0`,

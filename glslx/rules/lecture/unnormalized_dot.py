@@ -23,8 +23,19 @@ direction; as a light direction when it derives from
 (`lightpos - vertexpos`), or, for a directional light, when it is a
 uniform or constant `vec3` dotted with a normal (a constant of length 1,
 `vec3(0.0, 0.0, 1.0)`, is unit length).  Values are followed through user
-functions, struct members (`s.n`, each member on its own), arrays and
-both stages.  `dot(v, v)` (a squared length) is never flagged.
+functions, struct members (`s.n`, each member on its own, also inside a
+function the struct is passed to, returned from or written back by
+through `out`), arrays of light structs indexed in loops, and both
+stages: when the stages are linked (`glslx check a.vert a.frag`), a
+varying carries what the vertex shader wrote to it, so `dot(vNormal,
+vLight)` with both computed per vertex is a Lambert cosine in the fragment
+shader, and the finding points at the write in the vertex shader too.
+`dot(v, v)` (a squared length) is never flagged, nor is a dot product that
+is no cosine: a luminance `dot(c.rgb, vec3(0.299, 0.587, 0.114))` or a
+colour made from a normal (`n * 0.5 + 0.5`, a hemisphere blend by `n.y`:
+one component of a normal, or a normal moved by a scalar, is no
+direction); in a projection `t - n * dot(n, t)` (Gram-Schmidt) only the
+axis `n` must be unit length.
 Normalising a variable anywhere in the function counts (facts are per
 variable, not per program point).  Likewise a division by a length (or a product with an
 inverse length) counts as normalising without checking that the length

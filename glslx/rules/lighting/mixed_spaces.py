@@ -19,7 +19,10 @@ The space is tracked through the data flow (locals, calls, `normalize`,
 swizzles, constructors), for the lights of `gl_LightSource[i]` in a loop
 whether directional or point (`position.w` tested).  Vectors the application sends (user uniforms,
 attributes) are of unknown space and never flagged: the rule only reports
-what the shader itself shows to be mixed.
+what the shader itself shows to be mixed.  When the stages are linked, a
+varying has the space of what the vertex shader wrote to it (`vNormal =
+gl_Normal;` is object space in the fragment shader too), and the finding
+labels that write.
 
 ## Example
 ```glsl

@@ -44,12 +44,22 @@ Choices, made to keep false positives low:
 * **Roles of user inputs are inferred in a first pass.**  A user
   ``attribute`` that flows into ``gl_Position`` is a position; an
   ``attribute`` (vertex) or ``varying`` (fragment) that is multiplied by
-  ``gl_NormalMatrix`` or dotted with a light direction is a normal.  A second
-  pass seeds those inputs with the role.  Names are never looked at.
+  ``gl_NormalMatrix`` or dotted with a light direction is a normal.  Only the
+  input itself counts (:data:`DIRECT`: up to ``normalize``, a sign, a scale,
+  a product of it with a matrix), not the inputs a matrix was built of
+  (``mat3(t, b, n) * m``).  A second pass seeds those inputs with the role.
+  Names are never looked at.
+* **Across the stages.**  In a linked program the inputs of the fragment
+  (or geometry) stage start with the facts the stage before wrote to the
+  output of the same name (:mod:`glslx.rules.upstream`): roles, spaces
+  and the form of a point, never unit length.
 * **Struct members one by one.**  A write to ``s.n`` (or
   ``lights[i].position``) records facts for that member; a read of it sees
   those, not its siblings' (array elements are not told apart).  A whole
-  struct passed to a function carries the union of its members.
+  struct read (passed to a function, returned, copied, written back through
+  an ``out`` parameter) carries each written member's facts as a
+  :data:`FIELDS` fact, so ``s.n`` inside the callee is still the normal and
+  ``s.p`` still the point.
 * **Directional lights.**  A uniform or constant ``vec3`` (facts at most
   :data:`NORMALIZED`) dotted with a normal is a light direction; a
   constant of length 1 is unit length.
@@ -57,6 +67,9 @@ Choices, made to keep false positives low:
   inverse/transpose variants and ``gl_NormalMatrix`` are tracked through
   ``mat3()``, ``inverse()``, ``transpose()`` and locals; a user
   ``uniform mat4`` is an unknown matrix (it might be a projection).
+* **Not every vector is a direction.**  One component of a normal
+  (``n.y``) or a vector moved by a scalar (``n * 0.5 + 0.5``) loses the
+  role: a luminance or a colour is not lit as if it were a normal.
 * **Interpolation.**  In the fragment stage every stage input carries
   :data:`INTERPOLATED` and never :data:`NORMALIZED`: "interpolate normals,
   and then do the lighting computations at the fragment level" -- a
@@ -121,10 +134,19 @@ _ROLE_FACTS = frozenset({NORMAL, LIGHT_DIRECTION, TRANSFORMED_BY_MODELVIEW, TRAN
 
 #: Tagged facts (tuples) ride along with a value through every operation.
 INPUT = "input"  # (INPUT, symbol): derived from this user stage input
+#: (DIRECT, symbol): the user stage input itself, up to what keeps a direction
+#: (``normalize``, a sign, a scale, a whole swizzle, a local): the roles of
+#: inputs are inferred from these only, not from every value an input went into
+#: (a normal made with a tangent-space matrix ``mat3(t, b, n) * m`` is no tangent).
+DIRECT = "direct"
 XYZ = "xyz"  # (XYZ, node): derived from this undivided ``p.xyz``
 LAMBERT = "lambert"  # (LAMBERT, node): derived from this Lambert cosine ``dot(L, N)``
 MATRIX = "matrix"  # (MATRIX, inverted, transposed): the model-view matrix, possibly inverted/transposed
 MEMBER = "member"  # (MEMBER, symbol, path): a key of the facts written to one struct member
+#: (FIELDS, path, facts): what was written to the member ``path`` of a whole
+#: struct value (a struct passed to a function, returned, copied or written
+#: back through ``out``), so its members keep their own facts in the callee.
+FIELDS = "fields"
 
 _CARRIED_TAGS = (INPUT, XYZ, LAMBERT)
 _NOT_A_POINT = _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
@@ -194,6 +216,11 @@ def matrix_states(facts: Facts) -> set[tuple[bool, bool]]:
 
 def inputs_of(facts: Facts) -> set[Symbol]:
     return {f[1] for f in facts if isinstance(f, tuple) and f[0] == INPUT}
+
+
+def direct_inputs_of(facts: Facts) -> set[Symbol]:
+    """The inputs a value *is* (see :data:`DIRECT`), not merely derives from."""
+    return {f[1] for f in facts if isinstance(f, tuple) and f[0] == DIRECT}
 
 
 def lamberts_of(facts: Facts) -> set[ast.Node]:

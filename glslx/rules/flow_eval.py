@@ -22,6 +22,8 @@ from .dataflow import (
     _NOT_A_POINT,
     _POSITIONS,
     _ROLE_FACTS,
+    DIRECT,
+    FIELDS,
     INPUT,
     INTERPOLATED,
     INVERSE_LENGTH,
@@ -51,6 +53,7 @@ from .dataflow import (
     MatrixProduct,
     builtin_facts,
     carried,
+    direct_inputs_of,
     inputs_of,
     is_position,
     lamberts_of,
@@ -126,12 +129,14 @@ class _Env(dict):
     anything (facts only grow), so the fixed point is reached in one pass
     for most bodies instead of a second, confirming one."""
 
-    __slots__ = ("reads", "stale")
+    __slots__ = ("reads", "stale", "members")
 
     def __init__(self):
         super().__init__()
         self.reads: set = set()
         self.stale = False
+        #: The member keys written of each local struct (for :data:`FIELDS`).
+        self.members: dict = {}
 
     def restart(self) -> None:
         self.reads = set()
@@ -163,6 +168,8 @@ class Evaluator:
         self.latest: dict[int, tuple] = {}
         #: The facts of a read of each user input (for its seed).
         self.input_facts: dict = {}
+        #: The member keys written of each global struct (for :data:`FIELDS`).
+        self.global_members: dict = {}
         #: Work counters (see :class:`Flow`) and what is left of the work bound.
         self.nodes_evaluated = 0
         self.summaries = 0
@@ -251,6 +258,13 @@ class Evaluator:
         env = _Env()
         for symbol, parameter, value in zip(symbols, info.parameters, args):
             if symbol is not None and parameter.qualifier != "out":
+                fields = _fields(value)
+                if fields:  # a struct argument: its members one by one
+                    value = value - fields
+                    for _, path, facts in fields:
+                        key = (MEMBER, symbol, path)
+                        env[key] = facts
+                        env.members.setdefault(symbol, set()).add(key)
                 env[symbol] = value
         returned: Facts = frozenset()
         events = Flow()
@@ -260,7 +274,8 @@ class Evaluator:
             returned = self.body(info.definition.body, env, events)
             if not env.stale or self.budget <= 0:  # no variable grew after a read: another pass would repeat this one
                 break
-        outs = tuple(env.get(symbol, frozenset()) if symbol is not None else frozenset() for symbol in symbols)
+        outs = tuple(env.get(symbol, frozenset()) | self.fields_of(symbol, env) if symbol is not None
+                     else frozenset() for symbol in symbols)
         self.active.discard(id(info))
         self.reading.pop()
         self.reading[-1] |= reads
@@ -312,9 +327,15 @@ class Evaluator:
         return returned
 
     # -- assignments ----------------------------------------------------------
-    def assign_symbol(self, symbol: Optional[Symbol], value: Facts, env: dict, *, whole: bool) -> None:
+    def assign_symbol(self, symbol: Optional[Symbol], value: Facts, env: dict, *, whole: bool,
+                      prefix: tuple = ()) -> None:
         if symbol is None:
             return
+        fields = _fields(value)
+        if fields:  # a whole struct: each member keeps its own facts
+            value = value - fields
+            for _, path, facts in fields:
+                self.assign_member((MEMBER, symbol, prefix + path), symbol, facts, env)
         if symbol.is_global or symbol.kind == BUILTIN:
             old = self.globals.get(symbol)
             if old is None or not value <= old:  # a write with no facts still records the symbol as written
@@ -337,9 +358,10 @@ class Evaluator:
             root = root.base
         if isinstance(root, ast.Identifier):
             symbol = self.analysis.symbol_of.get(root)
-            self.assign_symbol(symbol, value, env, whole=root is target)
+            prefix = self.member_key(target, symbol)[2] if symbol is not None and root is not target else ()
+            self.assign_symbol(symbol, value, env, whole=root is target, prefix=prefix)
             if member is not None and symbol is not None:
-                self.assign_member(self.member_key(member, symbol), symbol, value, env)
+                self.assign_member(self.member_key(member, symbol), symbol, value - _fields(value), env)
 
     def member_key(self, node: ast.FieldAccess, symbol: Symbol) -> tuple:
         """``s.n``, ``lights[i].position``, ``a.b.c`` as (MEMBER, symbol, field path):
@@ -354,6 +376,8 @@ class Evaluator:
 
     def assign_member(self, key: tuple, symbol: Symbol, value: Facts, env: dict) -> None:
         table = self.globals if symbol.is_global or symbol.kind == BUILTIN else env
+        members = self.global_members if table is self.globals else env.members
+        members.setdefault(symbol, set()).add(key)
         old = table.get(key)
         if old is None or not value <= old:
             table[key] = value if old is None else old | value
@@ -361,6 +385,26 @@ class Evaluator:
                 self.globals_stale = True
             elif value and table is env and key in env.reads:
                 env.stale = True
+
+    def fields_of(self, symbol: Symbol, env: dict, prefix: tuple = ()) -> Facts:
+        """:data:`FIELDS` facts of the members written below ``prefix`` of
+        ``symbol`` (a struct, or an array of structs), read as a whole."""
+        is_global = symbol.is_global or symbol.kind == BUILTIN
+        keys = (self.global_members if is_global else env.members).get(symbol)
+        if not keys:
+            return _EMPTY
+        table = self.globals if is_global else env
+        found = set()
+        for key in keys:
+            path = key[2]
+            if len(path) > len(prefix) and path[:len(prefix)] == prefix:
+                if is_global:
+                    self.global_reads.add(key)
+                    self.reading[-1].add(key)
+                else:
+                    env.reads.add(key)
+                found.add((FIELDS, path[len(prefix):], table.get(key, _EMPTY)))
+        return frozenset(found)
 
     def read_member(self, node: ast.FieldAccess, env: dict) -> Optional[Facts]:
         """The facts written to the struct member ``node`` reads, or None when
@@ -403,7 +447,11 @@ class Evaluator:
         return _EMPTY if handler is None else handler(self, node, values, env, record)
 
     def _identifier(self, node, values, env, record) -> Facts:
-        return self.read(node, env)
+        facts = self.read(node, env)
+        symbol = self.analysis.symbol_of.get(node)
+        if symbol is not None and (symbol in env.members or symbol in self.global_members):
+            facts = facts | self.fields_of(symbol, env)  # a whole struct: its members' own facts
+        return facts
 
     def _field(self, node, values, env, record) -> Facts:
         facts = self.field(node, values.get(node.base, _EMPTY), record)
@@ -413,7 +461,14 @@ class Evaluator:
         if self.type(node.base).is_struct:
             member = self.read_member(node, env)
             if member is not None:  # written member by member: its own facts, not its siblings'
-                return (facts - carried(values.get(node.base, _EMPTY))) | member
+                facts = (facts - carried(values.get(node.base, _EMPTY))) | member
+            if self.type(node).is_struct:  # a struct inside a struct, read as a whole
+                root = node.base
+                while isinstance(root, (ast.FieldAccess, ast.Index)):
+                    root = root.base
+                symbol = self.analysis.symbol_of.get(root) if isinstance(root, ast.Identifier) else None
+                if symbol is not None:
+                    facts = facts | self.fields_of(symbol, env, self.member_key(node, symbol)[2])
         return facts
 
     def _index(self, node, values, env, record) -> Facts:
@@ -425,6 +480,10 @@ class Evaluator:
         if node.op == "+":
             return operand
         if node.op == "-":  # -p is no longer a point (-myvert is the eye direction)
+            if POSITION_XYZ in operand:
+                # The view vector ``-p.xyz`` (three.js's ``-mvPosition.xyz``): the
+                # direction from the point to the eye, the same for any w > 0.
+                record.divided |= _xyz_of(operand)
             return operand - _NOT_A_POINT
         if node.op in ("++", "--"):
             return operand - {NORMALIZED}
@@ -478,7 +537,7 @@ class Evaluator:
             key = (symbol, self.seeds.get(symbol))
             facts = self.input_facts.get(key)
             if facts is None:
-                facts = {(INPUT, symbol)} | self.seeds.get(symbol, frozenset())
+                facts = {(INPUT, symbol), (DIRECT, symbol)} | self.seeds.get(symbol, frozenset())
                 if self.stage == "fragment":
                     facts = (facts - {NORMALIZED}) | {INTERPOLATED}
                 facts = self.input_facts[key] = frozenset(facts)
@@ -510,7 +569,9 @@ class Evaluator:
 
     def swizzle(self, node, base: Facts, size: int, components: str, record: Flow) -> Facts:
         count = len(components)
-        facts = set(carried(base)) | (base & _ROLE_FACTS)
+        # One component of a normal or a light direction is a number, not a
+        # direction (``0.5 + 0.5 * n.y`` blends a hemisphere's colours).
+        facts = set(carried(base)) | (base & _ROLE_FACTS if count >= 2 else _EMPTY)
         if count == size:
             facts |= base
         if POSITION_HOMOGENEOUS in base and size == 4:
@@ -571,6 +632,10 @@ class Evaluator:
             both = (left | right) - _scalar_positions(left_type, right_type)
             if op == "-" and is_position(left) and is_position(right):
                 return tags
+            if left_type.is_scalar or right_type.is_scalar:
+                # A vector moved along (1, 1, 1) is no longer a direction:
+                # ``n * 0.5 + 0.5`` is a colour made from a normal.
+                both -= _ROLE_FACTS
             return both - {NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL} - _LENGTHS - _matrices(both)
         return tags
 
@@ -593,11 +658,11 @@ class Evaluator:
     def product(self, node, matrix: Facts, vector: Facts, matrix_type, *, vector_first: bool, record: Flow) -> Facts:
         event = MatrixProduct(node, matrix, vector, vector_first)
         record.products.append(event)
-        facts = set(carried(matrix) | carried(vector)) | {THROUGH_MATRIX}
+        facts = set(carried(matrix) | carried(vector)) | {THROUGH_MATRIX} | _directs(vector)
         states = event.states
         if (True, True) in states:
             facts |= {NORMAL, TRANSFORMED_BY_NORMAL_MATRIX}
-            record.normal_inputs |= {s for s in inputs_of(vector) if self.is_role_input(s)}
+            record.normal_inputs |= {s for s in direct_inputs_of(vector) if self.is_role_input(s)}
         if NORMAL in vector:
             facts.add(NORMAL)
             if states - {(True, True)}:
@@ -658,6 +723,10 @@ class Evaluator:
 
     def builtin_call(self, node: ast.Call, name: str, args: list[Facts], tags: Facts, record: Flow) -> Facts:
         if name == "normalize" and args:
+            if POSITION_XYZ in args[0]:
+                # normalize(p.xyz) is the direction from the eye (the origin of
+                # eye space) to the point: dividing by w > 0 would not change it.
+                record.divided |= _xyz_of(args[0])
             return (args[0] - _POSITIONS - {LENGTH, POSITION_W_UNKNOWN, PROJECTIVE}) | {NORMALIZED}
         if name == "faceforward" and args:
             return args[0]
@@ -701,7 +770,7 @@ class Evaluator:
         record.dots.append(use)
         for one, other in ((left, right), (right, left)):
             if LIGHT_DIRECTION in one and LIGHT_DIRECTION not in other:
-                record.normal_inputs |= {s for s in inputs_of(other) if self.is_role_input(s)}
+                record.normal_inputs |= {s for s in direct_inputs_of(other) if self.is_role_input(s)}
         return tags | {(LAMBERT, node)} if use.is_lambert else tags
 
     def fixed_direction(self, facts: Facts, node: ast.Expr) -> bool:
@@ -759,6 +828,17 @@ def _scalar_positions(left_type, right_type) -> frozenset:
     if left_type.is_scalar or right_type.is_scalar:
         return _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
     return frozenset()
+
+
+def _fields(facts: Facts) -> frozenset:
+    """The :data:`FIELDS` facts of a whole struct value."""
+    return frozenset(f for f in facts if isinstance(f, tuple) and f[0] == FIELDS)
+
+
+def _directs(facts: Facts) -> set:
+    """The :data:`DIRECT` tags of a vector, which a product with a matrix keeps
+    (``M * n`` is the input ``n`` transformed; the matrix's inputs are not kept)."""
+    return {f for f in facts if isinstance(f, tuple) and f[0] == DIRECT}
 
 
 def _matrices(facts: Facts) -> set:

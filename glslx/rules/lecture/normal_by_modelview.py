@@ -19,7 +19,10 @@ Accepted as the normal matrix: `gl_NormalMatrix`,
 `inverse(transpose(M))` of the model-view (or its `mat3`), and `n * Minv`
 (a row vector times the inverse is the inverse transpose times the column
 vector).  User matrices (`uniform mat4 modelView`) are unknown and not
-flagged.
+flagged.  When the stages are linked, a varying the vertex shader wrote as
+a normal (`vNormal = gl_Normal;`) is one in the fragment shader too, so
+`mat3(gl_ModelViewMatrix) * vNormal` per fragment is flagged, with the
+write in the vertex shader labelled.
 
 ## Example
 ```glsl
@@ -45,6 +48,7 @@ from __future__ import annotations
 from .. import fixes
 from ..context import RuleContext
 from ..dataflow import NORMAL
+from ..upstream import upstream_of
 from ._common import once, shader_flow, text_of
 
 CODE = "W003"
@@ -74,6 +78,7 @@ def check(ctx: RuleContext) -> None:
         else:
             wrong.setdefault(product.node, set()).update(states)
             vector_first[product.node] = product
+    upstream = upstream_of(ctx)
     for node in once(n for n in wrong if n not in right):
         operand = node.left if vector_first[node].vector_first else node.right
         what = " or ".join(sorted(_DESCRIBE[s] for s in wrong[node]))
@@ -81,6 +86,7 @@ def check(ctx: RuleContext) -> None:
             node.span,
             f"normal `{text_of(ctx, operand)}` is transformed by {what}: use gl_NormalMatrix",
             help=_normal_matrix_help(ctx.version),
+            labels=upstream.labels(vector_first[node].vector, frozenset({NORMAL})) if upstream else [],
         )
         ctx.diagnostics[-1].fix = fixes.normal_matrix(ctx, vector_first[node], wrong[node])
 

@@ -14,7 +14,12 @@ and the point lands somewhere else.
 Only products with a matrix are flagged: `gl_Vertex.xyz` is left alone, since
 vertex positions are normally sent with `w = 1`.  A division anywhere counts,
 also through a local (`vec3 q = p.xyz; q /= p.w;`) or a reciprocal
-(`p.xyz * (1.0 / p.w)`).
+(`p.xyz * (1.0 / p.w)`).  A direction from the eye (the origin of eye
+space) needs no divide, since w > 0 only scales it: `normalize(p.xyz)` and
+the view vector `-p.xyz` (three.js's `vViewPosition = -mvPosition.xyz`)
+are not flagged.  When the stages are linked, a `vec4` varying written
+with such a product (W001) is a homogeneous point in the fragment shader
+too: its `.xyz` there without `/ v.w` is flagged, with the write labelled.
 
 ## Example
 ```glsl
@@ -43,7 +48,8 @@ from __future__ import annotations
 from ...ast.nodes import Identifier
 from .. import fixes
 from ..context import RuleContext
-from ..dataflow import PROJECTIVE
+from ..dataflow import POSITION_HOMOGENEOUS, PROJECTIVE
+from ..upstream import upstream_of
 from ._common import once, shader_flow, text_of
 
 CODE = "W002"
@@ -54,6 +60,7 @@ def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
     if flow is None or flow.bounded:  # past the work bound a missing fact proves nothing
         return
+    upstream = upstream_of(ctx)
     for node in once(flow.position_swizzles):
         if node in flow.divided:
             continue
@@ -65,4 +72,5 @@ def check(ctx: RuleContext) -> None:
             f"`{text_of(ctx, node)}` drops the w of {kind}: divide by `{w}`",
             help="convert from homogeneous form with `p.xyz / p.w`; w is 1 only while every matrix is affine",
             fix=fixes.divide_by_w(ctx, node, base),
+            labels=upstream.labels(flow.position_swizzles[node], frozenset({POSITION_HOMOGENEOUS})) if upstream else [],
         )

@@ -23,8 +23,19 @@ direction; as a light direction when it derives from
 (`lightpos - vertexpos`), or, for a directional light, when it is a
 uniform or constant `vec3` dotted with a normal (a constant of length 1,
 `vec3(0.0, 0.0, 1.0)`, is unit length).  Values are followed through user
-functions, struct members (`s.n`, each member on its own), arrays and
-both stages.  `dot(v, v)` (a squared length) is never flagged.
+functions, struct members (`s.n`, each member on its own, also inside a
+function the struct is passed to, returned from or written back by
+through `out`), arrays of light structs indexed in loops, and both
+stages: when the stages are linked (`glslx check a.vert a.frag`), a
+varying carries what the vertex shader wrote to it, so `dot(vNormal,
+vLight)` with both computed per vertex is a Lambert cosine in the fragment
+shader, and the finding points at the write in the vertex shader too.
+`dot(v, v)` (a squared length) is never flagged, nor is a dot product that
+is no cosine: a luminance `dot(c.rgb, vec3(0.299, 0.587, 0.114))` or a
+colour made from a normal (`n * 0.5 + 0.5`, a hemisphere blend by `n.y`:
+one component of a normal, or a normal moved by a scalar, is no
+direction); in a projection `t - n * dot(n, t)` (Gram-Schmidt) only the
+axis `n` must be unit length.
 Normalising a variable anywhere in the function counts (facts are per
 variable, not per program point).  Likewise a division by a length (or a product with an
 inverse length) counts as normalising without checking that the length
@@ -61,10 +72,12 @@ the length may be meant (a projection `t - n * dot(n, t)`).
 
 from __future__ import annotations
 
+from ...ast import nodes as ast
 from ...ast.compare import structurally_equal
 from .. import fixes
 from ..context import RuleContext
 from ..dataflow import INTERPOLATED, LIGHT_DIRECTION, NORMAL, NORMALIZED, is_direction
+from ..upstream import upstream_of
 from ._common import shader_flow, text_of
 
 CODE = "W004"
@@ -77,24 +90,54 @@ def check(ctx: RuleContext) -> None:
         return
     flagged: dict[int, tuple] = {}
     normalized_somewhere: set[int] = set()
+    axes = _projection_axes(ctx) if flow.dots else {}
     for use in flow.dots:
         left, right = use.node.arguments
         if structurally_equal(left, right):
             continue
         if not (is_direction(use.left) or is_direction(use.right)):
             continue
+        axis = axes.get(id(use.node))
         for operand, facts in ((left, use.left), (right, use.right)):
-            if not is_direction(facts):
+            if not is_direction(facts) or (axis is not None and operand is not axis):
                 continue
             if NORMALIZED in facts:
                 normalized_somewhere.add(id(operand))
             else:
                 flagged.setdefault(id(operand), (operand, facts))
+    upstream = upstream_of(ctx)
     for key, (operand, facts) in sorted(flagged.items(), key=lambda item: item[1][0].span.start):
         if key in normalized_somewhere:
             continue
+        labels = upstream.labels(facts, frozenset({NORMAL, LIGHT_DIRECTION})) if upstream else []
         ctx.report(operand.span, _message(ctx, operand, facts), help=_help(facts),
-                   fix=fixes.normalize(ctx, operand))
+                   fix=fixes.normalize(ctx, operand), labels=labels)
+
+
+def _projection_axes(ctx: RuleContext) -> dict[int, object]:
+    """``n * dot(n, t)`` (either order): the projection of ``t`` onto the axis
+    ``n``, as in Gram-Schmidt's ``t - n * dot(n, t)``.  Only the axis must be
+    unit length there; the length of ``t`` is meant (``normalize(n)`` is the
+    same axis as ``n``).  dot node id -> axis."""
+    from ..lighting._trace import trace_of
+
+    axes: dict[int, object] = {}
+    for node in trace_of(ctx.analysis, ctx.unit).nodes:
+        if type(node) is not ast.BinaryOp or node.op != "*":
+            continue
+        for dot, other in ((node.left, node.right), (node.right, node.left)):
+            if isinstance(dot, ast.Call) and dot.callee.name == "dot" and len(dot.arguments) == 2:
+                axis = next((a for a in dot.arguments if structurally_equal(_bare(a), _bare(other))), None)
+                if axis is not None:
+                    axes[id(dot)] = axis
+    return axes
+
+
+def _bare(node):
+    """``normalize(x)`` as ``x`` (the same axis)."""
+    while isinstance(node, ast.Call) and node.callee.name == "normalize" and len(node.arguments) == 1:
+        node = node.arguments[0]
+    return node
 
 
 def _message(ctx: RuleContext, operand, facts) -> str:

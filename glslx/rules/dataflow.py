@@ -127,6 +127,11 @@ INVERSE_LENGTH = "inverse-length"
 INTERPOLATED = "interpolated"
 #: Went through a matrix-vector product somewhere (carried through everything).
 THROUGH_MATRIX = "through-matrix"
+#: A fragment input the previous stage wrote with the same value at every
+#: vertex (made of uniforms and constants only, as a directional light's
+#: direction): interpolation, whose weights sum to 1, gives that value back,
+#: so it keeps :data:`NORMALIZED` (see :mod:`glslx.rules.upstream`).
+SAME_AT_EVERY_VERTEX = "same-at-every-vertex"
 
 _POSITIONS = frozenset({POSITION_HOMOGENEOUS, POSITION_XYZ, POSITION_DIVIDED})
 _LENGTHS = frozenset({LENGTH, SQUARED_LENGTH, INVERSE_LENGTH})

@@ -42,6 +42,7 @@ from .dataflow import (
     POSITION_W_UNKNOWN,
     POSITION_XYZ,
     PROJECTIVE,
+    SAME_AT_EVERY_VERTEX,
     SQUARED_LENGTH,
     THROUGH_MATRIX,
     TRANSFORMED_BY_MODELVIEW,
@@ -539,7 +540,9 @@ class Evaluator:
             if facts is None:
                 facts = {(INPUT, symbol), (DIRECT, symbol)} | self.seeds.get(symbol, frozenset())
                 if self.stage == "fragment":
-                    facts = (facts - {NORMALIZED}) | {INTERPOLATED}
+                    if SAME_AT_EVERY_VERTEX not in facts:
+                        facts = facts - {NORMALIZED}
+                    facts = facts | {INTERPOLATED}
                 facts = self.input_facts[key] = frozenset(facts)
             return facts
         if symbol.is_global:

@@ -12,7 +12,12 @@ the output of the same name -- a normal, a light direction, a homogeneous
 point -- but never :data:`~glslx.rules.dataflow.NORMALIZED`: "interpolate
 normals, and then do the lighting computations at the fragment level", and
 a blend of unit vectors is shorter than 1 (the evaluator marks every
-fragment input :data:`~glslx.rules.dataflow.INTERPOLATED`).
+fragment input :data:`~glslx.rules.dataflow.INTERPOLATED`).  Except where
+every vertex wrote the same value: an output made only of uniforms and
+constants (``lightDir = normalize(gl_LightSource[0].position.xyz)``, a
+directional light) interpolates to itself, since the weights of the
+interpolation sum to 1, so it stays unit length
+(:data:`~glslx.rules.dataflow.SAME_AT_EVERY_VERTEX`).
 
 The rules get the programs a shader is linked in (:attr:`RuleContext.programs`);
 a shader linked in several programs gets the union of what each previous
@@ -32,11 +37,13 @@ from .dataflow import (
     INPUT,
     LIGHT_DIRECTION,
     NORMAL,
+    NORMALIZED,
     POSITION_DIVIDED,
     POSITION_HOMOGENEOUS,
     POSITION_W_UNKNOWN,
     POSITION_XYZ,
     PROJECTIVE,
+    SAME_AT_EVERY_VERTEX,
     THROUGH_MATRIX,
     TRANSFORMED_BY_MODELVIEW,
     TRANSFORMED_BY_NORMAL_MATRIX,
@@ -146,9 +153,71 @@ def _compute(ctx) -> Optional[Upstream]:
                 continue
             upstream.shaders.append(front)
             flow = flow_of(front.analysis, front.unit)
+            trace = None
             for symbol in front.analysis.outputs:
-                facts = flow.written.get(symbol, frozenset()) & PASSED
+                written = flow.written.get(symbol, frozenset())
+                facts = written & PASSED
+                if NORMALIZED in written:
+                    if trace is None:
+                        from .lighting._trace import trace_of
+
+                        trace = trace_of(front.analysis, front.unit)
+                    if same_at_every_vertex(front.analysis, trace, symbol):
+                        facts |= {NORMALIZED, SAME_AT_EVERY_VERTEX}
                 upstream.facts[symbol.name] = upstream.facts.get(symbol.name, frozenset()) | facts
                 writes = upstream.writes.setdefault(symbol.name, [])
                 writes += [(front.source, use.span) for use in symbol.uses if use.is_write]
     return upstream
+
+
+#: Expression nodes looked at, at most, to show an output is the same at every vertex.
+_MAX_NODES = 20_000
+
+
+def same_at_every_vertex(analysis, trace, symbol) -> bool:
+    """Whether every value written to the output ``symbol`` is made of
+    uniforms and constants only (followed through locals, parameters and
+    user functions; a partial write, an input or a built-in that varies --
+    ``gl_Vertex``, ``gl_Normal`` -- means no).  Control flow is not looked
+    at: a choice between two such values by a per-vertex condition is
+    taken for the same value (a finding less, never one more)."""
+    from ..ast import nodes as ast
+    from ..ast.visit import walk
+    from ..semantic.analysis import BUILTIN, FunctionInfo
+
+    if symbol in trace.opaque or not trace.values.get(symbol):
+        return False
+    work = list(trace.values[symbol])
+    seen: set[int] = set()
+    looked = 0
+    while work:
+        for node in walk(work.pop()):
+            looked += 1
+            if looked > _MAX_NODES:
+                return False
+            if isinstance(node, ast.Call):
+                callee = analysis.callee_of.get(node)
+                if isinstance(callee, FunctionInfo):
+                    if callee.definition is None:
+                        return False
+                    if id(callee) not in seen:
+                        seen.add(id(callee))
+                        work += trace.returns.get(id(callee), [])
+                continue
+            if not isinstance(node, ast.Identifier):
+                continue
+            found = analysis.symbol_of.get(node)
+            if found is None or found.kind not in ("variable", "parameter", BUILTIN):
+                continue
+            if found.storage in ("uniform", "const"):
+                continue
+            if found.kind == BUILTIN or found.storage is not None and found.kind != "parameter":
+                return False  # an attribute, a built-in that varies, a stage input or output
+            definitions = trace.definitions(node)
+            if definitions is None:
+                return False
+            if id(found) not in seen:
+                seen.add(id(found))
+                work += definitions
+    return True
+

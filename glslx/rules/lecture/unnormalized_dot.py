@@ -4,7 +4,11 @@ known to have unit length: it never went through `normalize()`, nor a
 normalisation written by hand (`v / length(v)`, `v / sqrt(dot(v, v))`,
 `v * inversesqrt(dot(v, v))`, `v * (1.0 / length(v))`), here or in a
 called function.  In the fragment shader, a normal that arrives
-as a varying is not unit length, even when the vertex shader normalised it.
+as a varying is not unit length, even when the vertex shader normalised it
+-- unless, in a linked program, the vertex shader wrote the same value at
+every vertex (made of uniforms and constants only, as a directional
+light's `normalize(gl_LightSource[0].position.xyz)`): interpolation, whose
+weights sum to 1, gives that value back unchanged.
 
 ## Why is this bad?
 The lecture: "If the two vectors have unit length, then the cosine of the

@@ -287,6 +287,12 @@ class Flow:
     position_swizzles: dict[ast.Node, Facts] = field(default_factory=dict)
     #: The swizzles of :attr:`position_swizzles` whose value is divided by a ``.w`` somewhere.
     divided: set[ast.Node] = field(default_factory=set)
+    #: The swizzles used as a direction from the eye (``normalize(p.xyz)``, the
+    #: view vector ``-p.xyz``), which dividing by w > 0 would not change ...
+    as_direction: set[ast.Node] = field(default_factory=set)
+    #: ... and those used as a point (``lightPos - p.xyz``, ``length(p.xyz)``,
+    #: ``dot(n, p.xyz)``, written to an output), where the w matters.
+    as_point: set[ast.Node] = field(default_factory=set)
     #: Lambert ``dot`` nodes clamped (``max``, ``clamp``, ``abs``, ``smoothstep``) or compared with a constant.
     clamped: set[ast.Node] = field(default_factory=set)
     #: Facts of everything written to each global variable (varyings, outputs, built-ins).
@@ -312,6 +318,8 @@ class Flow:
         for node, facts in other.position_swizzles.items():
             self.position_swizzles[node] = self.position_swizzles.get(node, frozenset()) | facts
         self.divided |= other.divided
+        self.as_direction |= other.as_direction
+        self.as_point |= other.as_point
         self.clamped |= other.clamped
         self.position_inputs |= other.position_inputs
         self.normal_inputs |= other.normal_inputs

@@ -107,6 +107,8 @@ def _flatten(root: Flow) -> Flow:
         for node, facts in flow.position_swizzles.items():
             out.position_swizzles[node] = out.position_swizzles.get(node, frozenset()) | facts
         out.divided |= flow.divided
+        out.as_direction |= flow.as_direction
+        out.as_point |= flow.as_point
         out.clamped |= flow.clamped
         out.position_inputs |= flow.position_inputs
         out.normal_inputs |= flow.normal_inputs
@@ -484,7 +486,7 @@ class Evaluator:
             if POSITION_XYZ in operand:
                 # The view vector ``-p.xyz`` (three.js's ``-mvPosition.xyz``): the
                 # direction from the point to the eye, the same for any w > 0.
-                record.divided |= _xyz_of(operand)
+                record.as_direction |= _xyz_of(operand)
             return operand - _NOT_A_POINT
         if node.op in ("++", "--"):
             return operand - {NORMALIZED}
@@ -630,6 +632,10 @@ class Evaluator:
                 return (left - _LENGTHS) | {NORMALIZED}
             return (left - {NORMALIZED} - _scalar_positions(left_type, right_type)) | carried(right)
         if op in ("+", "-"):
+            if left_type.is_vector and right_type.is_vector:
+                for value in (left, right):
+                    if POSITION_XYZ in value:  # the point itself, combined with another vector
+                        record.as_point |= _xyz_of(value)
             if op == "-" and self.points_away(left, right, node.right):
                 return (tags | (left & {LIGHT_DIRECTION})) | {LIGHT_DIRECTION}
             both = (left | right) - _scalar_positions(left_type, right_type)
@@ -729,10 +735,14 @@ class Evaluator:
             if POSITION_XYZ in args[0]:
                 # normalize(p.xyz) is the direction from the eye (the origin of
                 # eye space) to the point: dividing by w > 0 would not change it.
-                record.divided |= _xyz_of(args[0])
+                record.as_direction |= _xyz_of(args[0])
             return (args[0] - _POSITIONS - {LENGTH, POSITION_W_UNKNOWN, PROJECTIVE}) | {NORMALIZED}
         if name == "faceforward" and args:
             return args[0]
+        if name in ("dot", "length", "distance"):
+            for value in args:
+                if POSITION_XYZ in value:  # a distance or a plane offset: the w matters
+                    record.as_point |= _xyz_of(value)
         if name == "dot" and len(args) == 2:
             return self.dot(node, args[0], args[1], tags, record)
         if name in ("length", "distance"):

@@ -17,7 +17,9 @@ also through a local (`vec3 q = p.xyz; q /= p.w;`) or a reciprocal
 (`p.xyz * (1.0 / p.w)`).  A direction from the eye (the origin of eye
 space) needs no divide, since w > 0 only scales it: `normalize(p.xyz)` and
 the view vector `-p.xyz` (three.js's `vViewPosition = -mvPosition.xyz`)
-are not flagged.  When the stages are linked, a `vec4` varying written
+are not flagged, unless the same value is also used as a point (in a
+light vector `lightPos - p.xyz`, a `length`, `distance` or `dot`, or
+written to a varying as it is).  When the stages are linked, a `vec4` varying written
 with such a product (W001) is a homogeneous point in the fragment shader
 too: its `.xyz` there without `/ v.w` is flagged, with the write labelled.
 
@@ -48,7 +50,7 @@ from __future__ import annotations
 from ...ast.nodes import Identifier
 from .. import fixes
 from ..context import RuleContext
-from ..dataflow import POSITION_HOMOGENEOUS, PROJECTIVE
+from ..dataflow import POSITION_HOMOGENEOUS, POSITION_XYZ, PROJECTIVE, XYZ
 from ..upstream import upstream_of
 from ._common import once, shader_flow, text_of
 
@@ -61,8 +63,9 @@ def check(ctx: RuleContext) -> None:
     if flow is None or flow.bounded:  # past the work bound a missing fact proves nothing
         return
     upstream = upstream_of(ctx)
+    as_point = flow.as_point | _written_to_outputs(ctx, flow)
     for node in once(flow.position_swizzles):
-        if node in flow.divided:
+        if node in flow.divided or (node in flow.as_direction and node not in as_point):
             continue
         base = node.base if hasattr(node, "base") else node.arguments[0]
         w = f"{text_of(ctx, base)}.w" if isinstance(base, Identifier) else f"({text_of(ctx, base)}).w"
@@ -74,3 +77,15 @@ def check(ctx: RuleContext) -> None:
             fix=fixes.divide_by_w(ctx, node, base),
             labels=upstream.labels(flow.position_swizzles[node], frozenset({POSITION_HOMOGENEOUS})) if upstream else [],
         )
+
+
+def _written_to_outputs(ctx: RuleContext, flow) -> set:
+    """The swizzles written, as they are, to an output: the next stage may use
+    them as a point."""
+    found: set = set()
+    for symbol in ctx.analysis.outputs:
+        facts = flow.written.get(symbol, frozenset())
+        if POSITION_XYZ in facts:
+            found |= {f[1] for f in facts if isinstance(f, tuple) and f[0] == XYZ}
+    return found
+

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Optional
 
+from ...ast import nodes as ast
 from ..context import RuleContext
 from ..dataflow import Flow
 from ..flow import flow_of
@@ -34,3 +35,37 @@ def once(nodes):
     for node in nodes:
         seen.setdefault(id(node), node)
     return sorted(seen.values(), key=lambda n: (n.span.start, n.span.end))
+
+
+def basis_coordinates(ctx: RuleContext) -> set[int]:
+    """Ids of the ``dot`` calls that are coordinates of a vector in another
+    basis, not cosines: two or more of them as the arguments of one vector
+    constructor (``vec3(dot(v, t), dot(v, b), dot(v, n))``), or written to
+    two or more components of one variable (``l.x = dot(v, t); l.y = dot(v,
+    b);``) -- the move into tangent space of normal mapping, where the
+    length of ``v`` is meant and a negative coordinate is right."""
+    from ..lighting._trace import trace_of
+
+    found: set[int] = set()
+    components: dict = {}
+    for node in trace_of(ctx.analysis, ctx.unit).nodes:
+        kind = type(node)
+        if kind is ast.Constructor:
+            dots = [a for a in node.arguments if _is_dot(a)]
+            if len(dots) >= 2:
+                found.update(id(d) for d in dots)
+        elif kind is ast.Assignment and node.op == "=" and _is_dot(node.value):
+            target = node.target
+            if isinstance(target, ast.FieldAccess) and len(target.field) == 1 and isinstance(target.base, ast.Identifier):
+                symbol = ctx.analysis.symbol_of.get(target.base)
+                if symbol is not None:
+                    components.setdefault(symbol, []).append(node.value)
+    for dots in components.values():
+        if len(dots) >= 2:
+            found.update(id(d) for d in dots)
+    return found
+
+
+def _is_dot(node) -> bool:
+    return isinstance(node, ast.Call) and node.callee.name == "dot" and len(node.arguments) == 2
+

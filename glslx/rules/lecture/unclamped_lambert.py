@@ -54,7 +54,7 @@ from __future__ import annotations
 from ...ast.compare import structurally_equal
 from .. import fixes
 from ..context import RuleContext
-from ._common import once, shader_flow, text_of
+from ._common import basis_coordinates, once, shader_flow, text_of
 
 CODE = "W005"
 NAME = "unclamped-lambert"
@@ -64,7 +64,8 @@ def check(ctx: RuleContext) -> None:
     flow = shader_flow(ctx)
     if flow is None or flow.bounded:  # past the work bound a missing fact proves nothing
         return
-    lamberts = once(use.node for use in flow.dots if use.is_lambert)
+    coordinates = basis_coordinates(ctx) if flow.dots else set()
+    lamberts = once(use.node for use in flow.dots if use.is_lambert and id(use.node) not in coordinates)
     clamped = list(flow.clamped)
     for node in lamberts:
         if node in flow.clamped or any(structurally_equal(node, other) for other in clamped):

@@ -82,7 +82,7 @@ from .. import fixes
 from ..context import RuleContext
 from ..dataflow import INTERPOLATED, LIGHT_DIRECTION, NORMAL, NORMALIZED, is_direction
 from ..upstream import upstream_of
-from ._common import shader_flow, text_of
+from ._common import basis_coordinates, shader_flow, text_of
 
 CODE = "W004"
 NAME = "unnormalized-dot"
@@ -95,9 +95,10 @@ def check(ctx: RuleContext) -> None:
     flagged: dict[int, tuple] = {}
     normalized_somewhere: set[int] = set()
     axes = _projection_axes(ctx) if flow.dots else {}
+    coordinates = basis_coordinates(ctx) if flow.dots else set()
     for use in flow.dots:
         left, right = use.node.arguments
-        if structurally_equal(left, right):
+        if structurally_equal(left, right) or id(use.node) in coordinates:
             continue
         if not (is_direction(use.left) or is_direction(use.right)):
             continue

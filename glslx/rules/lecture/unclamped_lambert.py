@@ -54,6 +54,8 @@ from __future__ import annotations
 from ...ast.compare import structurally_equal
 from .. import fixes
 from ..context import RuleContext
+from ..dataflow import LIGHT_DIRECTION, NORMAL
+from ..upstream import upstream_of
 from ._common import basis_coordinates, once, shader_flow, text_of
 
 CODE = "W005"
@@ -67,6 +69,11 @@ def check(ctx: RuleContext) -> None:
     coordinates = basis_coordinates(ctx) if flow.dots else set()
     lamberts = once(use.node for use in flow.dots if use.is_lambert and id(use.node) not in coordinates)
     clamped = list(flow.clamped)
+    upstream = upstream_of(ctx)
+    operands: dict[int, frozenset] = {}
+    if upstream is not None:
+        for use in flow.dots:
+            operands[id(use.node)] = operands.get(id(use.node), frozenset()) | use.left | use.right
     for node in lamberts:
         if node in flow.clamped or any(structurally_equal(node, other) for other in clamped):
             continue
@@ -77,4 +84,6 @@ def check(ctx: RuleContext) -> None:
             help="a light below the horizon gives a negative cosine; clamp it with max(0., dot(L, N)) "
                  "(or guard it with `if (d > 0.0)`)",
             fix=fixes.clamp_at_zero(ctx, node),
+            labels=upstream.labels(operands.get(id(node), frozenset()), frozenset({NORMAL, LIGHT_DIRECTION}))
+            if upstream else [],
         )

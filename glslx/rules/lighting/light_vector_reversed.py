@@ -26,7 +26,10 @@ coordinates" of the light's position), so a negated
 in uniform arrays (`lights[i].position`) count as fixed points.  It reports
 when the fixed point is a light (`gl_LightSource[i].position`), or when
 the cosine is clamped at zero (`max(0., dot(N, L))`), which shows it is a
-diffuse term.
+diffuse term.  When the stages are linked, a light vector the vertex shader
+makes and the fragment shader uses through a varying (per-fragment
+lighting) is followed into the vertex shader: the finding is at the
+varying in the cosine, with the subtraction labelled in the other file.
 
 ## Example
 ```glsl
@@ -49,10 +52,11 @@ where the original sign was meant.
 from __future__ import annotations
 
 from ...ast import nodes as ast
-from ...diagnostics import Applicability, Edit, Fix
+from ...diagnostics import Applicability, Edit, Fix, Label
 from ..context import RuleContext
 from ..dataflow import LIGHT_SOURCE, NORMAL, is_position
 from ..lecture._common import shader_flow, text_of
+from ..upstream import upstream_of
 from ._points import is_fixed_point, is_light_point, is_surface_point
 from ._trace import Trace, trace_of
 
@@ -101,6 +105,7 @@ def check(ctx: RuleContext) -> None:
         return
     clamped = _clamped_dots(trace)
     stage = ctx.stage or "fragment"
+    upstream = upstream_of(ctx)
     reported: set[int] = set()
     for dot in dots:
         for normal, light in (dot.arguments, dot.arguments[::-1]):
@@ -108,28 +113,16 @@ def check(ctx: RuleContext) -> None:
                 continue
             outer = -1 if isinstance(trace.parent(dot), ast.UnaryOp) and trace.parent(dot).op == "-" else 1
             base = _sign(trace, normal) * outer
-            reversed_, towards = [], 0
-            for leaf, sign in trace.leaves(light):
-                if _is_light_position(flow, trace, leaf):
-                    # gl_LightSource[i].position of a directional light (w = 0) is the
-                    # direction towards the light: negated, it points away from it.
-                    if sign * base > 0:
-                        towards += 1
-                    else:
-                        reversed_.append(leaf)
-                    continue
-                if not (isinstance(leaf, ast.BinaryOp) and leaf.op == "-"):
-                    continue
-                if is_surface_point(flow, trace, leaf.left, stage) and is_fixed_point(flow, trace, leaf.right):
-                    orientation, fixed = -1, leaf.right
-                elif is_fixed_point(flow, trace, leaf.left) and is_surface_point(flow, trace, leaf.right, stage):
-                    orientation, fixed = 1, leaf.left
-                else:
-                    continue
-                if orientation * sign * base > 0:
-                    towards += 1
-                elif is_light_point(flow, fixed) or id(dot) in clamped:
-                    reversed_.append(leaf)
+            towards, reversed_, passed = _orientations(flow, trace, stage, light, base, id(dot) in clamped)
+            # A light vector passed through a varying: how the stage before made it.
+            crossed = []
+            for leaf, sign in passed if upstream is not None else ():
+                for front, value in _upstream_values(upstream, leaf.name):
+                    up_flow, up_trace = shader_flow_of(front), trace_of(front.analysis, front.unit)
+                    up_towards, up_reversed, _ = _orientations(up_flow, up_trace, front.stage or "vertex", value,
+                                                               sign * base, id(dot) in clamped)
+                    towards += up_towards
+                    crossed += [(leaf, front, found) for found in up_reversed]
             if towards:
                 continue
             for leaf in reversed_:
@@ -137,6 +130,74 @@ def check(ctx: RuleContext) -> None:
                     continue
                 reported.add(id(leaf))
                 _report(ctx, leaf, dot)
+            for leaf, front, found in crossed:
+                if id(found) in reported:
+                    continue
+                reported.add(id(found))
+                _report_crossed(ctx, leaf, dot, front, found)
+
+
+def _orientations(flow, trace, stage: str, light, base: int, clamped: bool):
+    """How the light vector ``light`` is made: the number of its definitions
+    that point towards the light, those that point away (subtractions, or a
+    negated directional light position), and the stage inputs it comes
+    from as they are (``(identifier, sign)``: made by the stage before)."""
+    reversed_, towards, passed = [], 0, []
+    for leaf, sign in trace.leaves(light):
+        if _is_light_position(flow, trace, leaf):
+            # gl_LightSource[i].position of a directional light (w = 0) is the
+            # direction towards the light: negated, it points away from it.
+            if sign * base > 0:
+                towards += 1
+            else:
+                reversed_.append(leaf)
+            continue
+        if isinstance(leaf, ast.Identifier):
+            symbol = trace.analysis.symbol_of.get(leaf)
+            if symbol is not None and symbol.storage in ("varying", "in") and symbol.is_global:
+                passed.append((leaf, sign))
+            continue
+        if not (isinstance(leaf, ast.BinaryOp) and leaf.op == "-"):
+            continue
+        if is_surface_point(flow, trace, leaf.left, stage) and is_fixed_point(flow, trace, leaf.right):
+            orientation, fixed = -1, leaf.right
+        elif is_fixed_point(flow, trace, leaf.left) and is_surface_point(flow, trace, leaf.right, stage):
+            orientation, fixed = 1, leaf.left
+        else:
+            continue
+        if orientation * sign * base > 0:
+            towards += 1
+        elif is_light_point(flow, fixed) or clamped:
+            reversed_.append(leaf)
+    return towards, reversed_, passed
+
+
+def _upstream_values(upstream, name: str):
+    """``(front, value)`` of every value the stage before wrote to the output ``name``."""
+    for front in upstream.shaders:
+        trace = trace_of(front.analysis, front.unit)
+        for symbol in front.analysis.outputs:
+            if symbol.name == name and symbol not in trace.opaque:
+                for value in trace.values.get(symbol, []):
+                    yield front, value
+
+
+def shader_flow_of(front):
+    from ..flow import flow_of
+
+    return flow_of(front.analysis, front.unit)
+
+
+def _report_crossed(ctx: RuleContext, leaf, dot: ast.Call, front, found) -> None:
+    """A light vector the stage before made pointing away from the light."""
+    text = " ".join(front.source.slice(found.span).split())
+    ctx.report(
+        leaf.span,
+        f"light vector `{text_of(ctx, leaf)}` points from the light to the surface (the {front.stage} shader "
+        f"writes `{text if len(text) <= 40 else text[:37] + '...'}`): the cosine `{text_of(ctx, dot)}` has the wrong sign",
+        labels=[Label(found.span, "the light vector is made here, from the light to the surface", front.source)],
+        help="subtract the surface point from the light position in the other stage (the direction towards the light)",
+    )
 
 
 def _is_light_position(flow, trace, node) -> bool:

@@ -117,6 +117,7 @@ def translate(sources: SourceList, target: Union[str, Target] = "330 core", *, c
                                                   Span(0, 0), front.source))
             continue
         program.stages.append(StageContext(name, stage, text, front, program))
+    program.diagnostics.extend(_without_main(program))
     if tgt.ONE_SHADER_PER_STAGE and not merge:
         for kind in ("vertex", "fragment"):
             extra = program.of(kind)[1:]
@@ -175,6 +176,28 @@ def _plain():
     from ..source_options import SourceOptions
 
     return SourceOptions()
+
+
+def _without_main(program: ProgramContext) -> list[Diagnostic]:
+    """M054 for a stage none of whose shaders defines ``main`` (an empty
+    file, a library of functions given alone).  GLSL 1.10 §2.1 / 3.30
+    §7: each stage of a linked program has a ``main``, which "is the
+    entry point to a shader executable"; without one there is nothing to
+    translate, and the translation would only fail to link (M015)."""
+    from ..checking import defines_main
+
+    found = []
+    for kind in ("vertex", "fragment"):
+        shaders = program.of(kind)
+        if shaders and not any(defines_main(s.front) for s in shaders):
+            names = ", ".join(s.name for s in shaders)
+            empty = all(not s.text.strip() for s in shaders)
+            found.append(Diagnostic(
+                "M054", Severity.ERROR, f"{names} {'is empty' if empty else 'defines no `main`'}: the {kind} "
+                f"stage has no `main`, so there is no program to translate", Span(0, 0), shaders[0].source,
+                help="give the shader that defines `void main()` with it (a file of functions is translated "
+                     "with the program that includes or links it)"))
+    return found
 
 
 def _remapped(diagnostics: list[Diagnostic], merges: list) -> list[Diagnostic]:

@@ -32,4 +32,5 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "M018": ("implicit-conversion-not-expressible", "a 1.20 implicit conversion the ES target cannot spell (an out argument, a macro)"),
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "
                                       "which the translation of this file cannot change"),
+    "M054": ("input-has-no-main", "no shader of a stage defines main: there is no program to translate"),
 })

@@ -15,12 +15,27 @@ from glslx.cli import main
 MODERN_FRAG = "#version 330 core\nin vec3 n;\nout vec4 c;\nvoid main() { c = vec4(n, 1.0); }\n"
 
 
-def test_an_empty_fragment_shader_is_not_translated(tmp_path, capsys):
+def test_an_empty_fragment_shader_is_not_translated_and_the_error_says_it_has_no_main(tmp_path, capsys):
     (tmp_path / "empty.frag").write_text("")
     assert main(["translate", str(tmp_path / "empty.frag"), "-o", str(tmp_path / "out")]) == 1
     err = capsys.readouterr().err
-    assert "M015" in err and "no `main`" in err
+    assert err.splitlines() == [f"{tmp_path / 'empty.frag'}:1:1: error: M054 {tmp_path / 'empty.frag'} is empty: "
+                                "the fragment stage has no `main`, so there is no program to translate"]
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("text", ["// a comment only\n", "float halve(float x) { return x * 0.5; }\n"])
+def test_a_shader_without_main_given_alone_is_m054_not_a_failed_link(text):
+    result = glslx.translate({"lib.frag": text}, "330 core")
+    assert [d.code for d in result.diagnostics if d.is_error] == ["M054"]
+    assert "lib.frag defines no `main`" in result.diagnostics[0].message and not result.ok
+
+
+def test_a_library_shader_given_with_the_one_that_defines_main_translates():
+    lib = "float halve(float x) { return x * 0.5; }\n"
+    main_frag = "float halve(float x);\nvoid main() { gl_FragColor = vec4(halve(1.0)); }\n"
+    result = glslx.translate([("lib.frag", lib, "fragment"), ("main.frag", main_frag, "fragment")], "330 core")
+    assert not any(d.code == "M054" for d in result.diagnostics)
 
 
 def test_an_already_modern_input_gets_a_note_and_a_program_that_cannot_link_is_refused(tmp_path, capsys):

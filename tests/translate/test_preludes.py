@@ -114,3 +114,19 @@ def test_diff_and_in_place_take_the_translated_prelude_along(tmp_path):
     assert "in vec3 position;" in (tmp_path / "prefix.vert.glsl").read_text()
     assert (tmp_path / "prefix.frag.glsl").read_text() == FRAG_PRELUDE  # unchanged, not rewritten
     assert (tmp_path / "m.vert").read_text().startswith("#version 330 core\n")
+
+
+def test_every_configuration_reads_the_one_translated_prelude():
+    vert = ("varying vec2 vUv;\nvoid main() {\n#ifdef USE_UV\n    vUv = uv;\n#else\n    vUv = vec2(0.0);\n#endif\n"
+            "    gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);\n}\n")
+    result = translate({"m.vert": vert, "m.frag": FRAG}, "330 core", options=_options, configurations="all")
+    assert result.ok, [d.message for d in result.diagnostics]
+    assert "in vec2 uv;" in result.preludes["prefix.vert.glsl"]
+    assert "#ifdef USE_UV" in result.sources["m.vert"]
+    if glslang() is not None:
+        for macros in ("", "#define USE_UV 1\n"):
+            stages = [(stage, for_driver(result.sources[name], name, _options(name).with_preludes(result.preludes))
+                       .replace("#version 330 core\n", "#version 330 core\n" + macros, 1))
+                      for stage, name in (("vertex", "m.vert"), ("fragment", "m.frag"))]
+            verdict = validate(stages)
+            assert verdict.ok, verdict.detail

@@ -377,6 +377,17 @@ def test_the_driver_text_has_the_defines_after_version_and_the_includes_expanded
         "// a comment\n/* and a block */\n#version 330 core\n#define A 2\nvoid main() {}\n")
 
 
+def test_the_driver_text_puts_the_given_preludes_after_version_and_the_defines():
+    from glslx.source_options import for_driver
+
+    options = SourceOptions.build(defines=["A"], preludes=[("p.glsl", "attribute vec3 position;\n")])
+    translated = options.with_preludes({"p.glsl": "in vec3 position;"})
+    text = "#version 330 core\nvoid main() { gl_Position = vec4(position, A); }\n"
+    assert for_driver(text, "m.vert", translated) == (
+        "#version 330 core\n#define A 1\nin vec3 position;\nvoid main() { gl_Position = vec4(position, A); }\n")
+    assert options.with_preludes({"other.glsl": "x"}) == options
+
+
 # -- single-file programs (glslx.conventions) ---------------------------------
 
 ONE_FILE = """\

@@ -106,6 +106,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     from ..conventions import convention_for
     from ..source_options import SourceOptions
     from ..variants import Variant, derive
+    from .preludes import merge_preludes, prelude_edits
     from .target import Target
     from .translation import Translation
 
@@ -168,7 +169,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
                 _active_in_failed(program, options_for, names_of, failed_active)
                 continue
             manifests.append((config, result.manifest))
-            preludes.append((label, result.preludes))
+            preludes.append((label, prelude_edits(contexts[0])))
             locations.append(_locations(contexts[0]))
             for stage in contexts[0].stages:
                 real = names_of.get(stage.name, stage.name)
@@ -215,8 +216,6 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
         if error is not None:
             diagnostics.append(error)
         out[name] = text
-    from .preludes import merge_preludes
-
     translated_preludes = merge_preludes(preludes, diagnostics)
     if not any(d.is_error for d in diagnostics):
         diagnostics += _check_every_configuration(

@@ -17,9 +17,15 @@ original, after the translation's ``#version`` line, as glslx reads
 preludes (:mod:`glslx.syntax.pp_include`); glslx's own compile and link of
 the translation (:mod:`.selfcheck`) reads it so.
 
-A prelude shared by stages that translate it differently (``varying`` is
-``out`` in a vertex prelude and ``in`` in a fragment one) has no one
-translation: error M053, with both stages named.
+Under several configurations (:mod:`.configurations`) each translates the
+prelude text its preprocessor made active, and the edits are merged as
+the sources' are (identical edits are one; a declaration under
+``#ifdef USE_TANGENT`` is translated by the configurations that define
+it); glslx then compiles the translation, after the merged prelude, in
+every configuration.  A prelude shared by stages that translate it
+differently (``varying`` is ``out`` in a vertex prelude and ``in`` in a
+fragment one), or two overlapping edits that differ, has no one
+translation: error M053, with both stages or spans named.
 """
 
 from __future__ import annotations
@@ -27,14 +33,15 @@ from __future__ import annotations
 from ..codes import declare
 from ..diagnostics import Diagnostic, Edit, Label, Severity
 from ..source import Span
-from .edits import apply_edits
+from .edits import OverlappingEdits, apply_edits
 
 CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "M053": ("prelude-translates-differently",
              "a prelude shared by several stages or configurations translates differently in each"),
 })
 
-__all__ = ["CODES", "manifest_entries", "merge_preludes", "split_prelude_edits", "translate_preludes"]
+__all__ = ["CODES", "manifest_entries", "merge_preludes", "prelude_edits", "split_prelude_edits",
+           "translate_preludes"]
 
 
 def split_prelude_edits(stage, edits: list) -> list:
@@ -74,22 +81,49 @@ def translate_preludes(program) -> dict[str, str]:
     return out
 
 
-def merge_preludes(per_config: list[tuple[str, dict[str, str]]], diagnostics: list) -> dict[str, str]:
-    """The translated preludes of several configurations ((name, preludes)
-    each): one text per prelude, or M053 where two configurations differ."""
-    out: dict[str, str] = {}
-    by: dict[str, str] = {}
-    reported: set[str] = set()
-    for config, preludes in per_config:
-        for name, text in preludes.items():
-            if name in out and out[name] != text and name not in reported:
-                reported.add(name)
-                from ..source import SourceFile
+def prelude_edits(program) -> dict:
+    """Prelude name -> (its SourceFile, the edits of ``program``'s stages in
+    its text), every prelude a stage read (no edits: an empty list)."""
+    out: dict = {}
+    for stage in program.stages:
+        for region in stage.source.regions:
+            if region.kind == "prelude":
+                _, edits = stage.prelude_edits.get(region.source.path, (region.source, []))
+                out.setdefault(region.source.path, (region.source, []))[1].extend(edits)
+    return out
 
-                diagnostics.append(_differs(name, SourceFile(name, text), f"configuration {by[name]}",
-                                            f"configuration {config}"))
-            out.setdefault(name, text)
-            by.setdefault(name, config)
+
+def merge_preludes(per_config: list[tuple[str, dict]], diagnostics: list) -> dict[str, str]:
+    """The translated preludes of several configurations ((name,
+    :func:`prelude_edits`) each) merged as the sources are: a configuration
+    edits the text its preprocessor made active (three.js's prefix declares
+    ``attribute vec4 tangent;`` under ``#ifdef USE_TANGENT``), identical
+    edits are one, and every configuration then reads the one text (glslx
+    compiles the translation in each).  Two edits that overlap and differ
+    are M053."""
+    sources: dict = {}
+    chosen: dict[str, dict] = {}
+    for config, table in per_config:
+        for name, (source, edits) in table.items():
+            sources.setdefault(name, source)
+            bucket = chosen.setdefault(name, {})
+            for edit in edits:
+                bucket.setdefault((edit.span.start, edit.span.end, edit.replacement), (edit, config))
+    out: dict[str, str] = {}
+    for name, source in sources.items():
+        made = list(chosen[name].values())
+        try:
+            out[name] = apply_edits(source.text, [edit for edit, _ in made])
+        except OverlappingEdits as error:
+            by = {id(edit): config for edit, config in made}
+            first, second = by.get(id(error.first), "?"), by.get(id(error.second), "?")
+            diagnostics.append(Diagnostic(
+                "M053", Severity.ERROR, f"the prelude {name} translates differently for configuration {first} "
+                f"and for configuration {second}", error.first.span, source,
+                labels=[Label(error.second.span, f"translated otherwise in configuration {second}", source)],
+                help="give each configuration's translation the same text here, or move the declaration "
+                     "into the sources"))
+            out[name] = source.text
     return out
 
 

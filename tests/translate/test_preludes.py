@@ -130,3 +130,35 @@ def test_every_configuration_reads_the_one_translated_prelude():
                       for stage, name in (("vertex", "m.vert"), ("fragment", "m.frag"))]
             verdict = validate(stages)
             assert verdict.ok, verdict.detail
+
+
+def test_a_prelude_declaration_under_a_macro_is_translated_in_the_configurations_that_make_it_active():
+    """three.js's prefix declares ``attribute vec4 tangent;`` under
+    ``#ifdef USE_TANGENT``: the configuration with the macro translates it,
+    the others leave it alone, and the one prelude serves them all."""
+    prelude = VERT_PRELUDE + "#ifdef USE_TANGENT\nattribute vec4 tangent;\n#endif\n"
+    vert = ("varying vec2 vUv;\nvoid main() {\n    vUv = uv;\n#ifdef USE_TANGENT\n    vUv += tangent.xy;\n#endif\n"
+            "    gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);\n}\n")
+
+    def options(name):
+        return SourceOptions(preludes=(("prefix.vert.glsl", prelude),)) if name.endswith(".vert") else _options(name)
+
+    result = translate({"m.vert": vert, "m.frag": FRAG}, "330 core", options=options, configurations="all")
+    assert result.ok, [d.message for d in result.diagnostics]
+    text = result.preludes["prefix.vert.glsl"]
+    assert "attribute" not in text and "in vec4 tangent;" in text and "#ifdef USE_TANGENT" in text
+    if glslang() is not None:
+        for macros in ("", "#define USE_TANGENT 1\n"):
+            stages = [(stage, for_driver(result.sources[name], name, options(name).with_preludes(result.preludes))
+                       .replace("#version 330 core\n", "#version 330 core\n" + macros, 1))
+                      for stage, name in (("vertex", "m.vert"), ("fragment", "m.frag"))]
+            verdict = validate(stages)
+            assert verdict.ok, verdict.detail
+
+
+def test_a_shared_prelude_that_translates_differently_is_an_error_under_configurations_too():
+    vert = "void main() {\n#ifdef A\n    vUv = gl_Vertex.xy;\n#endif\n    gl_Position = gl_Vertex;\n}\n"
+    frag = "void main() { gl_FragColor = vec4(vUv, 0.0, 1.0); }\n"
+    result = translate({"m.vert": vert, "m.frag": frag}, "330 core", configurations="all",
+                       options=SourceOptions(preludes=(("common.glsl", "varying vec2 vUv;\n"),)))
+    assert not result.ok and "M053" in {d.code for d in result.diagnostics if d.is_error}

@@ -37,4 +37,5 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
              "the interpreter and the GL back end do not execute geometry shaders; nothing was rendered"),
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "
                                       "which the translation of this file cannot change"),
+    "M054": ("input-has-no-main", "no shader of a stage defines main: there is no program to translate"),
 })

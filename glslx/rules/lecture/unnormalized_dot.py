@@ -4,7 +4,11 @@ known to have unit length: it never went through `normalize()`, nor a
 normalisation written by hand (`v / length(v)`, `v / sqrt(dot(v, v))`,
 `v * inversesqrt(dot(v, v))`, `v * (1.0 / length(v))`), here or in a
 called function.  In the fragment shader, a normal that arrives
-as a varying is not unit length, even when the vertex shader normalised it.
+as a varying is not unit length, even when the vertex shader normalised it
+-- unless, in a linked program, the vertex shader wrote the same value at
+every vertex (made of uniforms and constants only, as a directional
+light's `normalize(gl_LightSource[0].position.xyz)`): interpolation, whose
+weights sum to 1, gives that value back unchanged.
 
 ## Why is this bad?
 The lecture: "If the two vectors have unit length, then the cosine of the
@@ -78,7 +82,7 @@ from .. import fixes
 from ..context import RuleContext
 from ..dataflow import INTERPOLATED, LIGHT_DIRECTION, NORMAL, NORMALIZED, is_direction
 from ..upstream import upstream_of
-from ._common import shader_flow, text_of
+from ._common import basis_coordinates, shader_flow, text_of
 
 CODE = "W004"
 NAME = "unnormalized-dot"
@@ -91,9 +95,10 @@ def check(ctx: RuleContext) -> None:
     flagged: dict[int, tuple] = {}
     normalized_somewhere: set[int] = set()
     axes = _projection_axes(ctx) if flow.dots else {}
+    coordinates = basis_coordinates(ctx) if flow.dots else set()
     for use in flow.dots:
         left, right = use.node.arguments
-        if structurally_equal(left, right):
+        if structurally_equal(left, right) or id(use.node) in coordinates:
             continue
         if not (is_direction(use.left) or is_direction(use.right)):
             continue

@@ -780,6 +780,11 @@ class ExpressionChecks:
             self.error("E077", node.span, f"`.length()` needs GLSL 1.20 (this is {self.version})",
                        help="write the array size as a constant")
             return ERROR_TYPE
+        if base.size is None and self.per_vertex_index(node.base):
+            # GL_EXT_geometry_shader4: a geometry input is implicitly sized by
+            # gl_VerticesIn, a constant whose value the API sets
+            self.constant_nodes.add(node)
+            return INT
         if base.size is None:
             self.error("E031", node.span, "`.length()` of an array that has no size",
                        help="declare the array with a size")

@@ -33,6 +33,8 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "M065": ("no-geometry-stage-in-target", "the target (GLSL ES 3.00) has no geometry stage"),
     "M066": ("geometry-input-needs-arrays-of-arrays",
              "a geometry input that is an array per vertex needs arrays of arrays (GLSL 4.30) in the target"),
+    "M068": ("geometry-input-size-mismatch",
+             "a geometry input's declared size is not the vertex count of the input primitive translated for"),
     "M067": ("geometry-stage-not-executed",
              "the interpreter and the GL back end do not execute geometry shaders; nothing was rendered"),
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "

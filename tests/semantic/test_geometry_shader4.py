@@ -173,3 +173,10 @@ def test_vertex_only_builtins_stay_vertex_only():
 def test_the_extension_is_not_known_in_glsl_es():
     text = "#version 100\n#extension GL_EXT_geometry_shader4 : enable\nvoid main() {}\n"
     assert any(d.code == "P045" for d in diagnostics(text, "vertex"))
+
+
+def test_length_of_an_unsized_input_is_gl_vertices_in():
+    # The inputs are "implicitly sized by gl_VerticesIn": .length() is that constant.
+    text = HEAD + ("varying in vec3 normal[];\nvarying out vec3 n;\n"
+                   "void main() { for (int i = 0; i < normal.length(); i++) { n = normal[i]; EmitVertex(); } }\n")
+    assert errors(text) == []

@@ -172,3 +172,11 @@ def test_the_cli_refuses_an_unknown_primitive_as_a_usage_error(tmp_path, capsys)
     code = main(["translate", "--program", *_write(tmp_path), "--diff", "--geometry-input", "hexagons"])
     assert code == 2
     assert "hexagons" in capsys.readouterr().err
+
+
+def test_an_input_sized_for_another_primitive_than_translated_for_is_m068():
+    geom = GEOM.replace("varying in vec3 normal[gl_VerticesIn];", "varying in vec3 normal[2];")
+    sources = [("p.vert", VERT), ("p.geom", geom), ("p.frag", FRAG)]
+    result = translate(sources, "330 core")
+    assert "M068" in [d.code for d in result.diagnostics]
+    assert _ok(translate(sources, "330 core", geometry_layout=layout_from("lines")))

@@ -131,6 +131,13 @@ def _qualifiers(stage: StageContext, count: int, arrays_of_arrays: bool) -> None
                                 f"geometry input `{declarator.name}` is an array per vertex, which needs arrays "
                                 f"of arrays (GLSL 4.30) in {stage.target.name}",
                                 help="translate to 450 core, or pass the elements as separate varyings")
+                size = stage.constant_int(sizes[0]) if sizes and sizes[0] is not None else None
+                if size is not None and size != count:
+                    stage.error("M068", declarator.array.span,
+                                f"geometry input `{declarator.name}` has {size} elements but the input primitive "
+                                f"({layout_of(stage.program).input}) has {count} vertices",
+                                help="give --geometry-input the primitive type the shader was written for, or "
+                                     "size the input `[]`")
                 if sizes and sizes[0] is None:
                     # `in T x[]` is sized by the input layout in GLSL 1.50; the
                     # size is written so every checker indexes it freely

@@ -180,3 +180,10 @@ def test_an_input_sized_for_another_primitive_than_translated_for_is_m068():
     result = translate(sources, "330 core")
     assert "M068" in [d.code for d in result.diagnostics]
     assert _ok(translate(sources, "330 core", geometry_layout=layout_from("lines")))
+
+
+def test_the_manifest_gives_the_inputs_their_translated_size():
+    result = _ok(translate(SOURCES, "330 core"))
+    inputs = result.manifest["stages"]["geometry"]["inputs"]
+    assert {"name": "normal", "kind": "input", "type": "vec3[3]"} in inputs
+    assert any(e["name"] == "glx_FrontColor" and e["builtin"] == "gl_FrontColorIn" for e in inputs)

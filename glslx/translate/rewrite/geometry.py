@@ -38,6 +38,7 @@ from ...ast import nodes as ast
 from ...builtins.variables import lookup_variable
 from ...geometry_layout import DEFAULT
 from ...source import Span
+from ...types import ArrayType
 from ...version import GLSL_110
 from ..context import ProgramContext, StageContext
 from ..manifest import InterfaceEntry
@@ -143,9 +144,13 @@ def _qualifiers(stage: StageContext, count: int, arrays_of_arrays: bool) -> None
                     # size is written so every checker indexes it freely
                     inner = "".join(f"[{stage.slice(s.span)}]" for s in sizes[1:] if s is not None)
                     stage.replace(declarator.array.span, f"[{count}]{inner}")
+            shown = str(symbol.type) if symbol else None
+            if direction == "in" and symbol is not None and isinstance(symbol.type, ArrayType) \
+                    and symbol.type.size is None:
+                shown = f"{symbol.type.element}[{count}]"  # as the translation sizes it
             stage.add_interface("input" if direction == "in" else "output",
                                 InterfaceEntry(name=declarator.name, kind="input" if direction == "in" else "output",
-                                               type=str(symbol.type) if symbol else None))
+                                               type=shown))
 
 
 def _per_vertex(stage: StageContext, name: str, new: str, member: str) -> None:

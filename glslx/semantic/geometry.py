@@ -183,7 +183,12 @@ class GeometryChecks:
             base = base.base
         if not isinstance(base, ast.Identifier):
             return False
-        return is_per_vertex_symbol(self.analysis.symbol_of.get(base), self.per_vertex_declarators)
+        symbol = self.analysis.symbol_of.get(base)
+        if self.stage == "geometry" and getattr(symbol, "is_global", False) and getattr(symbol, "storage", None) == "in":
+            # GLSL 1.50 §4.3.4: geometry inputs are arrays sized by the input
+            # layout ("in float foo[]; // size unknown until the input layout")
+            return True
+        return is_per_vertex_symbol(symbol, self.per_vertex_declarators)
 
     def geometry_input_written(self, symbol, node: ast.Identifier) -> Optional[tuple[str, Span, str, str]]:
         """E105 for a write to a ``varying in``."""

@@ -23,6 +23,8 @@ from .rewrite.uniform_initializers import uniform_initializers
 from .rewrite.varyings import varying_to_in_out
 from .rewrite.version import set_version
 
+#: geometry_stage runs before builtin_varyings: both read the one varying
+#: plan, and the geometry stage's inputs name the vertex stage's outputs.
 #: Order matters where one rewrite asks for a built-in another declares
 #: (ftransform and clip_vertex before the attribute and uniform rewrites);
 #: global_initializers moves translated text, so it runs last; the

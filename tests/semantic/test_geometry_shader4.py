@@ -180,3 +180,20 @@ def test_length_of_an_unsized_input_is_gl_vertices_in():
     text = HEAD + ("varying in vec3 normal[];\nvarying out vec3 n;\n"
                    "void main() { for (int i = 0; i < normal.length(); i++) { n = normal[i]; EmitVertex(); } }\n")
     assert errors(text) == []
+
+
+def test_the_arb_extension_has_the_same_language():
+    # ARB_geometry_shader4 is EXT_geometry_shader4 promoted (the same
+    # varying in/out, built-ins and functions); piglit tests it under the ARB name.
+    arb = HEAD.replace("GL_EXT_geometry_shader4", "GL_ARB_geometry_shader4")
+    assert diagnostics(arb + PASS_THROUGH) == []
+    assert warnings(arb.replace(": enable", ": warn") + PASS_THROUGH).count("E400") >= 5
+    assert "E430" in errors(arb.replace(": enable", ": disable") + PASS_THROUGH)
+
+
+def test_geometry_shaders_of_glsl_150_use_gl_in_and_layout_declarations():
+    # GLSL 1.50 §4.3.8: "layout(triangles) in;" ... §7.1 "gl_in[]".
+    text = ("#version 150\nlayout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\n"
+            "in vec3 n[];\nout vec3 m;\nvoid main() { for (int i = 0; i < 3; i++) {\n"
+            "  gl_Position = gl_in[i].gl_Position; m = n[i]; EmitVertex(); } EndPrimitive(); }\n")
+    assert errors(text) == [], diagnostics(text)

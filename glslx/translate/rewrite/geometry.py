@@ -38,6 +38,7 @@ from ...ast import nodes as ast
 from ...builtins.variables import lookup_variable
 from ...geometry_layout import DEFAULT
 from ...source import Span
+from ...types import ArrayType
 from ...version import GLSL_110
 from ..context import ProgramContext, StageContext
 from ..manifest import InterfaceEntry
@@ -131,14 +132,25 @@ def _qualifiers(stage: StageContext, count: int, arrays_of_arrays: bool) -> None
                                 f"geometry input `{declarator.name}` is an array per vertex, which needs arrays "
                                 f"of arrays (GLSL 4.30) in {stage.target.name}",
                                 help="translate to 450 core, or pass the elements as separate varyings")
+                size = stage.constant_int(sizes[0]) if sizes and sizes[0] is not None else None
+                if size is not None and size != count:
+                    stage.error("M068", declarator.array.span,
+                                f"geometry input `{declarator.name}` has {size} elements but the input primitive "
+                                f"({layout_of(stage.program).input}) has {count} vertices",
+                                help="give --geometry-input the primitive type the shader was written for, or "
+                                     "size the input `[]`")
                 if sizes and sizes[0] is None:
                     # `in T x[]` is sized by the input layout in GLSL 1.50; the
                     # size is written so every checker indexes it freely
                     inner = "".join(f"[{stage.slice(s.span)}]" for s in sizes[1:] if s is not None)
                     stage.replace(declarator.array.span, f"[{count}]{inner}")
+            shown = str(symbol.type) if symbol else None
+            if direction == "in" and symbol is not None and isinstance(symbol.type, ArrayType) \
+                    and symbol.type.size is None:
+                shown = f"{symbol.type.element}[{count}]"  # as the translation sizes it
             stage.add_interface("input" if direction == "in" else "output",
                                 InterfaceEntry(name=declarator.name, kind="input" if direction == "in" else "output",
-                                               type=str(symbol.type) if symbol else None))
+                                               type=shown))
 
 
 def _per_vertex(stage: StageContext, name: str, new: str, member: str) -> None:

@@ -8,7 +8,8 @@ specs require; an implementation may report larger ones.
   The 1.30 and 1.40 documents print gl_MaxTextureUnits as 16; 1.50 corrects
   it to 2 (the GL 3.0 minimum), and 2 is recorded here.
 * GLSL 1.50 §7.4 (also 3.30): geometry-stage limits; the deprecated ones
-  stay only in the compatibility profile.  GLSL 4.10 adds the vector forms
+  stay only in the compatibility profile.  GLSL 4.20 §7.3.1 moves
+  gl_MaxVaryingFloats to the compatibility profile too.  GLSL 4.10 adds the vector forms
   (``gl_MaxVertexUniformVectors`` ...).  The higher 4.x minimums are not
   tabulated: those versions use the 1.50 values.
 * GLSL ES 1.00 §7.4 and ES 3.00 §7.3.
@@ -75,7 +76,9 @@ CONSTANT_ROWS: tuple[BuiltinConstant, ...] = (
     # GLSL 1.50 / 3.30 §7.4
     C("gl_MaxVertexAttribs", 16, **_GL15),
     C("gl_MaxVertexUniformComponents", 1024, **_GL15),
-    C("gl_MaxVaryingFloats", 60, **dict(_GL15, deprecated_in=130)),
+    # GLSL 4.20 §7.3.1 lists gl_MaxVaryingFloats among the compatibility
+    # profile's constants only: the core profile drops it from 4.20.
+    C("gl_MaxVaryingFloats", 60, **dict(_GL15, deprecated_in=130, removed_in=420)),
     C("gl_MaxVaryingComponents", 60, **dict(_GL15, deprecated_in=130)),
     C("gl_MaxVertexOutputComponents", 64, **_GL15),
     C("gl_MaxGeometryInputComponents", 64, **_GL15),

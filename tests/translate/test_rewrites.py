@@ -153,6 +153,14 @@ def test_removed_constant():
                       {"330": "const int glx_MaxLights = 8;\nvec4(float(glx_MaxLights))"})
 
 
+def test_max_varying_floats_becomes_a_constant_from_420_core():
+    """GLSL 4.20 §7.3.1 lists gl_MaxVaryingFloats among the compatibility
+    profile's constants only; 330 and 410 core still declare it."""
+    source = "void main() { gl_FragColor = vec4(float(gl_MaxVaryingFloats)); }"
+    assert_translates(source, {"450": "const int glx_MaxVaryingFloats = 32;\nvec4(float(glx_MaxVaryingFloats))",
+                               "330": "vec4(float(gl_MaxVaryingFloats))"})
+
+
 def test_vertex_only_gets_fragment_stage():
     result = translate({"a.vert": "void main() { gl_FrontColor = vec4(1.0); gl_Position = gl_Vertex; }"})
     assert result.generated == ["a.frag"]

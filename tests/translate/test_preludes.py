@@ -162,3 +162,16 @@ def test_a_shared_prelude_that_translates_differently_is_an_error_under_configur
     result = translate({"m.vert": vert, "m.frag": frag}, "330 core", configurations="all",
                        options=SourceOptions(preludes=(("common.glsl", "varying vec2 vUv;\n"),)))
     assert not result.ok and "M053" in {d.code for d in result.diagnostics if d.is_error}
+
+
+def test_translate_to_standard_output_prints_each_translated_prelude_after_the_sources(tmp_path):
+    _engine_dir(tmp_path)
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        assert main(["translate", str(tmp_path / "m.vert"), str(tmp_path / "m.frag")]) == 0
+    text = out.getvalue()
+    heads = [line for line in text.splitlines() if line.startswith("// ==== ")]
+    assert heads == [f"// ==== {tmp_path / 'm.vert'}", f"// ==== {tmp_path / 'm.frag'}",
+                     f"// ==== {tmp_path / 'prefix.vert.glsl'} (prelude)",
+                     f"// ==== {tmp_path / 'prefix.frag.glsl'} (prelude)"]
+    assert "layout(location = 0) in vec3 position;" in text.split("prefix.vert.glsl (prelude)")[1]

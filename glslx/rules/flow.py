@@ -6,6 +6,7 @@ stage's inputs) and keeps the flows of the last shaders."""
 
 from __future__ import annotations
 
+import gc
 import weakref
 
 from ..ast import nodes as ast
@@ -13,7 +14,7 @@ from ..semantic.analysis import Analysis, Symbol
 from .dataflow import NORMAL, POSITION_DIVIDED, POSITION_HOMOGENEOUS, PROJECTIVE, Facts, Flow
 from .flow_eval import Evaluator
 
-__all__ = ["flow_of"]
+__all__ = ["flow_of", "paused_collector"]
 
 
 #: The flows of the last shaders whose rules ran (a few, not every shader of a
@@ -28,16 +29,39 @@ def flow_of(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
     shared by every rule)."""
     flow = next((f for a, f in _CACHE if a() is analysis), None)
     if flow is None:
-        evaluator = Evaluator(analysis, unit, {})
-        flow = evaluator.run()
-        seeds = _seeds_from(flow, analysis)
-        if seeds:
-            # The second pass goes on from the first: only the summaries that
-            # read a seeded input (or a global that grows) are computed again.
-            evaluator.seeds = seeds
-            flow = evaluator.run(changed=set(seeds))
+        with paused_collector():
+            flow = _evaluate(analysis, unit)
         _CACHE.insert(0, (weakref.ref(analysis), flow))
         del _CACHE[_CACHED:]
+    return flow
+
+
+class paused_collector:  # noqa: N801 - used as a context manager, like contextlib's
+    """Pause Python's cycle collector over a computation that allocates many
+    small containers and makes no reference cycles (the data flow's facts
+    and summaries, the trace's tables): its passes there find nothing to
+    free, and in a large check each pass that reaches the older generations
+    also walks every tree and analysis kept so far.  It catches up once
+    afterwards.  Left disabled if it was (the caller's choice)."""
+
+    def __enter__(self) -> None:
+        self.collecting = gc.isenabled()
+        gc.disable()
+
+    def __exit__(self, *exc) -> None:
+        if self.collecting:
+            gc.enable()
+
+
+def _evaluate(analysis: Analysis, unit: ast.TranslationUnit) -> Flow:
+    evaluator = Evaluator(analysis, unit, {})
+    flow = evaluator.run()
+    seeds = _seeds_from(flow, analysis)
+    if seeds:
+        # The second pass goes on from the first: only the summaries that
+        # read a seeded input (or a global that grows) are computed again.
+        evaluator.seeds = seeds
+        flow = evaluator.run(changed=set(seeds))
     return flow
 
 

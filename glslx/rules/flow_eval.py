@@ -142,6 +142,8 @@ class Evaluator:
     def __init__(self, analysis: Analysis, unit: ast.TranslationUnit, seeds: dict[Symbol, Facts],
                  orders: Optional[dict] = None):
         self.analysis = analysis
+        self.types = analysis.types
+        self.symbol_of = analysis.symbol_of
         #: Each expression root's post-order, shared by the passes over one shader.
         self.orders: dict = {} if orders is None else orders
         self.unit = unit
@@ -159,6 +161,10 @@ class Evaluator:
         self.reads_of: dict[tuple, set] = {}
         self.reading: list[set] = [set()]
         self.snapshot: dict = {}
+        #: The ids of the nodes that a plain ``=`` writes (its target, down to
+        #: the variable): their facts are recorded, but they are not reads
+        #: that anything is computed again for.
+        self.written_only: set[int] = set()
         #: Each function's latest summary (what a call past the work bound gets).
         self.latest: dict[int, tuple] = {}
         #: The facts of a read of each user input (for its seed).
@@ -179,7 +185,10 @@ class Evaluator:
             self.global_reads = set()
             self.globals_stale = False
             result = Flow()
+            first = not self.snapshot
             self._global_initialisers(result)
+            if first:
+                self.snapshot = {s: f for s, f in self.globals.items() if not isinstance(s, tuple) and s.storage in ("const", "uniform")}
             main = self.analysis.main
             if main is not None:
                 result.include(self.call(main, ())[2])
@@ -372,11 +381,14 @@ class Evaluator:
         if symbol is None:
             return None
         key = self.member_key(node, symbol)
+        written_only = id(node) in self.written_only
         if symbol.is_global or symbol.kind == BUILTIN:
-            self.global_reads.add(key)
-            self.reading[-1].add(key)
+            if not written_only:
+                self.global_reads.add(key)
+                self.reading[-1].add(key)
             return self.globals.get(key)
-        env.reads.add(key)
+        if not written_only:
+            env.reads.add(key)
         return env.get(key)
 
     # -- expressions --------------------------------------------------------
@@ -385,18 +397,24 @@ class Evaluator:
         order = self.orders.get(root)
         if order is None:
             order = self.orders[root] = _post_order(root)
+            self.written_only.update(_plain_targets(order))
         values: dict[ast.Node, Facts] = {}
-        seen = record.values
-        empty = frozenset()
-        node_facts = self.node_facts
+        handler_of = _HANDLERS.get
         for node in order:
-            facts = node_facts(node, values, env, record)
-            values[node] = facts
-            old = seen.get(node)
-            seen[node] = facts if old is None else old | facts
+            handler = handler_of(type(node))
+            values[node] = _EMPTY if handler is None else handler(self, node, values, env, record)
+        # No handler reads the record's facts, so they are merged once here
+        # (in the same order); a node seen before in this record is unioned.
+        seen = record.values
+        if seen.keys().isdisjoint(values):
+            seen.update(values)
+        else:
+            for node, facts in values.items():
+                old = seen.get(node)
+                seen[node] = facts if old is None else old | facts
         self.nodes_evaluated += len(order)
         self.budget -= len(order)
-        return values.get(root, empty)
+        return values.get(root, _EMPTY)
 
     def node_facts(self, node, values: dict, env: dict, record: Flow) -> Facts:
         handler = _HANDLERS.get(type(node))
@@ -459,22 +477,25 @@ class Evaluator:
         return frozenset().union(*(carried(values.get(c, _EMPTY)) for c in _operands(node)))
 
     def type(self, node):
-        return self.analysis.types.get(node, ERROR_TYPE)
+        return self.types.get(node, ERROR_TYPE)
 
     def read(self, node: ast.Identifier, env: dict) -> Facts:
-        symbol = self.analysis.symbol_of.get(node)
+        symbol = self.symbol_of.get(node)
         if symbol is None:
             return frozenset()
+        written_only = id(node) in self.written_only
         if symbol.kind == BUILTIN:
-            self.global_reads.add(symbol)
-            self.reading[-1].add(symbol)
+            if not written_only:
+                self.global_reads.add(symbol)
+                self.reading[-1].add(symbol)
             facts = (builtin_facts(symbol.name, self.stage) | self.globals.get(symbol, frozenset())
                      | self.seeds.get(symbol, frozenset()))
             if self.stage == "fragment" and symbol.storage in ("varying", "in"):
                 facts = (facts - {NORMALIZED}) | {INTERPOLATED}
             return facts
         if symbol in self.inputs:
-            self.reading[-1].add(symbol)
+            if not written_only:
+                self.reading[-1].add(symbol)
             key = (symbol, self.seeds.get(symbol))
             facts = self.input_facts.get(key)
             if facts is None:
@@ -484,10 +505,12 @@ class Evaluator:
                 facts = self.input_facts[key] = frozenset(facts)
             return facts
         if symbol.is_global:
-            self.global_reads.add(symbol)
-            self.reading[-1].add(symbol)
+            if not written_only:
+                self.global_reads.add(symbol)
+                self.reading[-1].add(symbol)
             return self.globals.get(symbol, frozenset())
-        env.reads.add(symbol)
+        if not written_only:
+            env.reads.add(symbol)
         return env.get(symbol, frozenset())
 
     def constant(self, node) -> Optional[float]:
@@ -550,8 +573,7 @@ class Evaluator:
             for vector, vector_type, scale in ((left, left_type, right), (right, right_type, left)):
                 if vector_type.is_vector and INVERSE_LENGTH in scale:
                     return (vector - _LENGTHS - {POSITION_W_RECIPROCAL}) | carried(scale) | {NORMALIZED}
-            both = (left | right) - _scalar_positions(left_type, right_type)
-            return both - {NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL} - _LENGTHS - _matrices(both)
+            return _arithmetic(left, right, left_type, right_type)
         if op == "/":
             if POSITION_W in right:
                 if POSITION_XYZ in left or _xyz_of(left):
@@ -568,10 +590,9 @@ class Evaluator:
         if op in ("+", "-"):
             if op == "-" and self.points_away(left, right, node.right):
                 return (tags | (left & {LIGHT_DIRECTION})) | {LIGHT_DIRECTION}
-            both = (left | right) - _scalar_positions(left_type, right_type)
             if op == "-" and is_position(left) and is_position(right):
                 return tags
-            return both - {NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL} - _LENGTHS - _matrices(both)
+            return _arithmetic(left, right, left_type, right_type)
         return tags
 
     def points_away(self, left: Facts, right: Facts, right_node: ast.Expr) -> bool:
@@ -753,6 +774,26 @@ _HANDLERS = {
 }
 
 
+#: What a sum, difference or product no longer is: unit length, a ``.w`` or
+#: its reciprocal, a length.
+_NOT_KEPT_BY_ARITHMETIC = frozenset({NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL}) | _LENGTHS
+_NOT_KEPT_WITH_A_SCALAR = _NOT_KEPT_BY_ARITHMETIC | _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
+
+
+def _arithmetic(left: Facts, right: Facts, left_type, right_type) -> Facts:
+    """The facts of ``left + right``, ``left - right`` or ``left * right``
+    (no matrix operand): the union, less what arithmetic does not keep
+    (:func:`_scalar_positions`, the facts of ``_NOT_KEPT_BY_ARITHMETIC``) and
+    less the model-view matrix tags."""
+    both = left | right
+    if not both:
+        return both
+    dropped = _NOT_KEPT_WITH_A_SCALAR if left_type.is_scalar or right_type.is_scalar else _NOT_KEPT_BY_ARITHMETIC
+    both = both - dropped
+    matrices = _matrices(both)
+    return both - matrices if matrices else both
+
+
 def _scalar_positions(left_type, right_type) -> frozenset:
     """Position facts lost in arithmetic with a scalar: ``(gl_Vertex + 1.0) / 2.0``
     is a texture coordinate or a colour made from a point, not a point."""
@@ -772,6 +813,24 @@ def _xyz_of(facts: Facts) -> set[ast.Node]:
 def _as_binary(node: ast.Assignment) -> ast.BinaryOp:
     """``a op= b`` as the ``a op b`` it stands for (same operand nodes, so types are known)."""
     return ast.BinaryOp(node.op[:-1], node.target, node.value, node.span)
+
+
+def _plain_targets(order: list) -> list[int]:
+    """The ids of the nodes a plain assignment (``=``) in ``order`` writes:
+    its target and, through member selections and indexing, the bases down
+    to the variable (an index expression is read, so it is not among them).
+    A plain assignment uses only its value's facts: the facts its target
+    had before are not read."""
+    found: list[int] = []
+    for node in order:
+        if type(node) is ast.Assignment and node.op == "=":
+            target = node.target
+            while True:
+                found.append(id(target))
+                if not isinstance(target, (ast.FieldAccess, ast.Index)):
+                    break
+                target = target.base
+    return found
 
 
 def _post_order(root) -> list:

@@ -57,7 +57,7 @@ def unread_uniforms(unit, analysis):
     # Which function reads a uniform matters only when some function is unreachable.
     unreachable = reachable is not None and any(
         isinstance(d, FunctionDefinition) and d.prototype.name not in reachable for d in unit.declarations)
-    function_of = _enclosing_functions(unit) if unreachable else {}
+    function_of = _enclosing_functions(unit, reachable) if unreachable else {}
     for declaration in unit.declarations:
         if not isinstance(declaration, VariableDeclaration) or "uniform" not in declaration.type.words:
             continue
@@ -116,11 +116,13 @@ def check(ctx: RuleContext) -> None:
             )
 
 
-def _enclosing_functions(unit) -> dict[int, str]:
-    """The name of the function each node is in (by node id)."""
+def _enclosing_functions(unit, reachable: set[str]) -> dict[int, str]:
+    """The name of the function each node is in (by node id), for the
+    functions not in ``reachable`` (a node of a reachable function is left
+    out, as a global initialiser's is: either way its reader is reachable)."""
     owner: dict[int, str] = {}
     for declaration in unit.declarations:
-        if isinstance(declaration, FunctionDefinition):
+        if isinstance(declaration, FunctionDefinition) and declaration.prototype.name not in reachable:
             for node in walk(declaration.body):
                 owner[id(node)] = declaration.prototype.name
     return owner

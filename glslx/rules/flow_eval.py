@@ -169,6 +169,8 @@ class Evaluator:
         self.latest: dict[int, tuple] = {}
         #: The facts of a read of each user input (for its seed).
         self.input_facts: dict = {}
+        #: The facts of a read of each built-in, by (symbol, facts written, seed).
+        self.builtin_reads: dict = {}
         #: Work counters (see :class:`Flow`) and what is left of the work bound.
         self.nodes_evaluated = 0
         self.summaries = 0
@@ -488,10 +490,14 @@ class Evaluator:
             if not written_only:
                 self.global_reads.add(symbol)
                 self.reading[-1].add(symbol)
-            facts = (builtin_facts(symbol.name, self.stage) | self.globals.get(symbol, frozenset())
-                     | self.seeds.get(symbol, frozenset()))
-            if self.stage == "fragment" and symbol.storage in ("varying", "in"):
-                facts = (facts - {NORMALIZED}) | {INTERPOLATED}
+            written, seeded = self.globals.get(symbol), self.seeds.get(symbol)
+            key = (symbol, written, seeded)
+            facts = self.builtin_reads.get(key)
+            if facts is None:
+                facts = builtin_facts(symbol.name, self.stage) | (written or _EMPTY) | (seeded or _EMPTY)
+                if self.stage == "fragment" and symbol.storage in ("varying", "in"):
+                    facts = (facts - {NORMALIZED}) | {INTERPOLATED}
+                self.builtin_reads[key] = facts
             return facts
         if symbol in self.inputs:
             if not written_only:

@@ -128,6 +128,46 @@ _COMMAND_MODULES = (
 )
 
 
+def _terminal_width() -> int:
+    """The width ``shutil.get_terminal_size`` gives (``COLUMNS``, else the
+    terminal of standard output, else 80), without importing shutil (and
+    with it bz2, lzma and fnmatch) on every start."""
+    try:
+        columns = int(os.environ.get("COLUMNS", "0"))
+    except ValueError:
+        columns = 0
+    if columns <= 0:
+        try:
+            columns = os.get_terminal_size(sys.__stdout__.fileno()).columns
+        except (AttributeError, ValueError, OSError):
+            columns = 0
+    return columns if columns > 0 else 80
+
+
+class _HelpFormatter(argparse.HelpFormatter):
+    """argparse's formatter, as wide as argparse makes it (the terminal's
+    width less 2); argparse looks the width up through shutil for every
+    option added, this once per process."""
+
+    _width_found: int | None = None
+
+    def __init__(self, prog, indent_increment=2, max_help_position=24, width=None):
+        if width is None:
+            if _HelpFormatter._width_found is None:
+                _HelpFormatter._width_found = _terminal_width() - 2
+            width = _HelpFormatter._width_found
+        super().__init__(prog, indent_increment, max_help_position, width)
+
+
+class _ArgumentParser(argparse.ArgumentParser):
+    """An argument parser (and, through ``add_subparsers``, its commands'
+    parsers) with :class:`_HelpFormatter` unless told otherwise."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", _HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+
 def _command_word(argv: Sequence[str] | None) -> str | None:
     words = list(sys.argv[1:] if argv is None else argv)
     return next((w for w in words if not w.startswith("-")), None)
@@ -138,7 +178,7 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
     command's), and a one-line entry for the others so ``--help`` lists them."""
     import importlib
 
-    parser = argparse.ArgumentParser(prog="glslx", description="Check, link and translate legacy GLSL.")
+    parser = _ArgumentParser(prog="glslx", description="Check, link and translate legacy GLSL.")
     parser.add_argument("--version", action="version", version=f"glslx {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_check_parser(commands)

@@ -50,7 +50,6 @@ PHASES = (
     "glslx.translate.codes",
     "glslx.source_options",
     "glslx.variants",
-    "glslx.translate.configurations",
 )
 
 

@@ -25,6 +25,8 @@ base classes; methods written in the class body are never replaced.
 
 from __future__ import annotations
 
+from .codecache import compile_cached
+
 __all__ = ["record", "field", "fields", "replace", "FrozenInstanceError"]
 
 _MISSING = object()
@@ -187,7 +189,8 @@ def _compile(module: str) -> None:
         plan.append((cls, methods))
         for _, text in methods:
             source.append(text)
-    exec("\n".join(source), env)  # noqa: S102 - generated from field names only
+    code = compile_cached("\n".join(source), module, f"records of {module}")
+    exec(code, env)  # noqa: S102 - generated from field names only
     for cls, methods in plan:
         for attribute, text in methods:
             function = env[text.split("(", 1)[0][4:]]

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from typing import Union
 
+from ..codecache import compile_cached
 from ..source import Span
 
 
@@ -58,7 +59,8 @@ def _build_constructors() -> None:
         body = "".join(f"\n    self.{name} = {name}" for name in cls._fields) or "\n    pass"
         source.append(f"def init_{index}(self{params}):{body}\n")
     namespace: dict = {}
-    exec("".join(source), {}, namespace)  # one compile for every constructor
+    code = compile_cached("".join(source), __name__, "constructors of glslx.ast.nodes")
+    exec(code, {}, namespace)  # one compile for every constructor (cached as byte code is)
     for index, cls in enumerate(_PENDING):
         init = namespace[f"init_{index}"]
         init.__qualname__ = f"{cls.__qualname__}.__init__"

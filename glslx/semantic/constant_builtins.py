@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import math
 import struct
-from fractions import Fraction
 from typing import Callable, Optional, Sequence
 
 from ..types import ScalarKind, Type
@@ -360,6 +359,8 @@ _folds("smoothstep")(_float_function(_smoothstep))
 def _fma(a: float, b: float, c: float) -> float:
     """``a * b + c`` with one rounding (GLSL 4.00 §8.3)."""
     if all(math.isfinite(v) for v in (a, b, c)):
+        from fractions import Fraction  # only here: fractions imports decimal, a cost at every start
+
         return float(Fraction(a) * Fraction(b) + Fraction(c))
     return a * b + c
 

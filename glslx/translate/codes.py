@@ -33,3 +33,14 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "
                                       "which the translation of this file cannot change"),
 })
+
+
+#: The translation of several configurations (:mod:`glslx.translate.configurations`).
+CONFIGURATION_CODES: dict[str, tuple[str, str]] = declare(__name__, {
+    "M050": ("configuration-edits-conflict",
+             "two configurations translate the same text differently, and the text cannot be put under #if guards"),
+    "M051": ("configuration-does-not-compile",
+             "note: a configuration does not compile before translation; the text only it makes active is left as it is"),
+    "M052": ("format-of-several-configurations",
+             "note: the merged translation of several configurations is not normalised (--format)"),
+})

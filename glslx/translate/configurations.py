@@ -46,22 +46,17 @@ from __future__ import annotations
 
 import re
 
-from ..codes import declare
 from ..diagnostics import Diagnostic, Edit, Label, Severity
 from ..records import field, record
 from ..source import SourceFile, Span
 from ..stages import stage_from_filename
+from .codes import CONFIGURATION_CODES
 from .edits import OverlappingEdits, apply_edits, normalise
 from .guards import condition
 
-CODES: dict[str, tuple[str, str]] = declare(__name__, {
-    "M050": ("configuration-edits-conflict",
-             "two configurations translate the same text differently, and the text cannot be put under #if guards"),
-    "M051": ("configuration-does-not-compile",
-             "note: a configuration does not compile before translation; the text only it makes active is left as it is"),
-    "M052": ("format-of-several-configurations",
-             "note: the merged translation of several configurations is not normalised (--format)"),
-})
+#: M050-M052, declared in :mod:`glslx.translate.codes` (gathering every code
+#: for ``glslx check`` then does not import this module).
+CODES: dict[str, tuple[str, str]] = CONFIGURATION_CODES
 
 _DIRECTIVE_LINE = re.compile(r"^[ \t]*#", re.M)
 _VERSION_LINE = re.compile(r"^[ \t]*#[ \t]*version\b[^\n]*\n", re.M)

@@ -1,0 +1,132 @@
+"""What a cold ``glslx check`` pays for at start-up (issue 14: within 4x of
+bare Python; measured by ``benchmarks/startup.py``, never timed here).
+
+* The generated methods of the record classes and the AST nodes are compiled
+  once and cached as byte code (:mod:`glslx.codecache`): a second process
+  compiles nothing, a stale or corrupt entry is compiled again and
+  rewritten, and nothing is written where byte code must not be.
+* ``glslx check`` imports neither the translator nor the modules only other
+  commands need (shutil through argparse's help formatter, fractions through
+  constant folding's ``fma``), and its help is argparse's, as wide.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import types
+from pathlib import Path
+
+import pytest
+
+from glslx import codecache
+from glslx.cli import _ArgumentParser, _HelpFormatter
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture
+def module(tmp_path, monkeypatch):
+    """A module with a file of its own, as a record-defining module is."""
+    source = tmp_path / "owner.py"
+    source.write_text("")
+    owner = types.ModuleType("glslx_test_owner")
+    owner.__file__ = str(source)
+    monkeypatch.setitem(sys.modules, owner.__name__, owner)
+    monkeypatch.setattr(sys, "dont_write_bytecode", False)
+    return owner.__name__
+
+
+def _entries(tmp_path) -> list[Path]:
+    return sorted((tmp_path / "__pycache__").glob("owner.*.generated"))
+
+
+def _counting_compile(monkeypatch) -> list[str]:
+    compiled: list[str] = []
+
+    def counting(text, *args, **kwargs):
+        compiled.append(text)
+        return compile(text, *args, **kwargs)
+
+    monkeypatch.setattr(codecache, "compile", counting, raising=False)
+    return compiled
+
+
+def test_generated_code_is_compiled_once_and_then_read_from_the_cache(tmp_path, module, monkeypatch):
+    compiled = _counting_compile(monkeypatch)
+    text = "def answer():\n    return 42\n"
+    first = codecache.compile_cached(text, module, "test")
+    assert compiled == [text] and len(_entries(tmp_path)) == 1
+    second = codecache.compile_cached(text, module, "test")
+    assert compiled == [text], "the second compile read the cache"
+    namespace: dict = {}
+    exec(second, namespace)
+    assert namespace["answer"]() == 42 and second.co_consts == first.co_consts
+
+
+def test_a_changed_text_is_compiled_again(tmp_path, module, monkeypatch):
+    compiled = _counting_compile(monkeypatch)
+    codecache.compile_cached("x = 1\n", module, "test")
+    codecache.compile_cached("x = 2\n", module, "test")
+    assert compiled == ["x = 1\n", "x = 2\n"]
+    namespace: dict = {}
+    exec(codecache.compile_cached("x = 2\n", module, "test"), namespace)
+    assert namespace["x"] == 2 and len(compiled) == 2
+
+
+def test_a_corrupt_entry_is_ignored_and_rewritten(tmp_path, module, monkeypatch):
+    compiled = _counting_compile(monkeypatch)
+    codecache.compile_cached("x = 3\n", module, "test")
+    (entry,) = _entries(tmp_path)
+    entry.write_bytes(b"\x00not marshal data")
+    namespace: dict = {}
+    exec(codecache.compile_cached("x = 3\n", module, "test"), namespace)
+    assert namespace["x"] == 3 and len(compiled) == 2
+    codecache.compile_cached("x = 3\n", module, "test")
+    assert len(compiled) == 2, "the rewritten entry is read"
+
+
+def test_nothing_is_written_when_byte_code_must_not_be(tmp_path, module, monkeypatch):
+    monkeypatch.setattr(sys, "dont_write_bytecode", True)
+    namespace: dict = {}
+    exec(codecache.compile_cached("x = 4\n", module, "test"), namespace)
+    assert namespace["x"] == 4 and _entries(tmp_path) == []
+
+
+def test_a_module_without_a_file_compiles_each_time(monkeypatch):
+    monkeypatch.setattr(sys, "dont_write_bytecode", False)
+    namespace: dict = {}
+    exec(codecache.compile_cached("x = 5\n", "glslx_test_not_loaded", "test"), namespace)
+    assert namespace["x"] == 5
+
+
+def test_check_imports_neither_the_translator_nor_what_only_other_commands_need(tmp_path):
+    (tmp_path / "a.frag").write_text("void main() { gl_FragColor = vec4(1.0); }\n")
+    code = ("import sys; from glslx.cli import main; main(['check', '--no-cache', '--no-summary', 'a.frag']); "
+            "print(sorted(m for m in sys.modules if m in ('shutil', 'fractions', 'decimal') "
+            "or m.startswith('glslx.translate.') and m != 'glslx.translate.codes'))")
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                            check=True)
+    assert result.stdout.strip().splitlines()[-1] == "[]"
+
+
+@pytest.mark.parametrize("columns", ["60", "100"])
+def test_the_help_is_as_wide_as_argparse_makes_it(columns, monkeypatch):
+    monkeypatch.setenv("COLUMNS", columns)
+    monkeypatch.setattr(_HelpFormatter, "_width_found", None)
+
+    def build(parser_class):
+        parser = parser_class(prog="glslx", description="Check, link and translate legacy GLSL.")
+        commands = parser.add_subparsers(dest="command", metavar="COMMAND")
+        check = commands.add_parser("check", help="report problems in shaders")
+        check.add_argument("--output-format", choices=("full", "concise", "json"),
+                           help="report format (default: full); " + "words " * 20)
+        return parser, check
+
+    ours, our_check = build(_ArgumentParser)
+    theirs, their_check = build(argparse.ArgumentParser)
+    assert ours.format_help() == theirs.format_help()
+    assert our_check.format_help() == their_check.format_help()

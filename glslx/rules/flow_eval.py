@@ -95,11 +95,14 @@ def _flatten(root: Flow) -> Flow:
             else:
                 items.append(item)
         setattr(out, name, items)
+    values = out.values
     for flow in flows.values():
-        values = out.values
-        for node, facts in flow.values.items():
-            old = values.get(node)
-            values[node] = facts if old is None else old | facts
+        if values.keys().isdisjoint(flow.values):  # another function's nodes: nothing to union
+            values.update(flow.values)
+        else:
+            for node, facts in flow.values.items():
+                old = values.get(node)
+                values[node] = facts if old is None else old | facts
         for node, facts in flow.position_swizzles.items():
             out.position_swizzles[node] = out.position_swizzles.get(node, frozenset()) | facts
         out.divided |= flow.divided
@@ -538,6 +541,8 @@ class Evaluator:
         return self.swizzle(node, base, base_type.size, node.field, record)
 
     def swizzle(self, node, base: Facts, size: int, components: str, record: Flow) -> Facts:
+        if not base:
+            return _EMPTY
         count = len(components)
         facts = set(carried(base)) | (base & _ROLE_FACTS)
         if count == size:
@@ -556,6 +561,8 @@ class Evaluator:
     # -- operators --------------------------------------------------------
     def binary(self, node: ast.BinaryOp, left: Facts, right: Facts, record: Flow) -> Facts:
         op = node.op
+        if not left and not right and op != "*":
+            return _EMPTY  # what every branch below gives: only a product with a matrix records an event
         tags = carried(left) | carried(right)
         if op in ("<", ">", "<=", ">="):
             # A comparison of a Lambert cosine with a constant guards it
@@ -678,7 +685,12 @@ class Evaluator:
                 if parameter.qualifier in ("out", "inout"):
                     self.assign_target(argument, out, env)
             return returned
-        tags = frozenset().union(*(carried(a) for a in args)) if args else frozenset()
+        tags = _EMPTY
+        for argument in args:
+            if argument:
+                kept = carried(argument)
+                if kept:
+                    tags = tags | kept if tags else kept
         if callee is None or not hasattr(callee, "name"):
             return tags  # a struct constructor, or unresolved
         return self.builtin_call(node, node.callee.name, args, tags, record)

@@ -26,7 +26,7 @@ import os
 import sys
 import zlib
 
-_CODE_TYPE = type(compile("", "<empty>", "exec"))
+_CODE_TYPE = type((lambda: None).__code__)  # not compile(): its first call sets the compiler up
 
 
 def compile_cached(text: str, module: str, label: str):

@@ -18,6 +18,7 @@ configuration's ``select``, ``extend-select`` and ``ignore`` (as in ruff);
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 from collections.abc import Sequence
@@ -431,6 +432,7 @@ def check_inputs(inputs: list[tuple[str, bytes, str]], args: argparse.Namespace,
     options = _check_options(args, settings)
     if options_for is not None:  # the API's SourceOptions, instead of the command line's
         options["common"]["options_for"] = options_for
+    _resume_collector()  # the start-up is over: the inputs' work begins
     variants, cut = _variants(args, settings.config_for(inputs[0][0]), inputs, options["source_options"])
     if variants:
         from .checking import check_variants
@@ -481,6 +483,8 @@ def run_check(args: argparse.Namespace, out=None) -> int:
     if args.fix or args.fix_only or args.diff:
         from .checking import check_files
         from .fix.cli import apply_and_write
+
+        _resume_collector()
 
         common = _check_options(args, settings)["common"]
 
@@ -608,8 +612,39 @@ def _silence_stdout() -> None:
         pass
 
 
+#: Whether :func:`main` paused the cycle collector for the start-up.
+_COLLECTOR_PAUSED = False
+
+
+def _pause_collector() -> None:
+    """The start-up of a command (its modules, classes, tables and the code
+    table) allocates objects that live as long as the process, and the cycle
+    collector's passes over them find nothing to free: it is paused until
+    the work on the inputs begins (:func:`_resume_collector`).  Only when
+    ``main`` runs the process's own command line (the ``glslx`` script,
+    ``python -m glslx``): a caller that passes ``argv`` keeps its collector
+    as it is."""
+    global _COLLECTOR_PAUSED
+    if gc.isenabled():
+        gc.disable()
+        _COLLECTOR_PAUSED = True
+
+
+def _resume_collector() -> None:
+    """Resume the collector paused by :func:`_pause_collector` (nothing else:
+    the API's callers keep theirs as they set it), with what the start-up built
+    frozen, so that later passes do not walk it again."""
+    global _COLLECTOR_PAUSED
+    if _COLLECTOR_PAUSED:
+        _COLLECTOR_PAUSED = False
+        gc.freeze()
+        gc.enable()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     command = _command_word(argv)
+    if argv is None:  # the process's own command line: glslx is the program, not a library in it
+        _pause_collector()
     try:
         return _main(argv, command)
     except ModuleNotFoundError as error:
@@ -618,6 +653,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"glslx: error: {message}", file=sys.stderr)
         return EXIT_USAGE
+    finally:
+        _resume_collector()
 
 
 def _main(argv: Sequence[str] | None, command: str | None) -> int:
@@ -633,6 +670,8 @@ def _main(argv: Sequence[str] | None, command: str | None) -> int:
     if args.command is None:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
+    if args.command != "check" or args.watch:
+        _resume_collector()  # a plain check resumes it when its inputs' work begins
     try:
         if args.command in ("shader-test", "translate", "verify", "bench", "server"):
             return args.run(args)

@@ -5,6 +5,9 @@ bare Python; measured by ``benchmarks/startup.py``, never timed here).
   once and cached as byte code (:mod:`glslx.codecache`): a second process
   compiles nothing, a stale or corrupt entry is compiled again and
   rewritten, and nothing is written where byte code must not be.
+* The command pauses the cycle collector while it starts (modules, classes,
+  tables: nothing to free) and freezes what it built before the inputs'
+  work begins; a caller of ``main`` with its own ``argv`` keeps its collector.
 * ``glslx check`` imports neither the translator nor the modules only other
   commands need (shutil through argparse's help formatter, fractions through
   constant folding's ``fma``), and its help is argparse's, as wide.
@@ -13,6 +16,7 @@ bare Python; measured by ``benchmarks/startup.py``, never timed here).
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import subprocess
 import sys
@@ -130,3 +134,40 @@ def test_the_help_is_as_wide_as_argparse_makes_it(columns, monkeypatch):
     theirs, their_check = build(argparse.ArgumentParser)
     assert ours.format_help() == theirs.format_help()
     assert our_check.format_help() == their_check.format_help()
+
+
+def _checked_with_the_collector(monkeypatch, tmp_path, argv) -> list[bool]:
+    import glslx.jobs
+    from glslx import cli
+
+    (tmp_path / "a.frag").write_text("void main() { gl_FragColor = vec4(1.0); }\n")
+    monkeypatch.chdir(tmp_path)
+    seen: list[bool] = []
+    original = glslx.jobs.check_in_units
+
+    def recording(*args, **kwargs):
+        seen.append(gc.isenabled())
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(glslx.jobs, "check_in_units", recording)
+    if argv is None:
+        monkeypatch.setattr(sys, "argv", ["glslx", "check", "--no-cache", "--no-summary", "a.frag"])
+    assert cli.main(argv) == 0
+    return seen
+
+
+def test_the_command_pauses_the_collector_for_its_start_up_only(monkeypatch, tmp_path):
+    frozen = gc.get_freeze_count()
+    try:
+        seen = _checked_with_the_collector(monkeypatch, tmp_path, None)
+        assert seen == [True], "the collector runs while the inputs are checked"
+        assert gc.isenabled()
+        assert gc.get_freeze_count() > frozen, "what the start-up built is frozen"
+    finally:
+        gc.unfreeze()
+
+
+def test_a_caller_passing_argv_keeps_its_collector_as_it_is(monkeypatch, tmp_path):
+    frozen = gc.get_freeze_count()
+    seen = _checked_with_the_collector(monkeypatch, tmp_path, ["check", "--no-cache", "--no-summary", "a.frag"])
+    assert seen == [True] and gc.isenabled() and gc.get_freeze_count() == frozen

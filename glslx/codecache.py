@@ -45,6 +45,8 @@ def compile_cached(text: str, module: str, label: str):
 
 def _entry_path(module: str, text: str) -> str | None:
     tag = sys.implementation.cache_tag
+    if module == "__main__":  # a script: Python does not cache its byte code either
+        return None
     loaded = sys.modules.get(module)
     source = getattr(loaded, "__file__", None)
     if tag is None or sys.pycache_prefix is not None or not source or not source.endswith(".py"):

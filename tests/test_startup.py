@@ -171,3 +171,15 @@ def test_a_caller_passing_argv_keeps_its_collector_as_it_is(monkeypatch, tmp_pat
     frozen = gc.get_freeze_count()
     seen = _checked_with_the_collector(monkeypatch, tmp_path, ["check", "--no-cache", "--no-summary", "a.frag"])
     assert seen == [True] and gc.isenabled() and gc.get_freeze_count() == frozen
+
+
+def test_a_script_run_as_main_is_not_cached(tmp_path, monkeypatch):
+    source = tmp_path / "script.py"
+    source.write_text("")
+    script = types.ModuleType("__main__")
+    script.__file__ = str(source)
+    monkeypatch.setitem(sys.modules, "__main__", script)
+    monkeypatch.setattr(sys, "dont_write_bytecode", False)
+    namespace: dict = {}
+    exec(codecache.compile_cached("x = 6\n", "__main__", "test"), namespace)
+    assert namespace["x"] == 6 and not (tmp_path / "__pycache__").exists()

@@ -224,7 +224,12 @@ def _methods(cls, index: int, env: dict) -> list[tuple[str, str]]:
             value = f.name
             if f.default_factory is not _MISSING:
                 value = f"_f{index}_{f.name}() if {f.name} is _MISSING else {f.name}"
-            body.append(f"_setattr(self, {f.name!r}, {value})" if options.frozen else f"self.{f.name} = {value}")
+            setter = _slot_setter(cls, f.name) if options.frozen else None
+            if setter is not None:  # the slot's own descriptor: no attribute lookup per field
+                env[f"_s{index}_{f.name}"] = setter
+                body.append(f"_s{index}_{f.name}(self, {value})")
+            else:
+                body.append(f"_setattr(self, {f.name!r}, {value})" if options.frozen else f"self.{f.name} = {value}")
         if "__post_init__" in dir(cls):
             body.append("self.__post_init__()")
         text = f"def _init{index}(self{''.join(', ' + p for p in params)}):\n    " + ("\n    ".join(body) or "pass")
@@ -253,6 +258,24 @@ def _methods(cls, index: int, env: dict) -> list[tuple[str, str]]:
                 out.append((name, f"def _{name.strip('_')}{index}(self, name, *value):\n"
                                   f"    raise _FrozenInstanceError(f'cannot assign to field {{name!r}}')"))
     return out
+
+
+def _slot_setter(cls, name: str):
+    """The ``__set__`` of the slot ``name`` of ``cls`` (from the class that
+    declares it), or None when ``name`` is not a slot there: what
+    ``object.__setattr__`` would call, without looking the name up."""
+    for klass in cls.__mro__:
+        if name in klass.__dict__:
+            descriptor = klass.__dict__[name]
+            return descriptor.__set__ if type(descriptor) is _MEMBER_DESCRIPTOR else None
+    return None
+
+
+class _Slotted:
+    __slots__ = ("slot",)
+
+
+_MEMBER_DESCRIPTOR = type(_Slotted.__dict__["slot"])
 
 
 def compile_all() -> None:

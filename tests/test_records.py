@@ -133,3 +133,21 @@ def test_record_classes_are_defined_one_way():
              or "import dataclasses" in path.read_text(encoding="utf-8")}
     assert using <= DATACLASS_MODULES, sorted(using - DATACLASS_MODULES)
     assert using == DATACLASS_MODULES, f"moved onto records, drop from the list: {sorted(DATACLASS_MODULES - using)}"
+
+
+def test_a_frozen_slotted_record_sets_its_fields_through_the_slots_and_stays_frozen():
+    from glslx.records import FrozenInstanceError, record
+
+    @record(frozen=True, slots=True)
+    class Base:
+        a: int
+
+    @record(frozen=True, slots=True)
+    class Derived(Base):
+        b: int = 2
+
+    value = Derived(1)
+    assert (value.a, value.b) == (1, 2) and value == Derived(1, 2) and hash(value) == hash(Derived(1, 2))
+    with pytest.raises(FrozenInstanceError):
+        value.a = 3
+    assert "_setattr" not in Derived.__init__.__code__.co_names  # each field through its slot's descriptor

@@ -18,6 +18,7 @@ configuration's ``select``, ``extend-select`` and ``ignore`` (as in ruff);
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 from collections.abc import Sequence
@@ -128,6 +129,46 @@ _COMMAND_MODULES = (
 )
 
 
+def _terminal_width() -> int:
+    """The width ``shutil.get_terminal_size`` gives (``COLUMNS``, else the
+    terminal of standard output, else 80), without importing shutil (and
+    with it bz2, lzma and fnmatch) on every start."""
+    try:
+        columns = int(os.environ.get("COLUMNS", "0"))
+    except ValueError:
+        columns = 0
+    if columns <= 0:
+        try:
+            columns = os.get_terminal_size(sys.__stdout__.fileno()).columns
+        except (AttributeError, ValueError, OSError):
+            columns = 0
+    return columns if columns > 0 else 80
+
+
+class _HelpFormatter(argparse.HelpFormatter):
+    """argparse's formatter, as wide as argparse makes it (the terminal's
+    width less 2); argparse looks the width up through shutil for every
+    option added, this once per process."""
+
+    _width_found: int | None = None
+
+    def __init__(self, prog, indent_increment=2, max_help_position=24, width=None):
+        if width is None:
+            if _HelpFormatter._width_found is None:
+                _HelpFormatter._width_found = _terminal_width() - 2
+            width = _HelpFormatter._width_found
+        super().__init__(prog, indent_increment, max_help_position, width)
+
+
+class _ArgumentParser(argparse.ArgumentParser):
+    """An argument parser (and, through ``add_subparsers``, its commands'
+    parsers) with :class:`_HelpFormatter` unless told otherwise."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", _HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+
 def _command_word(argv: Sequence[str] | None) -> str | None:
     words = list(sys.argv[1:] if argv is None else argv)
     return next((w for w in words if not w.startswith("-")), None)
@@ -138,7 +179,7 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
     command's), and a one-line entry for the others so ``--help`` lists them."""
     import importlib
 
-    parser = argparse.ArgumentParser(prog="glslx", description="Check, link and translate legacy GLSL.")
+    parser = _ArgumentParser(prog="glslx", description="Check, link and translate legacy GLSL.")
     parser.add_argument("--version", action="version", version=f"glslx {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_check_parser(commands)
@@ -391,6 +432,7 @@ def check_inputs(inputs: list[tuple[str, bytes, str]], args: argparse.Namespace,
     options = _check_options(args, settings)
     if options_for is not None:  # the API's SourceOptions, instead of the command line's
         options["common"]["options_for"] = options_for
+    _resume_collector()  # the start-up is over: the inputs' work begins
     variants, cut = _variants(args, settings.config_for(inputs[0][0]), inputs, options["source_options"])
     if variants:
         from .checking import check_variants
@@ -441,6 +483,8 @@ def run_check(args: argparse.Namespace, out=None) -> int:
     if args.fix or args.fix_only or args.diff:
         from .checking import check_files
         from .fix.cli import apply_and_write
+
+        _resume_collector()
 
         common = _check_options(args, settings)["common"]
 
@@ -568,8 +612,39 @@ def _silence_stdout() -> None:
         pass
 
 
+#: Whether :func:`main` paused the cycle collector for the start-up.
+_COLLECTOR_PAUSED = False
+
+
+def _pause_collector() -> None:
+    """The start-up of a command (its modules, classes, tables and the code
+    table) allocates objects that live as long as the process, and the cycle
+    collector's passes over them find nothing to free: it is paused until
+    the work on the inputs begins (:func:`_resume_collector`).  Only when
+    ``main`` runs the process's own command line (the ``glslx`` script,
+    ``python -m glslx``): a caller that passes ``argv`` keeps its collector
+    as it is."""
+    global _COLLECTOR_PAUSED
+    if gc.isenabled():
+        gc.disable()
+        _COLLECTOR_PAUSED = True
+
+
+def _resume_collector() -> None:
+    """Resume the collector paused by :func:`_pause_collector` (nothing else:
+    the API's callers keep theirs as they set it), with what the start-up built
+    frozen, so that later passes do not walk it again."""
+    global _COLLECTOR_PAUSED
+    if _COLLECTOR_PAUSED:
+        _COLLECTOR_PAUSED = False
+        gc.freeze()
+        gc.enable()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     command = _command_word(argv)
+    if argv is None:  # the process's own command line: glslx is the program, not a library in it
+        _pause_collector()
     try:
         return _main(argv, command)
     except ModuleNotFoundError as error:
@@ -578,6 +653,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"glslx: error: {message}", file=sys.stderr)
         return EXIT_USAGE
+    finally:
+        _resume_collector()
 
 
 def _main(argv: Sequence[str] | None, command: str | None) -> int:
@@ -593,6 +670,8 @@ def _main(argv: Sequence[str] | None, command: str | None) -> int:
     if args.command is None:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
+    if args.command != "check" or args.watch:
+        _resume_collector()  # a plain check resumes it when its inputs' work begins
     try:
         if args.command in ("shader-test", "translate", "verify", "bench", "server"):
             return args.run(args)

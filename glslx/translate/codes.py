@@ -41,3 +41,21 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
                                       "which the translation of this file cannot change"),
     "M054": ("input-has-no-main", "no shader of a stage defines main: there is no program to translate"),
 })
+
+
+#: The translation of several configurations (:mod:`glslx.translate.configurations`).
+CONFIGURATION_CODES: dict[str, tuple[str, str]] = declare(__name__, {
+    "M050": ("configuration-edits-conflict",
+             "two configurations translate the same text differently, and the text cannot be put under #if guards"),
+    "M051": ("configuration-does-not-compile",
+             "note: a configuration does not compile before translation; the text only it makes active is left as it is"),
+    "M052": ("format-of-several-configurations",
+             "note: the merged translation of several configurations is not normalised (--format)"),
+})
+
+
+#: The translation of engine preludes (:mod:`glslx.translate.preludes`).
+PRELUDE_CODES: dict[str, tuple[str, str]] = declare(__name__, {
+    "M053": ("prelude-translates-differently",
+             "a prelude shared by several stages or configurations translates differently in each"),
+})

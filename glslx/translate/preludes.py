@@ -30,15 +30,14 @@ translation: error M053, with both stages or spans named.
 
 from __future__ import annotations
 
-from ..codes import declare
 from ..diagnostics import Diagnostic, Edit, Label, Severity
 from ..source import Span
+from .codes import PRELUDE_CODES
 from .edits import OverlappingEdits, apply_edits
 
-CODES: dict[str, tuple[str, str]] = declare(__name__, {
-    "M053": ("prelude-translates-differently",
-             "a prelude shared by several stages or configurations translates differently in each"),
-})
+#: M053, declared in :mod:`glslx.translate.codes` (gathering every code for
+#: ``glslx check`` then does not import this module).
+CODES: dict[str, tuple[str, str]] = PRELUDE_CODES
 
 __all__ = ["CODES", "manifest_entries", "merge_preludes", "prelude_edits", "split_prelude_edits",
            "translate_preludes"]

@@ -535,27 +535,32 @@ def _sampler_rows() -> list[TypeRow]:
     add(S("2D", shadow=True), 110, 300, ("GL_EXT_shadow_samplers", "es", 100, 300))
     # GL_ARB_texture_rectangle before 1.40 core
     rect = ("GL_ARB_texture_rectangle", "desktop", 110, 140)
-    add(S("2DRect"), 140, None, rect)
-    add(S("2DRect", shadow=True), 140, None, rect)
+    add(S("2DRect"), 140, None, rect, ("GL_EXT_gpu_shader4", "desktop", 110, 140))
+    add(S("2DRect", shadow=True), 140, None, rect, ("GL_EXT_gpu_shader4", "desktop", 110, 140))
     # GLSL 1.30 §4.1.7
-    add(S("Cube", shadow=True), 130, 300)
+    # GL_EXT_gpu_shader4 (desktop before 1.30): "samplerCubeShadow", the
+    # array samplers, "isampler*"/"usampler*" of 1D, 2D, 3D, Cube, 2DRect,
+    # 1DArray, 2DArray and the Buffer samplers are new sampler types.
+    gpu4 = ("GL_EXT_gpu_shader4", "desktop", 110, 130)
+    gpu4_rect = ("GL_EXT_gpu_shader4", "desktop", 110, 140)
+    add(S("Cube", shadow=True), 130, 300, gpu4)
     # GL_EXT_texture_array before 1.30: "sampler1DArray, sampler2DArray,
     # sampler1DArrayShadow, and sampler2DArrayShadow" are new sampler types.
     array = ("GL_EXT_texture_array", "desktop", 110, 130)
-    add(S("1D", arrayed=True), 130, None, array)
-    add(S("2D", arrayed=True), 130, 300, array)
-    add(S("1D", arrayed=True, shadow=True), 130, None, array)
-    add(S("2D", arrayed=True, shadow=True), 130, 300, array)
+    add(S("1D", arrayed=True), 130, None, array, gpu4)
+    add(S("2D", arrayed=True), 130, 300, array, gpu4)
+    add(S("1D", arrayed=True, shadow=True), 130, None, array, gpu4)
+    add(S("2D", arrayed=True, shadow=True), 130, 300, array, gpu4)
     for k in (_I, _U):
-        add(S("1D", k), 130, None)
-        add(S("2D", k), 130, 300)
-        add(S("3D", k), 130, 300)
-        add(S("Cube", k), 130, 300)
-        add(S("1D", k, arrayed=True), 130, None)
-        add(S("2D", k, arrayed=True), 130, 300)
-        add(S("2DRect", k), 140, None)
+        add(S("1D", k), 130, None, gpu4)
+        add(S("2D", k), 130, 300, gpu4)
+        add(S("3D", k), 130, 300, gpu4)
+        add(S("Cube", k), 130, 300, gpu4)
+        add(S("1D", k, arrayed=True), 130, None, gpu4)
+        add(S("2D", k, arrayed=True), 130, 300, gpu4)
+        add(S("2DRect", k), 140, None, gpu4_rect)
     for k in (_F, _I, _U):
-        add(S("Buffer", k), 140, 320)           # GLSL 1.40; ES 3.20
+        add(S("Buffer", k), 140, 320, gpu4_rect)  # GLSL 1.40; ES 3.20
         add(S("2DMS", k), 150, 310)             # GLSL 1.50; ES 3.10
         add(S("2DMS", k, arrayed=True), 150, 320)
         add(S("Cube", k, arrayed=True), 400, 320)
@@ -568,12 +573,17 @@ def _sampler_rows() -> list[TypeRow]:
 
 def _type_rows() -> list[TypeRow]:
     rows = [TypeRow("void", VOID, 110, 100)]
+    # GL_EXT_gpu_shader4 (desktop before 1.30): "unsigned int" and the
+    # unsigned vectors "uvec2, uvec3, uvec4" (Mesa also takes `uint`).
+    gpu4 = (("GL_EXT_gpu_shader4", "desktop", 110, 130),)
     for kind, since, es_since in ((_B, 110, 100), (_I, 110, 100), (_F, 110, 100),
                                   (_U, 130, 300), (_D, 400, None)):
-        rows.append(TypeRow(kind.value, SCALARS[kind], since, es_since))
+        ext = gpu4 if kind is _U else ()
+        rows.append(TypeRow(kind.value, SCALARS[kind], since, es_since, ext))
         for n in (2, 3, 4):
             v = vector_of(kind, n)
-            rows.append(TypeRow(str(v), v, since, es_since))
+            rows.append(TypeRow(str(v), v, since, es_since, ext))
+    rows.append(TypeRow("unsigned int", SCALARS[_U], None, None, gpu4))
     for kind, prefix, since in ((_F, "", 110), (_D, "d", 400)):
         es_since = 100 if kind is _F else None
         for n in (2, 3, 4):
@@ -617,7 +627,13 @@ def type_available(name: str, version: "Version", extensions=()) -> bool:
     since = row.es_since if version.is_es else row.since
     if since is not None and version.number >= since:
         return True
-    return type_extension(name, version) in set(extensions) if extensions else False
+    if not extensions:
+        return False
+    enabled = set(extensions)
+    profile = "es" if version.is_es else "desktop"
+    return any(ext in enabled and where == profile and version.number >= start
+               and (until is None or version.number < until)
+               for ext, where, start, until in row.extensions)
 
 
 def type_extension(name: str, version: "Version") -> Optional[str]:

@@ -244,7 +244,8 @@ def test_since_values_of_newer_functions():
     for name, first in since.items():
         before = Version(max(v for v in (110, 120, 130, 140, 150, 330, 400, 410, 420)
                              if v < first))
-        assert not is_builtin_function_name(name, before), name
+        # (GL_EXT_gpu_shader4 brings `round` to 1.10/1.20: core names only here)
+        assert not is_builtin_function_name(name, before, include_extensions=False), name
         assert is_builtin_function_name(name, Version(first)), name
 
 

@@ -1,5 +1,5 @@
-"""The built-in function registry: every row of :mod:`.functions_common` and
-:mod:`.functions_texture`, expanded once into concrete overloads and indexed
+"""The built-in function registry: every row of :mod:`.functions_common`,
+:mod:`.functions_texture` and :mod:`.functions_gpu_shader4`, expanded once into concrete overloads and indexed
 by name, so a lookup is a dict hit plus a filter on the row's columns.
 
 >>> from glslx.version import GLSL_110, ESSL_100
@@ -18,11 +18,11 @@ from typing import Iterable, Optional
 
 from ..records import record
 from ..version import Version
-from . import functions_common, functions_texture
+from . import functions_common, functions_gpu_shader4, functions_texture
 from .signatures import Availability, Builtin, FunctionSignature, Stage, as_stage, dedupe
 
 #: Every function row, in spec order (common functions first, then lookups).
-FUNCTION_ROWS: tuple[Builtin, ...] = functions_common.ROWS + functions_texture.ROWS
+FUNCTION_ROWS: tuple[Builtin, ...] = functions_common.ROWS + functions_texture.ROWS + functions_gpu_shader4.ROWS
 
 
 @record(frozen=True, slots=True)

@@ -231,6 +231,13 @@ SPECIAL = (
     # ... gl_FragDepthEXT" of type float; core as gl_FragDepth in ES 3.00.
     V("float gl_FragDepthEXT", since=None, es_since=100, es_until=300, extension="GL_EXT_frag_depth",
       legacy="window depth (GL_EXT_frag_depth)", **_F_OUT),
+    # GL_EXT_gpu_shader4 §7.1: "gl_VertexID" and "gl_InstanceID" are
+    # vertex shader inputs ("int gl_VertexID; // read-only"), and §7.2
+    # "gl_PrimitiveID" a fragment shader input, of type int.
+    V("int gl_VertexID", until=130, stages=VERTEX, extension="GL_EXT_gpu_shader4", legacy="vertex index"),
+    V("int gl_InstanceID", until=130, stages=VERTEX, extension="GL_EXT_gpu_shader4",
+      legacy="instance index"),
+    V("int gl_PrimitiveID", until=130, extension="GL_EXT_gpu_shader4", legacy="primitive index", **_F_IN),
     # GLSL 1.30+ (names a translator must know; ES 3.00 where given)
     V("int gl_VertexID", since=130, es_since=300, stages=VERTEX, legacy="vertex index"),
     V("int gl_InstanceID", since=140, es_since=300, stages=VERTEX, legacy="instance index"),

@@ -28,14 +28,15 @@ from .analysis import Analysis, FunctionInfo, Symbol, Use
 from .calls import CallChecks
 from .decls import DeclarationChecks
 from .exprs import ExpressionChecks
+from .gpu_shader4 import GpuShader4Checks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
 from .stmts import StatementChecks
 
-#: Extension behaviours that make an extension's features available.
+GPU_SHADER4 = "GL_EXT_gpu_shader4"
 
 
-class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, HelpFixes):
+class Checker(DeclarationChecks, GpuShader4Checks, ExpressionChecks, CallChecks, StatementChecks, HelpFixes):
     """State of one analysis; the check methods live in the mixins."""
 
     def __init__(self, stage: str, version: Version, source: Optional[SourceFile],
@@ -68,6 +69,8 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         self.in_for_condition = False
         self.lvalue_depth = 0
         self.braceless: Optional[ast.Stmt] = None
+        #: Declarations of GL_EXT_gpu_shader4 `varying out` fragment outputs.
+        self.varying_outs: set[ast.FullySpecifiedType] = set()
         self.analysis = Analysis(stage, version, extensions=tuple(sorted(enabled)))
         self.builtin_scope = BuiltinScope(version, stage, self.extensions)
         self.global_scope = Scope(self.builtin_scope, is_global=True)
@@ -94,6 +97,24 @@ class Checker(DeclarationChecks, ExpressionChecks, CallChecks, StatementChecks, 
         GLSL) or ``es`` (GLSL ES); ``None`` means never."""
         needed = es if self.es else desktop
         return needed is not None and self.number >= needed
+
+    @property
+    def gpu_shader4(self) -> bool:
+        """Whether GL_EXT_gpu_shader4 adds to this desktop shader below 1.30
+        (from 1.30 its integer additions are core)."""
+        return not self.es and self.number < 130 and GPU_SHADER4 in self.extensions
+
+    def integer_features(self, span: Span, what: str) -> bool:
+        """Whether the integer operators, ``u`` literals and unsigned types
+        exist here: GLSL 1.30 / ES 3.00, or GL_EXT_gpu_shader4 ("The
+        operator modulus (%) ... and the bitwise operators ... are no
+        longer reserved"; E400 under ``warn``)."""
+        if self.at_least(130, 300):
+            return True
+        if self.gpu_shader4:
+            self.extension_used(GPU_SHADER4, span, what)
+            return True
+        return False
 
     @property
     def implicit_conversions(self) -> bool:

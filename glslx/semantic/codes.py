@@ -99,6 +99,10 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "E156": ("missing-return", "a non-void function can end without returning a value (warning)"),
     "E401": ("extension-not-implemented", "glslx knows the extension's directive but does not check its additions (warning)"),
     "E400": ("extension-use-warned", "a feature of an extension under `#extension NAME : warn` is used (warning)"),
+    "E402": ("varying-out-outside-fragment", "GL_EXT_gpu_shader4 `varying out` (a fragment output) in a vertex shader"),
+    "E403": ("integer-varying-not-flat", "GL_EXT_gpu_shader4: an integer varying without the `flat` qualifier"),
+    "E404": ("interpolation-not-on-varying", "GL_EXT_gpu_shader4: `flat`/`noperspective` on a declaration that is not a varying"),
+    "E405": ("invalid-varying-out-type", "GL_EXT_gpu_shader4: a `varying out` of a type other than float, int, unsigned int or their vectors"),
     "E158": ("no-return-statement", "a non-void function has no return statement at all"),
     "E157": ("builtin-from-later-version", "a call resolves only to a built-in overload of the translation target's later version"),
     # -- constants -------------------------------------------------------

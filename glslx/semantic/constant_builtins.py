@@ -273,6 +273,8 @@ _floor, _ceil = _integral(math.floor), _integral(math.ceil)
 _folds("floor")(_float_function(_floor))
 _folds("ceil")(_float_function(_ceil))
 _folds("trunc")(_float_function(_integral(math.trunc)))
+# GL_EXT_gpu_shader4 §8.3: "truncate" is GLSL 1.30's trunc under its older name.
+_folds("truncate")(_float_function(_integral(math.trunc)))
 _folds("round")(_float_function(_integral(_round_half_away)))
 _folds("roundEven")(_float_function(_integral(_round_half_even)))
 _folds("fract")(_float_function(lambda x: x - _floor(x)))

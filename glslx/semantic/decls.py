@@ -277,6 +277,8 @@ class DeclarationChecks:
                 self.error("E020", q.span, "layout qualifiers need GLSL 1.40 or ES 3.00",
                            help="remove the layout qualifier")
         storage = [w for w in words if w in STORAGE_WORDS]
+        if storage == ["varying", "out"] and self.gpu_shader4 and where == "global":
+            storage = ["out"]  # GL_EXT_gpu_shader4 `varying out` (see varying_out_words)
         if len(storage) > 1 and where != "parameter":
             span = full.qualifiers[words.index(storage[1])].span
             self.error("E040", span, f"`{storage[0]}` and `{storage[1]}` cannot be combined",
@@ -288,8 +290,11 @@ class DeclarationChecks:
                 # them in 1.10 and 1.20 through ARB_ES2_compatibility.
                 pass
             elif word in INTERPOLATION_WORDS and not self.at_least(130, 300):
-                self.error("E020", span, f"`{word}` needs GLSL 1.30",
-                           help="remove the interpolation qualifier")
+                if self.gpu_shader4 and word in ("flat", "noperspective"):
+                    self.extension_used("GL_EXT_gpu_shader4", span, f"`{word}`")
+                else:
+                    self.error("E020", span, f"`{word}` needs GLSL 1.30",
+                               help="remove the interpolation qualifier")
             elif word in ("buffer", "shared") and not self.at_least(430, 310):
                 self.error("E020", span, f"`{word}` is not a storage qualifier in GLSL {self.version}",
                            help="remove the qualifier")
@@ -302,6 +307,7 @@ class DeclarationChecks:
         is_global = self.scope.is_global
         full = decl.type
         words = self.check_qualifier_words(full, where="global" if is_global else "local")
+        words = self.varying_out_words(full, words, is_global)
         base = self.resolve_type(full.specifier)
         self.check_precision_target(full, base)
         storage = next((w for w in words if w in STORAGE_WORDS), None) if words else None
@@ -324,7 +330,8 @@ class DeclarationChecks:
     def check_storage(self, full: ast.FullySpecifiedType, words: tuple[str, ...], storage: Optional[str],
                       is_global: bool, base: Type) -> None:
         span = full.span
-        if storage in ("in", "out", "inout") and not self.at_least(130, 300):
+        if storage in ("in", "out", "inout") and not self.at_least(130, 300) \
+                and full not in self.varying_outs:
             # 1.10 §4.3: the storage qualifiers are const, attribute, uniform
             # and varying; in/out/inout qualify function parameters only.
             help, fix = self.storage_word_help(full, storage, base, is_global)
@@ -352,6 +359,8 @@ class DeclarationChecks:
             self.error("E038", span, "`invariant` can only qualify varyings and shader outputs",
                        help="remove `invariant`, or apply it to a varying")
         if base.is_error:
+            return
+        if self.gpu_shader4 and self.gpu_shader4_storage(full, words, storage, base):
             return
         if storage == "attribute":
             # 1.10 §4.3.3: "The attribute qualifier can be used only with the

@@ -97,7 +97,7 @@ class ExpressionChecks:
 
     def expr_IntLiteral(self, node: ast.IntLiteral) -> Type:
         t = UINT if node.unsigned else INT
-        if node.unsigned and not self.at_least(130, 300):
+        if node.unsigned and not self.integer_features(node.span, "the `u` literal suffix"):
             self.error("E008", node.span, "unsigned literals need GLSL 1.30",
                        help="remove the `u` suffix")
             return ERROR_TYPE
@@ -186,8 +186,12 @@ class ExpressionChecks:
     def reserved_operator(self, op: str, span: Span) -> bool:
         """1.10 §5.1 (1.20 §5.1, ES 1.00 §5.1): "The operator modulus (%) is
         reserved for future use", likewise the bit-wise operators ``~ << >>
-        & | ^``; GLSL 1.30 / ES 3.00 define them."""
-        if self.at_least(130, 300):
+        & | ^``; GLSL 1.30 / ES 3.00 define them, and so does
+        GL_EXT_gpu_shader4 (§5.9: "The operator modulus (%) is not reserved
+        anymore"; "The bitwise operators and (&), exclusive-or (^),
+        inclusive-or (|) and not (~) ... and the shift operators (<<) and
+        (>>) ... operate on signed or unsigned integer scalars or vectors")."""
+        if self.integer_features(span, f"operator `{op}`"):
             return False
         self.error("E100", span, f"operator `{op}` is reserved in GLSL {self.version}",
                    help="use mod() for `%`; bit operations need GLSL 1.30" if "%" in op

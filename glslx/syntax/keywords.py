@@ -69,7 +69,26 @@ _EXTENSION_TYPES = {
     "GL_OES_EGL_image_external_essl3": "samplerExternalOES",
     "GL_EXT_shadow_samplers": "sampler2DShadow",
     "GL_EXT_texture_array": "sampler1DArray sampler2DArray sampler1DArrayShadow sampler2DArrayShadow",
+    # GL_EXT_gpu_shader4 §4.1: "unsigned int" (``unsigned`` joins the next
+    # ``int``; see UNSIGNED), the unsigned vectors and the new samplers.
+    "GL_EXT_gpu_shader4": (
+        "uint uvec2 uvec3 uvec4 samplerCubeShadow sampler1DArray sampler2DArray sampler1DArrayShadow "
+        "sampler2DArrayShadow sampler2DRect sampler2DRectShadow samplerBuffer isampler1D isampler2D "
+        "isampler3D isamplerCube isampler2DRect isampler1DArray isampler2DArray isamplerBuffer usampler1D "
+        "usampler2D usampler3D usamplerCube usampler2DRect usampler1DArray usampler2DArray usamplerBuffer"
+    ),
 }
+
+#: Extensions that turn words into qualifiers of the legacy languages.
+#: GL_EXT_gpu_shader4 §4.3.6 (Interpolation): "flat", "noperspective" and
+#: "centroid" qualify varyings.
+_EXTENSION_QUALIFIERS = {"GL_EXT_gpu_shader4": "flat noperspective centroid"}
+
+#: The table entry of ``unsigned`` where GL_EXT_gpu_shader4 makes
+#: ``unsigned int`` a type: the lexer joins ``unsigned`` and the ``int``
+#: after it into one BUILTIN_TYPE token ``unsigned int`` (so the grammar
+#: needs no new rule); ``unsigned`` before anything else stays reserved.
+UNSIGNED = "UNSIGNED"
 
 def extension_of_type_word(word: str) -> str | None:
     """The extension that makes the reserved ``word`` a type (``sampler2DRect``
@@ -128,6 +147,53 @@ _MODERN_RESERVED = (
 _ES_AS_DESKTOP = {300: 330, 310: 430, 320: 450}
 
 
+class _Joined:
+    """A match-like record of ``unsigned int`` joined into one word."""
+
+    __slots__ = ("lastgroup", "_text", "_span")
+
+    def __init__(self, kind: str, text: str, span: tuple[int, int]):
+        self.lastgroup, self._text, self._span = kind, text, span
+
+    def group(self) -> str:
+        return self._text
+
+    def span(self) -> tuple[int, int]:
+        return self._span
+
+    def start(self) -> int:
+        return self._span[0]
+
+
+def join_unsigned(matches, ignore, identifier: str = "IDENTIFIER"):
+    """Lexer matches with each ``unsigned`` + ``int`` (comments and spaces
+    between them allowed) joined into one IDENTIFIER match ``unsigned int``
+    spanning both words; used while the keyword table maps ``unsigned`` to
+    :data:`UNSIGNED`.  An ``unsigned`` before anything else passes through
+    unchanged (and stays a reserved word)."""
+    pending = None
+    skipped = []
+    for m in matches:
+        if pending is not None:
+            if m.lastgroup in ignore:
+                skipped.append(m)
+                continue
+            if m.lastgroup == identifier and m.group() == "int":
+                yield _Joined(identifier, "unsigned int", (pending.span()[0], m.span()[1]))
+                pending, skipped = None, []
+                continue
+            yield pending
+            yield from skipped
+            pending, skipped = None, []
+        if m.lastgroup == identifier and m.group() == "unsigned":
+            pending = m
+            continue
+        yield m
+    if pending is not None:
+        yield pending
+        yield from skipped
+
+
 def _add(table: dict[str, str], words: str, kind: str) -> None:
     for word in words.split():
         table[word] = kind
@@ -177,5 +243,12 @@ def keyword_table(version: Version, extensions: frozenset[str] = frozenset()) ->
             for word in words.split():
                 if table.get(word) == RESERVED or word not in table:
                     table[word] = "BUILTIN_TYPE"
+        for word in _EXTENSION_QUALIFIERS.get(extension, "").split():
+            if table.get(word) == RESERVED or word not in table:
+                table[word] = "QUALIFIER"
+    if "GL_EXT_gpu_shader4" in extensions and version.is_desktop and version.number < 130 \
+            and table.get("unsigned") == RESERVED:
+        table["unsigned"] = UNSIGNED
+        table["unsigned int"] = "BUILTIN_TYPE"
     table.update(_CONTROL)
     return table

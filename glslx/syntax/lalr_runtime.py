@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import re
 
-from .keywords import RESERVED
+from .keywords import RESERVED, UNSIGNED, join_unsigned
 
 END = "$END"
 
@@ -312,7 +312,10 @@ def run(tables: Tables, callbacks, text: str, session):
     last = None  # the token $END takes its position from (lark's rule)
     last_lexed = None
 
-    for m in lexer.scan(text):
+    matches = lexer.scan(text)
+    if words.get("unsigned") == UNSIGNED:
+        matches = join_unsigned(matches, ignore)
+    for m in matches:
         kind = m.lastgroup
         if kind in ignore:
             continue
@@ -328,7 +331,7 @@ def run(tables: Tables, callbacks, text: str, session):
         if kind == identifier:
             word = words.get(value)
             if word is not None:
-                if word is RESERVED:
+                if word is RESERVED or word is UNSIGNED:
                     session.reserved_word(value, start, pos)
                 else:
                     kind = word

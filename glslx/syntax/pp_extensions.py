@@ -41,10 +41,7 @@ KNOWN_EXTENSIONS: dict[str, tuple[bool, bool]] = {
 #: Extensions whose directive and macro glslx knows but whose language
 #: additions it does not check: a shader using them gets false errors, and
 #: E401 says so at the directive.
-FEATURES_NOT_IMPLEMENTED = {
-    "GL_EXT_gpu_shader4": "`unsigned int`, `flat`/`noperspective varying`, `varying out`, integer "
-                          "operators, samplers and built-ins",
-}
+FEATURES_NOT_IMPLEMENTED: dict[str, str] = {}
 
 
 def is_supported(name: str, version: Version) -> bool:

@@ -14,11 +14,39 @@ import os
 from ..records import record
 from ..resources import grammar_bytes
 from ..source import Span
-from .keywords import RESERVED
+from .keywords import RESERVED, UNSIGNED
 from .lalr_runtime import END
 from .parser import _CLOSE, _LOCK, _OPEN, MAX_NESTING, MAX_TOKENS, ParseResult, _Abort, _new_session, _Session
 from .preprocessed import Preprocessed
 from .to_ast import AstBuilder
+
+
+def _join_unsigned(stream):
+    """lark tokens with ``unsigned`` + ``int`` joined into one ``unsigned
+    int`` word (:func:`glslx.syntax.keywords.join_unsigned` for the runtime)."""
+    pending = None
+    for token in stream:
+        if pending is not None:
+            if token.type == "IDENTIFIER" and token.value == "int":
+                yield _joined(pending, token)
+                pending = None
+                continue
+            yield pending
+            pending = None
+        if token.type == "IDENTIFIER" and token.value == "unsigned":
+            pending = token
+            continue
+        yield token
+    if pending is not None:
+        yield pending
+
+
+def _joined(first, last):
+    from lark import Token
+
+    return Token("IDENTIFIER", "unsigned int", start_pos=first.start_pos, line=first.line,
+                 column=first.column, end_line=last.end_line, end_column=last.end_column,
+                 end_pos=last.end_pos)
 
 
 class _PostLexer:
@@ -33,12 +61,14 @@ class _PostLexer:
     def process(self, stream):
         session = self.session
         table = session.table
+        if table.get("unsigned") == UNSIGNED:
+            stream = _join_unsigned(stream)
         for token in stream:
             kind = token.type
             if kind == "IDENTIFIER":
                 word = table.get(token.value)
                 if word is not None:
-                    if word is RESERVED:
+                    if word is RESERVED or word is UNSIGNED:
                         session.reserved_word(token.value, token.start_pos, token.end_pos)
                     else:
                         token.type = word

@@ -62,6 +62,7 @@ from ..ast.nodes import (
 from ..diagnostics import DiagnosticSink
 from ..source import Span
 from ..version import Version
+from .pp_extensions import enabled_extensions
 from .preprocessed import Preprocessed
 
 # glslx.ast.printer.PRECEDENCE, imported on the first parse (the printer is not
@@ -135,6 +136,9 @@ class AstBuilder:
         self.pp = pp
         self.sink = sink
         self.version = pp.version
+        # GL_EXT_gpu_shader4 §3.6: "unsigned integer constants ... a u or U
+        # suffix"; the checker reports their use under `warn` (E400).
+        self.unsigned_literals = "GL_EXT_gpu_shader4" in enabled_extensions(pp.extensions, pp.version)
         self._paren_sequences = set()
         pieces = pp.pieces
         identity = len(pieces) == 1 and pieces[0].expansion is None and pieces[0].out_start == pieces[0].orig_start == 0
@@ -484,7 +488,8 @@ class AstBuilder:
         unsigned = text[-1] in "uU"
         digits = text[:-1] if unsigned else text
         version = self.version
-        if unsigned and (version.number < 300 if version.is_es else version.number < 130):
+        if unsigned and (version.number < 300 if version.is_es else version.number < 130) \
+                and not self.unsigned_literals:
             self.sink.error("S004", span, f"unsigned integer literals need GLSL 1.30 or ES 3.00, not {version}")
         if digits[:2] in ("0x", "0X"):
             value = int(digits[2:], 16)

@@ -32,7 +32,7 @@ VERSIONS = ("1.00", "1.10", "1.20")
 STAGES = ("vertex", "fragment")
 #: Suites whose lists are longer than 1 % of their tests: the extension is
 #: only partly implemented (the list says what is missing).
-PARTIAL = {"ext_gpu_shader4"}
+PARTIAL: set[str] = set()
 
 
 def applies(test) -> bool:

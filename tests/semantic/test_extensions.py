@@ -159,7 +159,14 @@ def test_warn_on_an_extension_type_and_variable():
     assert _warnings(text).count("E400") == 3
 
 
-def test_an_extension_whose_additions_are_not_checked_is_said_at_its_directive():
-    text = "#extension GL_EXT_gpu_shader4 : require\nvoid main() { gl_Position = vec4(0.0); }\n"
+def test_an_extension_whose_additions_are_not_checked_is_said_at_its_directive(monkeypatch):
+    # Every known extension is checked now; the mechanism stays for the next one.
+    from glslx.semantic import checker
+    from glslx.syntax import pp_extensions
+
+    text = "#extension GL_ARB_draw_buffers : require\nvoid main() { gl_Position = vec4(0.0); }\n"
+    assert "E401" not in _warnings(text, "vertex")
+    monkeypatch.setattr(checker, "FEATURES_NOT_IMPLEMENTED", {"GL_ARB_draw_buffers": "everything"})
     assert "E401" in _warnings(text, "vertex")
     assert "E401" not in _warnings(text.replace("require", "disable"), "vertex")
+    assert pp_extensions.FEATURES_NOT_IMPLEMENTED == {}

@@ -270,6 +270,9 @@ MODERN = (
     T("gvec4 textureOffset(gsampler2DArray, vec3, ivec2, float)", **_EB),
     T("float textureOffset(sampler1DArrayShadow, vec3, int)", **_N),
     T("float textureOffset(sampler1DArrayShadow, vec3, int, float)", **_NB),
+    # the array shadow form arrived later (glslang: "TextureOffset does not
+    # support sampler2DArrayShadow : version <= 420")
+    T("float textureOffset(sampler2DArrayShadow, vec4, ivec2)", since=430),
     T("gvec4 textureOffset(gsampler2DRect, vec2, ivec2)", **_R),
     T("float textureOffset(sampler2DRectShadow, vec3, ivec2)", **_R),
     # texelFetch / texelFetchOffset
@@ -303,6 +306,11 @@ MODERN = (
     T("float textureProjOffset(sampler1DShadow, vec4, int, float)", **_NB),
     T("float textureProjOffset(sampler2DShadow, vec4, ivec2)", **_E),
     T("float textureProjOffset(sampler2DShadow, vec4, ivec2, float)", **_EB),
+    # GLSL 1.40 §8.7: the rectangle forms ("gvec4 textureProjOffset
+    # (gsampler2DRect sampler, vec3 P, ivec2 offset)", vec4 P, and the shadow one)
+    T("gvec4 textureProjOffset(gsampler2DRect, vec3, ivec2)", **_R),
+    T("gvec4 textureProjOffset(gsampler2DRect, vec4, ivec2)", **_R),
+    T("float textureProjOffset(sampler2DRectShadow, vec4, ivec2)", **_R),
     # textureLodOffset
     T("gvec4 textureLodOffset(gsampler1D, float, float, int)", **_N),
     T("gvec4 textureLodOffset(gsampler2D, vec2, float, ivec2)", **_E),
@@ -371,6 +379,9 @@ MODERN = (
     T("gvec4 textureProjGradOffset(gsampler3D, vec4, vec3, vec3, ivec3)", **_E),
     T("float textureProjGradOffset(sampler1DShadow, vec4, float, float, int)", **_N),
     T("float textureProjGradOffset(sampler2DShadow, vec4, vec2, vec2, ivec2)", **_E),
+    T("gvec4 textureProjGradOffset(gsampler2DRect, vec3, vec2, vec2, ivec2)", **_R),
+    T("gvec4 textureProjGradOffset(gsampler2DRect, vec4, vec2, vec2, ivec2)", **_R),
+    T("float textureProjGradOffset(sampler2DRectShadow, vec4, vec2, vec2, ivec2)", **_R),
     # textureSize
     T("int textureSize(gsampler1D, int)", **_N),
     T("ivec2 textureSize(gsampler2D, int)", **_E),

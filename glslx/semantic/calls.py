@@ -13,7 +13,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from ..ast import nodes as ast
-from ..types import ERROR_TYPE, ArrayType, StructType, Type
+from ..types import ERROR_TYPE, ArrayType, ScalarKind, StructType, Type
 from .exprs import _describe
 
 _MAX_LISTED = 6
@@ -107,7 +107,24 @@ class CallChecks:
             if self.function is not None:
                 self.function.builtin_calls.add(name)
             self.builtin_constant_call(node, target, return_type)
+            if name.endswith("Offset") and "Gather" not in name:
+                self.texel_offset(node, target)
         return return_type
+
+    def texel_offset(self, node: ast.Call, target) -> None:
+        """GL_EXT_gpu_shader4 §8.7: the lookups "...Offset" take "a constant
+        integer vector used to offset the texel locations"; GLSL 1.30 §8.7:
+        "The offset value must be a constant expression."  The offset is the
+        last integer parameter (a bias may follow it)."""
+        params = getattr(target, "params", ())
+        index = max((i for i, p in enumerate(params) if p.type.base in (ScalarKind.INT,)), default=None)
+        if index is None or index < 2 or index >= len(node.arguments):
+            return
+        argument = node.arguments[index]
+        if argument not in self.constant_nodes:
+            self.error("E406", argument.span, f"the offset of `{target.name}` must be a constant expression",
+                       help="write the offset as a constant, e.g. `ivec2(1, 0)`; sample at `coord + delta` "
+                            "for a varying offset")
 
     def later_builtin_overload(self, node: ast.Call, name: str, candidates: list, args: tuple) -> list:
         """The built-in overload of the later version (the translation

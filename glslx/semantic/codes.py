@@ -103,6 +103,7 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "E403": ("integer-varying-not-flat", "GL_EXT_gpu_shader4: an integer varying without the `flat` qualifier"),
     "E404": ("interpolation-not-on-varying", "GL_EXT_gpu_shader4: `flat`/`noperspective` on a declaration that is not a varying"),
     "E405": ("invalid-varying-out-type", "GL_EXT_gpu_shader4: a `varying out` of a type other than float, int, unsigned int or their vectors"),
+    "E406": ("texel-offset-not-constant", "the offset argument of a `...Offset` texture lookup is not a constant expression"),
     "E158": ("no-return-statement", "a non-void function has no return statement at all"),
     "E157": ("builtin-from-later-version", "a call resolves only to a built-in overload of the translation target's later version"),
     # -- constants -------------------------------------------------------

@@ -14,6 +14,7 @@ from .rewrite.extensions import drop_core_extensions
 from .rewrite.frag_outputs import frag_outputs
 from .rewrite.ftransform import ftransform
 from .rewrite.global_initializers import global_initializers
+from .rewrite.gpu_shader4 import gpu_shader4
 from .rewrite.implicit_arrays import implicit_array_sizes
 from .rewrite.precision import precision_defaults
 from .rewrite.texture_calls import register_renames, texture_calls
@@ -38,6 +39,7 @@ PIPELINE = (
     register_renames,
     textures_1d,
     texture_calls,
+    gpu_shader4,
     remove_redeclarations,
     builtin_attributes,
     attribute_to_in,

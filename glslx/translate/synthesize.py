@@ -67,8 +67,15 @@ def vertex_for(fragments: list) -> str:
         indices = set(range(8))
     body = ["    gl_Position = ftransform();"]
     head = []
-    for name, type_ in _user_varyings_read(fragments):
-        head.append(f"// `{name}`: no vertex stage wrote it (undefined in the original): zero\nvarying {type_} {name};\n")
+    extensions = set()
+    for name, type_, interpolation in _user_varyings_read(fragments):
+        # GL_EXT_gpu_shader4 varyings keep their interpolation qualifier
+        # (an integer one must be `flat` in both stages)
+        qualifiers = "".join(f"{w} " for w in interpolation)
+        if qualifiers or type_.is_integer_based:
+            extensions.add("GL_EXT_gpu_shader4")
+        head.append(f"// `{name}`: no vertex stage wrote it (undefined in the original): zero\n"
+                    f"{qualifiers}varying {type_} {name};\n")
         zero = "0" if type_.is_integer_based else "0.0"
         body.append(f"    {name} = {type_}({zero});")
     if "gl_Color" in reads:
@@ -79,18 +86,21 @@ def vertex_for(fragments: list) -> str:
         body.append(f"    gl_TexCoord[{i}] = gl_TextureMatrix[{i}] * gl_MultiTexCoord{i};")
     if "gl_FogFragCoord" in reads:
         body.append("    gl_FogFragCoord = abs((gl_ModelViewMatrix * gl_Vertex).z);")
+    directives = "".join(f"#extension {e} : enable\n" for e in sorted(extensions))
     return ("// Generated: the fixed-function vertex processing the fragment stage reads.\n"
-            "#version 110\n\n" + "".join(head) + "void main()\n{\n" + "\n".join(body) + "\n}\n")
+            "#version 110\n" + directives + "\n" + "".join(head) + "void main()\n{\n" + "\n".join(body) + "\n}\n")
 
 
 def _user_varyings_read(fragments: list) -> list:
-    """(name, type) of each non-array user varying a fragment shader reads."""
+    """(name, type, interpolation qualifiers) of each non-array user varying
+    a fragment shader reads."""
     found = {}
     for front in fragments:
         for symbol in front.analysis.user_globals("varying"):
             if any(use.is_read for use in symbol.uses) and "[" not in str(symbol.type):
-                found.setdefault(symbol.name, symbol.type)
-    return sorted(found.items())
+                interpolation = tuple(w for w in symbol.qualifiers if w in ("flat", "noperspective"))
+                found.setdefault(symbol.name, (symbol.type, interpolation))
+    return sorted((name, t, interp) for name, (t, interp) in found.items())
 
 
 def fragment_for(vertices: list) -> str:

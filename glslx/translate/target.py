@@ -38,6 +38,16 @@ class Target:
     #: 1D array textures (GLSL 1.30 §4.1.7 ``sampler1DArray``); ES 3.00 has
     #: only ``sampler2DArray`` (§4.1.7).
     HAS_TEXTURE_1D_ARRAY = True
+    #: Buffer textures (GLSL 1.40 §4.1.7 ``samplerBuffer``); ES 3.00 has none.
+    HAS_TEXTURE_BUFFER = True
+    #: The ``noperspective`` qualifier (GLSL 1.30 §4.3.9); ES 3.00 reserves it.
+    HAS_NOPERSPECTIVE = True
+    #: ``gl_PrimitiveID`` as a fragment input (GLSL 1.50 §7.1); ES 3.00 lacks it.
+    HAS_FRAGMENT_PRIMITIVE_ID = True
+    #: glBindFragDataLocation binds an output without a layout location
+    #: (GLSL 1.30 §4.3.6); ES 3.00 has no such call and wants a location on
+    #: each of several outputs (§4.3.8.2).
+    BINDS_FRAG_DATA_LOCATION = True
     #: An external-image sampler (``samplerExternalOES``) through an
     #: extension the target has: ES 3.00 with GL_OES_EGL_image_external_essl3;
     #: desktop GLSL has none.
@@ -148,6 +158,10 @@ class Essl300(Target):
     HAS_TEXTURE_1D = False
     HAS_TEXTURE_RECT = False
     HAS_TEXTURE_1D_ARRAY = False
+    HAS_TEXTURE_BUFFER = False
+    HAS_NOPERSPECTIVE = False
+    HAS_FRAGMENT_PRIMITIVE_ID = False
+    BINDS_FRAG_DATA_LOCATION = False
     EXTERNAL_IMAGE_EXTENSION = "GL_OES_EGL_image_external_essl3"
     HAS_LINE_CONTINUATION = True
     IMPLICIT_CONVERSIONS = False

@@ -293,3 +293,15 @@ def test_user_functions_named_like_the_additions_stay_user_functions_without_it(
                   "vec4 texelFetch2D(vec2 p) { return vec4(p, 0.0, 1.0); }\n"
                   "void main() { gl_FragColor = texelFetch2D(vec2(round(0.4), truncate(0.2))); }\n")
     assert errors(text) == []
+
+
+def test_a_lookup_offset_must_be_constant():
+    # §8.7: "a constant integer vector used to offset the texel locations";
+    # GLSL 1.30 §8.7: "The offset value must be a constant expression."
+    assert "E406" in errors(ON + frag("uniform sampler2D s; uniform ivec2 o;", "vec4 a = texture2DOffset(s, vec2(0.5), o);"))
+    assert "E406" in errors(ON + frag("uniform sampler1DShadow s; uniform int o;",
+                                      "vec4 a = shadow1DOffset(s, vec3(0.5), o, 1.0);"))
+    assert errors(ON + frag("uniform sampler2D s; const ivec2 o = ivec2(1, -1);",
+                            "vec4 a = texture2DOffset(s, vec2(0.5), o, 1.0) + texelFetch2DOffset(s, ivec2(0), 0, o);")) == []
+    assert "E406" in errors("#version 130\nuniform sampler2D s; uniform ivec2 o; out vec4 c;\n"
+                            "void main() { c = textureOffset(s, vec2(0.5), o); }\n")

@@ -110,7 +110,8 @@ def attribute_to_in(stage: StageContext, program: ProgramContext) -> None:
             continue
         # one declaration per name, so that each gets its own location
         words = " ".join("in" if w == "attribute" else w for w in decl.type.words)
-        kind = stage.slice(decl.type.specifier.span)
+        # (GL_EXT_gpu_shader4's `unsigned int` is spelled `uint` in the target)
+        kind = "uint" if decl.type.specifier.name == "unsigned int" else stage.slice(decl.type.specifier.span)
         parts = []
         for declarator in decl.declarators:
             name = renamed.get(declarator.name, declarator.name)

@@ -24,7 +24,7 @@ CORE_SINCE: dict[str, tuple[int | None, int | None]] = {
     "GL_ARB_draw_buffers": (110, 300),
     "GL_ARB_shader_texture_lod": (130, 300),
     "GL_EXT_texture_array": (130, 300),
-    "GL_EXT_gpu_shader4": (130, None),
+    "GL_EXT_gpu_shader4": (130, 300),
     "GL_ARB_explicit_attrib_location": (330, 300),
     "GL_ARB_uniform_buffer_object": (140, 300),
     "GL_ARB_draw_instanced": (140, 300),

@@ -30,6 +30,9 @@ def precision_defaults(stage: StageContext, program: ProgramContext) -> None:
         # must agree (GLSL ES 3.00 §4.5.3)
         stage.declare("precision highp int;", "precision")
     words = set(re.findall(r"\w+", stage.text))
+    if program.textures_1d_as_2d:  # a 1D sampler becomes its 2D one (textures_1d)
+        from .textures_1d import SAMPLERS
+        words |= {SAMPLERS[w] for w in words & set(SAMPLERS)}
     for sampler in _NO_DEFAULT:
         if sampler in words:
             stage.declare(f"precision highp {sampler};", "precision")

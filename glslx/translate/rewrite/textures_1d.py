@@ -38,14 +38,17 @@ from ..context import ProgramContext, StageContext
 from ..manifest import InterfaceEntry
 from .texture_calls import LEGACY, modern_name
 
-SAMPLERS = {"sampler1D": "sampler2D", "sampler1DShadow": "sampler2DShadow"}
+SAMPLERS = {"sampler1D": "sampler2D", "sampler1DShadow": "sampler2DShadow",
+            # GL_EXT_gpu_shader4's integer 1D samplers, as the float one
+            "isampler1D": "isampler2D", "usampler1D": "usampler2D"}
 TEXTURE_NOTE = "2D, height 1"
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?(?:\*/|$)", re.S)
 
 
 def is_1d_lookup(name: str) -> bool:
     m = LEGACY.match(name)
-    return m is not None and m.group(2) == "1D"
+    # GL_EXT_gpu_shader4's Offset forms take a 1D offset: no 2D helper (M004)
+    return m is not None and m.group(2) == "1D" and m.group(5) is None
 
 
 def _coordinate(shadow: bool, proj: bool, kind: str) -> str:

@@ -19,6 +19,7 @@ from __future__ import annotations
 from ...ast import nodes as ast
 from ..context import ProgramContext, StageContext
 from ..manifest import InterfaceEntry
+from .gpu_shader4 import is_varying_out
 
 
 def varying_to_in_out(stage: StageContext, program: ProgramContext) -> None:
@@ -34,6 +35,8 @@ def varying_to_in_out(stage: StageContext, program: ProgramContext) -> None:
     for decl in stage.unit.declarations:
         if not isinstance(decl, ast.VariableDeclaration) or "varying" not in decl.type.words:
             continue
+        if is_varying_out(decl, stage.stage):
+            continue  # a GL_EXT_gpu_shader4 fragment output: see gpu_shader4
         if any(d.name.startswith("gl_") for d in decl.declarators):
             continue  # a redeclared built-in: see builtin_varyings
         for q in decl.type.qualifiers:

@@ -34,3 +34,15 @@ def test_the_interpreter_runs_the_original(path):
 def test_gl_runs_the_330_translation(path):
     outcome = run_on_gl(path, target="330 core")
     assert outcome.result == "pass", outcome.reason
+
+
+def test_a_hexadecimal_uniform_word_is_one_number():
+    # piglit's shader_runner reads `uniform uint value 0x12345678` as one
+    # number (strtoul); it was read as 0 and 12345678, and a test comparing
+    # two such uniforms passed whatever the shader computed.
+    from glslx.shader_test.commands import numbers, parse_uniform_values
+
+    assert numbers("0x12345678") == [0x12345678]
+    assert numbers("(0xff, -0x10, 2.5)") == [255.0, -16.0, 2.5]
+    assert parse_uniform_values("uint", ["0x1e6a2c48"]) == [0x1e6a2c48]
+    assert parse_uniform_values("int", ["0xffffffff"]) == [0xFFFFFFFF]

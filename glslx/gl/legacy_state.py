@@ -113,9 +113,11 @@ def write_uniform(program, name: str, values) -> bool:
         current = np.asarray(_current(uniform), dtype=np.float64).reshape(-1)
         if current.size == needed:
             data[values.size:] = current[values.size:]
-    dtype = {"f": np.float32, "i": np.int32, "u": np.uint32, "d": np.float64}.get(kind, np.float32)
+    # moderngl spells GL_UNSIGNED_INT "I"
+    dtype = {"f": np.float32, "i": np.int32, "u": np.uint32, "I": np.uint32, "d": np.float64}.get(kind, np.float32)
     if dtype in (np.int32, np.uint32):
-        data = np.trunc(data)
+        # 32-bit wrap, as piglit's shader_runner stores 0xffffffff in an int
+        data = np.trunc(data).astype(np.int64)
     uniform.write(data.astype(dtype).tobytes())
     return True
 

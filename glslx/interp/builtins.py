@@ -151,7 +151,7 @@ def _round(x):
 
 _register_float({
     "abs": np.abs, "sign": _sign, "floor": np.floor, "ceil": np.ceil, "fract": _fract,
-    "trunc": np.trunc, "round": _round, "roundEven": _round_even,
+    "trunc": np.trunc, "truncate": np.trunc, "round": _round, "roundEven": _round_even,
     "mod": _mod, "min": _min, "max": _max, "clamp": _clamp, "mix": _mix,
     "step": _step, "smoothstep": _smoothstep,
     "isnan": np.isnan, "isinf": np.isinf,

@@ -382,7 +382,12 @@ def _write(program, fb, state, fctx, n, pid, z, covered, early):
     width, size = fb.width, fb.width * fb.height
     out = fctx.globals
     writes_depth = "gl_FragDepth" in program.fragment_written
-    if "gl_FragColor" in program.fragment_written or "gl_FragData" not in out:
+    user = getattr(program, "fragment_outputs", ())
+    if len(user) == 1 and not {"gl_FragColor", "gl_FragData"} & program.fragment_written and user[0] in out:
+        color = np.asarray(out[user[0]], float)
+        if color.ndim != 2 or color.shape[1] != 4:
+            color = None  # not a vec4 colour: left black, as before
+    elif "gl_FragColor" in program.fragment_written or "gl_FragData" not in out:
         color = out.get("gl_FragColor")
     else:
         color = np.asarray(out["gl_FragData"])[:, 0]

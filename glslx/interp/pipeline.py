@@ -154,6 +154,9 @@ class LinkedProgram:
             self.fragment_reads |= {s.name for s in fe.analysis.symbols
                                     if s.is_global and (s.storage == "varying" or s.kind == "builtin")}
             self.fragment_written |= fe.analysis.builtins_written
+        #: user fragment outputs (GL_EXT_gpu_shader4 `varying out`, GLSL 1.30
+        #: `out`): with exactly one, it is draw buffer 0's colour
+        self.fragment_outputs = [s.name for fe in self.fragment_shaders for s in fe.analysis.user_globals("out")]
         self.vertex_attribute_names = set()
         for fe in self.vertex_shaders:
             self.vertex_attribute_names |= {s.name for s in fe.analysis.attributes}

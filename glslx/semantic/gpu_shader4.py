@@ -56,6 +56,12 @@ class GpuShader4Checks:
         declares; records ``full`` in ``varying_outs``.  Other stages get
         E402 and keep the words (a geometry stage may give them a meaning of
         its own)."""
+        if self.gpu_shader4 and is_global and self.stage == "fragment" and "out" in words \
+                and "varying" not in words:
+            # a plain global `out`, which Mesa takes as `varying out` under
+            # the extension (piglit's execution test open-coded-bitfieldReverse)
+            self.varying_outs.add(full)
+            return words
         if not (self.gpu_shader4 and is_global and "varying" in words and "out" in words):
             return words
         span = full.span

@@ -17,7 +17,8 @@ import numpy as np
 
 from ..render.uniforms import uniform_path  # noqa: F401 (re-exported: the `uniform` command names)
 
-_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:inf|nan)\b|0x[0-9a-fA-F]+")
+# hexadecimal first: else "0x12" reads as the numbers 0 and 12
+_NUMBER = re.compile(r"[-+]?0[xX][0-9a-fA-F]+|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:inf|nan)\b")
 
 #: Limits this implementation reports for ``GL_MAX_*`` requirements.
 LIMITS = {
@@ -34,13 +35,14 @@ def numbers(text: str) -> list[float]:
     """Every number in ``text`` (parentheses and commas are separators)."""
     out = []
     for match in _NUMBER.findall(text):
-        out.append(float(int(match, 16)) if match.lower().startswith("0x") else float(match))
+        out.append(float(int(match, 16)) if "x" in match.lower() else float(match))
     return out
 
 
 #: Extensions whose programs both back ends run: the interpreter executes
 #: their lookups, the GL back end their translation onto core features.
-RUNS_EXTENSIONS = frozenset({"GL_ARB_texture_rectangle", "GL_ARB_shader_texture_lod", "GL_EXT_texture_array"})
+RUNS_EXTENSIONS = frozenset({"GL_ARB_texture_rectangle", "GL_ARB_shader_texture_lod", "GL_EXT_texture_array",
+                             "GL_EXT_gpu_shader4"})
 
 #: ``Requirements.glsl_version`` of a GLSL ES 1.00 test (``#version 100``).
 ES_100 = 100

@@ -11,8 +11,8 @@ GL back end its 3.30 core translation (``texture`` on ``sampler2DRect`` /
 shrink, and must pass at least 97 % of what Mesa passes natively
 (``mesa_extensions_execution_results.json``, written by
 ``benchmarks/mesa_execution_baseline.py --extensions``).  The
-``ext_gpu_shader4`` execution tests are not run: that extension's types and
-built-ins are not implemented (see ``extensions_ext_gpu_shader4.txt``).
+``ext_gpu_shader4`` execution tests (integer shifts and bit operations on
+``int`` and ``unsigned int``, a ``uint`` uniform, a fragment ``out``) run too.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from .execution_suite import BACK_ENDS, ExecutionSuite
 pytestmark = pytest.mark.piglit
 
 TREES = ("tests/spec/arb_texture_rectangle", "tests/spec/arb_shader_texture_lod/execution",
-         "tests/spec/ext_texture_array")
+         "tests/spec/ext_texture_array", "tests/spec/ext_gpu_shader4/execution")
 SUITE = ExecutionSuite("extensions_exec", TREES, "mesa_extensions_execution_results.json", least_mesa_passes=40)
 
 

@@ -205,3 +205,12 @@ def test_one_feed_loop_parses_token_by_token():
         builder.end()
     assert _same_tree(unit, parse(pp).unit)
     assert state.feed(lalr_runtime.Token("SEMICOLON", ";", 0, 1)) == lalr_runtime.NO_ACTION
+
+
+def test_unsigned_int_joins_alike_in_the_runtime_and_lark():
+    # GL_EXT_gpu_shader4 "unsigned int": the lexer joins the two words into
+    # one type word in both parsers; a lone `unsigned` stays reserved.
+    head = "#version 110\n#extension GL_EXT_gpu_shader4 : enable\n"
+    for body in ("uniform unsigned int w;\nvoid main() { unsigned /* c */ int u = unsigned int(1.0) + w; }\n",
+                 "void main() { unsigned x = 1u; }\n", "unsigned", "void main() { unsigned\n"):
+        _check("gpu4.frag", head + body, None)

@@ -305,3 +305,11 @@ def test_a_lookup_offset_must_be_constant():
                             "vec4 a = texture2DOffset(s, vec2(0.5), o, 1.0) + texelFetch2DOffset(s, ivec2(0), 0, o);")) == []
     assert "E406" in errors("#version 130\nuniform sampler2D s; uniform ivec2 o; out vec4 c;\n"
                             "void main() { c = textureOffset(s, vec2(0.5), o); }\n")
+
+
+def test_a_plain_global_out_is_a_fragment_output_under_the_extension():
+    # Mesa takes `out vec4 c;` in a 1.10/1.20 fragment shader with the
+    # extension as `varying out` (piglit's open-coded-bitfieldReverse).
+    assert errors(ON + "out vec4 c;\nvoid main() { c = vec4(1.0); }\n") == []
+    assert "E020" in errors(OFF + "out vec4 c;\nvoid main() { c = vec4(1.0); }\n")
+    assert errors(ON + "out vec4 c;\nvoid main() { c = vec4(1.0); gl_Position = c; }\n", "vertex")

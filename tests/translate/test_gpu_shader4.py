@@ -93,6 +93,17 @@ def test_varying_out_is_a_fragment_output_of_the_manifest():
     assert outputs[0]["type"] == "ivec4" and "glBindFragDataLocation" in outputs[0]["legacy"]
 
 
+def test_a_plain_fragment_out_under_the_extension_is_an_output_too():
+    # piglit's open-coded-bitfieldReverse: `out vec4 piglit_fragcolor;` in a
+    # 1.20 shader with the extension, which Mesa takes as `varying out`.
+    source = ("#version 120\n#extension GL_EXT_gpu_shader4 : require\nout vec4 c;\nuniform unsigned int v;\n"
+              "void main() { c = vec4(float(v >> 1)); }\n")
+    result = translate([("a.frag", source, "fragment")], "330 core", synthesize=False)
+    assert result.ok, [f"{d.code} {d.message}" for d in result.diagnostics]
+    assert "out vec4 c;" in result.sources["a.frag"] and "uniform uint v;" in result.sources["a.frag"]
+    assert [o["name"] for o in result.manifest["stages"]["fragment"]["outputs"]] == ["c"]
+
+
 @pytest.mark.parametrize("source, what", [
     (CASES["rect_and_1d"][0], "rectangle textures"),
     (CASES["interpolation"][0], "noperspective"),

@@ -98,8 +98,16 @@ def _truncate(stage: StageContext) -> None:
     stage.token("truncate", "trunc")
 
 
+def _plain_out(decl: ast.Declaration) -> bool:
+    """A global ``out`` of a legacy fragment shader, which the checker takes
+    as ``varying out`` under the extension (as Mesa does)."""
+    return isinstance(decl, ast.VariableDeclaration) and "out" in decl.type.words \
+        and "varying" not in decl.type.words
+
+
 def _varying_outs(stage: StageContext, program: ProgramContext) -> None:
-    declarations = [d for d in stage.unit.declarations if is_varying_out(d, stage.stage)]
+    declarations = [d for d in stage.unit.declarations
+                    if is_varying_out(d, stage.stage) or (not stage.language.MODERN and _plain_out(d))]
     names = [declarator for d in declarations for declarator in d.declarators]
     if len(names) > 1 and not program.target.BINDS_FRAG_DATA_LOCATION:
         stage.error("M004", declarations[0].span, f"{len(names)} `varying out` outputs: {program.target.name} "

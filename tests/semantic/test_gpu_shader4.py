@@ -313,3 +313,12 @@ def test_a_plain_global_out_is_a_fragment_output_under_the_extension():
     assert errors(ON + "out vec4 c;\nvoid main() { c = vec4(1.0); }\n") == []
     assert "E020" in errors(OFF + "out vec4 c;\nvoid main() { c = vec4(1.0); }\n")
     assert errors(ON + "out vec4 c;\nvoid main() { c = vec4(1.0); gl_Position = c; }\n", "vertex")
+
+
+def test_the_new_words_are_plain_names_without_the_extension():
+    # GLSL 1.10 §3.6 neither reserves nor defines `uint`, `uvec2`, `flat`,
+    # `noperspective` or `isampler2D`: without the directive they may name
+    # variables.
+    body = "float uint = 1.0; float uvec2 = 2.0; float flat = 3.0; float noperspective = 4.0; float isampler2D = 5.0;"
+    assert errors(OFF + frag("", body)) == []
+    assert errors(ON + frag("", body))

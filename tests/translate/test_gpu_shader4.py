@@ -126,3 +126,25 @@ def test_the_array_shadow_offset_needs_glsl_430():
     result = translate([("a.frag", source, "fragment")], "330 core", synthesize=False)
     assert [d.code for d in result.diagnostics if d.is_error] == ["M004"]
     assert translate([("a.frag", source, "fragment")], "450 core", synthesize=False).ok
+
+
+@pytest.mark.piglit
+def test_piglit_gpu_shader4_compiler_tests_translate_for_330_core():
+    """Every test of piglit's ext_gpu_shader4 compiler suite translates (and
+    passes the self-check) for 330 core, but the two whose lookup 330 lacks."""
+    from glslx.piglit import compiler_tests, piglit_root
+
+    root = piglit_root()
+    if root is None:
+        pytest.skip("piglit is not installed")
+    trees = [t for t in ("tests/spec/ext_gpu_shader4", "generated_tests/spec/ext_gpu_shader4") if (root / t).is_dir()]
+    tests = [t for t in compiler_tests(root, *trees) if t.stage in ("vertex", "fragment")]
+    assert len(tests) >= 1000
+    failed = {}
+    for test in tests:
+        file = "a.vert" if test.stage == "vertex" else "a.frag"
+        result = translate([(file, test.text, test.stage)], "330 core", synthesize=True)
+        if not result.ok:
+            failed[test.path.name] = sorted({d.code for d in result.diagnostics if d.is_error})
+    assert failed == {"tex-shadow2DArrayOffset-sampler2DArrayShadow-vec4.frag": ["M004"],
+                      "tex-shadow2DArrayOffset-sampler2DArrayShadow-vec4.vert": ["M004"]}

@@ -168,6 +168,11 @@ class _Session:
         extension = extension_of_type_word(word)
         if extension is not None and help is None:
             help = f"`{word}` is a type of {extension}: add `#extension {extension} : enable` (not `disable`)"
+        if word == "unsigned" and help is None:
+            version = self.pp.version
+            help = ("write `uint`" if version.number >= (300 if version.is_es else 130) else
+                    "`unsigned int` is a type of GL_EXT_gpu_shader4: add `#extension GL_EXT_gpu_shader4 : enable`, "
+                    "or use `int`")
         self.sink.error("S003", self.pp.span(start, end), f"`{word}` is a reserved word in GLSL {self.pp.version}",
                         help=help, fix=fix)
 

@@ -322,3 +322,8 @@ def test_the_new_words_are_plain_names_without_the_extension():
     body = "float uint = 1.0; float uvec2 = 2.0; float flat = 3.0; float noperspective = 4.0; float isampler2D = 5.0;"
     assert errors(OFF + frag("", body)) == []
     assert errors(ON + frag("", body))
+
+
+def test_a_reserved_unsigned_says_which_extension_makes_it_a_type():
+    found = [d for d in diagnostics(OFF + frag("", "unsigned int a = 1;")) if d.code == "S003"]
+    assert found and "#extension GL_EXT_gpu_shader4 : enable" in (found[0].help or "")

@@ -95,8 +95,8 @@ class GeometryChecks:
             self.error("E430", span, f"`{word}` is a feature of {EXTENSION}, which is not enabled",
                        help=f"add `#extension {EXTENSION} : enable` after the #version line")
             return True
-        if direction == "out" and self.stage == "fragment" and "GL_EXT_gpu_shader4" in self.extensions:
-            return False  # EXT_gpu_shader4's fragment outputs: its own checks
+        if direction == "out" and self.stage in ("vertex", "fragment") and "GL_EXT_gpu_shader4" in self.extensions:
+            return False  # EXT_gpu_shader4's fragment outputs (E402 in a vertex shader): its own checks
         self.error("E433", span, f"`{word}` is not allowed in a {self.stage} shader",
                    help=f"`{word}` declares geometry-shader {'inputs' if direction == 'in' else 'outputs'}; "
                         f"write `varying` in a {self.stage} shader")

@@ -15,6 +15,7 @@ from .rewrite.frag_outputs import frag_outputs
 from .rewrite.ftransform import ftransform
 from .rewrite.geometry import geometry_stage
 from .rewrite.global_initializers import global_initializers
+from .rewrite.gpu_shader4 import gpu_shader4
 from .rewrite.implicit_arrays import implicit_array_sizes
 from .rewrite.precision import precision_defaults
 from .rewrite.texture_calls import register_renames, texture_calls
@@ -41,6 +42,7 @@ PIPELINE = (
     register_renames,
     textures_1d,
     texture_calls,
+    gpu_shader4,
     remove_redeclarations,
     builtin_attributes,
     attribute_to_in,

@@ -36,10 +36,10 @@ STAGES = ("vertex", "fragment")
 GEOMETRY_SUITES = {"ext_geometry_shader4", "arb_geometry_shader4"}
 #: Suites whose lists are longer than 1 % of their tests: the extension is
 #: only partly implemented (the list says what is missing).
-PARTIAL = {"ext_gpu_shader4",
-           # 1 of its 15 tests combines the geometry stage with
-           # ARB_uniform_buffer_object, which glslx does not know (listed).
-           "arb_geometry_shader4"}
+PARTIAL = {
+    # 1 of its 15 tests combines the geometry stage with
+    # ARB_uniform_buffer_object, which glslx does not know (listed).
+    "arb_geometry_shader4"}
 
 
 def applies(test, suite: str = "") -> bool:

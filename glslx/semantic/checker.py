@@ -33,6 +33,7 @@ from .analysis import Analysis, FunctionInfo, Symbol, Use
 from .calls import CallChecks
 from .decls import DeclarationChecks
 from .exprs import ExpressionChecks
+from .functions import FunctionDeclarationChecks
 from .geometry import GeometryChecks
 from .gpu_shader4 import GpuShader4Checks
 from .help import HelpFixes
@@ -42,8 +43,8 @@ from .stmts import StatementChecks
 GPU_SHADER4 = "GL_EXT_gpu_shader4"
 
 
-class Checker(DeclarationChecks, GpuShader4Checks, ExpressionChecks, CallChecks, StatementChecks, HelpFixes,
-              GeometryChecks):
+class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, ExpressionChecks, CallChecks,
+              StatementChecks, HelpFixes, GeometryChecks):
     """State of one analysis; the check methods live in the mixins."""
 
     def __init__(self, stage: str, version: Version, source: Optional[SourceFile],

@@ -35,6 +35,8 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
              "a geometry input that is an array per vertex needs arrays of arrays (GLSL 4.30) in the target"),
     "M068": ("geometry-input-size-mismatch",
              "a geometry input's declared size is not the vertex count of the input primitive translated for"),
+    "M069": ("geometry-vertices-out-unbounded",
+             "the max_vertices a geometry translation declares may be fewer than the vertices the shader emits"),
     "M067": ("geometry-stage-not-executed",
              "the interpreter and the GL back end do not execute geometry shaders; nothing was rendered"),
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "

@@ -91,7 +91,8 @@ def test_the_manifest_says_which_primitive_types_were_assumed():
     result = _ok(translate(SOURCES, "330 core"))
     entry = result.manifest["geometry"]
     assert (entry["input"], entry["output"], entry["vertices_out"]) == ("triangles", "triangle_strip", 3)
-    assert entry["assumed"] == ["input", "output", "vertices_out"]
+    # max_vertices is what the shader emits (one vertex per input vertex), not assumed
+    assert entry["assumed"] == ["input", "output"]
     given = _ok(translate(SOURCES, "330 core", geometry_layout=layout_from("points", "points", 1)))
     assert given.manifest["geometry"]["assumed"] == []
     assert "layout(points) in;" in given.sources["p.geom"]
@@ -187,3 +188,56 @@ def test_the_manifest_gives_the_inputs_their_translated_size():
     inputs = result.manifest["stages"]["geometry"]["inputs"]
     assert {"name": "normal", "kind": "input", "type": "vec3[3]"} in inputs
     assert any(e["name"] == "glx_FrontColor" and e["builtin"] == "gl_FrontColorIn" for e in inputs)
+
+
+def _geometry(body: str, functions: str = "") -> list[tuple[str, str]]:
+    geom = ("#version 120\n#extension GL_EXT_geometry_shader4 : enable\n"
+            "varying in vec3 normal[];\nvarying out vec3 n;\nuniform int copies;\n"
+            + functions + "void main() {\n" + body + "}\n")
+    return [("p.vert", VERT), ("p.geom", geom), ("p.frag", FRAG)]
+
+
+TWO_STRIPS = ("  for (int i = 0; i < gl_VerticesIn; ++i) { n = normal[i]; gl_Position = gl_PositionIn[i]; EmitVertex(); }\n"
+              "  EndPrimitive();\n"
+              "  for (int i = 0; i < gl_VerticesIn; ++i) { n = -normal[i]; gl_Position = -gl_PositionIn[i];"
+              " EmitVertex(); }\n  EndPrimitive();\n")
+
+
+@needs_glslang
+def test_max_vertices_is_what_the_shader_emits_when_not_given():
+    """GLSL 1.50 §4.3.8.2: vertices past max_vertices "will be discarded":
+    a shader that emits two triangles per triangle needs 6, not the 3 a
+    triangle strip of one triangle takes."""
+    sources = _geometry(TWO_STRIPS)
+    result = _ok(translate(sources, "330 core"))
+    assert "layout(triangle_strip, max_vertices = 6) out;" in result.sources["p.geom"]
+    assert result.manifest["geometry"]["vertices_out"] == 6
+    assert "vertices_out" not in result.manifest["geometry"]["assumed"]
+    assert not [d for d in result.diagnostics if d.code == "M069"]
+    _glslang(result, sources)
+
+
+def test_the_bound_takes_the_larger_branch_and_follows_user_functions():
+    functions = ("void emit(vec4 p) { gl_Position = p; EmitVertex(); }\n"
+                 "void quad(vec4 p) { emit(p); emit(p + vec4(1.0)); emit(p - vec4(1.0)); emit(p * 2.0); }\n")
+    body = ("  if (copies > 1) { for (int k = 0; k < 2; k++) quad(gl_PositionIn[0]); }\n"
+            "  else emit(gl_PositionIn[0]);\n  EndPrimitive();\n")
+    result = _ok(translate(_geometry(body, functions), "330 core"))
+    assert "max_vertices = 8) out;" in result.sources["p.geom"]
+
+
+def test_an_emit_loop_without_a_constant_trip_count_warns_m069():
+    body = "  for (int i = 0; i < copies; ++i) { gl_Position = gl_PositionIn[0]; EmitVertex(); }\n"
+    result = _ok(translate(_geometry(body), "330 core"))
+    warnings = [d for d in result.diagnostics if d.code == "M069"]
+    assert len(warnings) == 1 and "cannot bound" in warnings[0].message
+    assert "max_vertices = 3) out;" in result.sources["p.geom"]
+    assert "vertices_out" in result.manifest["geometry"]["assumed"]
+
+
+def test_a_given_vertex_count_below_what_the_shader_emits_warns_m069():
+    result = _ok(translate(_geometry(TWO_STRIPS), "330 core",
+                           geometry_layout=layout_from(vertices_out=4)))
+    warnings = [d for d in result.diagnostics if d.code == "M069"]
+    assert len(warnings) == 1 and "emits up to 6 vertices" in warnings[0].message
+    assert "max_vertices = 4) out;" in result.sources["p.geom"]

@@ -36,13 +36,14 @@ from __future__ import annotations
 
 from ...ast import nodes as ast
 from ...builtins.variables import lookup_variable
-from ...geometry_layout import DEFAULT
+from ...geometry_layout import DEFAULT, GeometryLayout
 from ...source import Span
 from ...types import ArrayType
 from ...version import GLSL_110
 from ..context import ProgramContext, StageContext
 from ..manifest import InterfaceEntry
 from .builtin_varyings import VERTEX_OUT, plan
+from .geometry_emits import max_emitted
 from .varyings import _remove_word
 
 #: built-in input -> the gl_in member it becomes
@@ -58,7 +59,7 @@ def layout_of(program: ProgramContext):
 def geometry_stage(stage: StageContext, program: ProgramContext) -> None:
     if stage.stage != "geometry":
         return
-    layout = layout_of(program)
+    layout = _vertices_out(stage, program, layout_of(program))
     count = layout.vertices_in
     stage.declare(f"layout({layout.input}) in;", "layout")
     stage.declare(f"layout({layout.output}, max_vertices = {layout.vertices_out}) out;", "layout")
@@ -108,6 +109,30 @@ def geometry_stage(stage: StageContext, program: ProgramContext) -> None:
                 stage.replace(use.span, new, token=legacy)
     _clamped_emit(stage, program, p)
     program.plan.geometry = layout
+
+
+def _vertices_out(stage: StageContext, program: ProgramContext, layout: GeometryLayout) -> GeometryLayout:
+    """The layout with ``max_vertices`` the most vertices one invocation
+    emits (:mod:`.geometry_emits`) where none was given; M069 where glslx
+    cannot bound them and assumes, or where the count given is smaller."""
+    emitted = max_emitted(stage.unit, layout.vertices_in, stage.constant_int)
+    given = "vertices_out" not in layout.assumed
+    help = "pass --geometry-vertices-out N: the GEOMETRY_VERTICES_OUT_EXT the application sets"
+    if given:
+        if emitted is not None and emitted > layout.vertices_out:
+            stage.warn("M069", Span(0, 0), f"the geometry shader emits up to {emitted} vertices but the translation "
+                       f"declares max_vertices = {layout.vertices_out} (--geometry-vertices-out): a driver "
+                       "discards the vertices past it", help=help)
+        return layout
+    if not emitted:
+        if emitted is None:
+            stage.warn("M069", Span(0, 0), "glslx cannot bound how many vertices the geometry shader emits "
+                       f"(a loop without a constant trip count): the translation declares max_vertices = "
+                       f"{layout.vertices_out}, and a driver discards the vertices past it", help=help)
+        return layout
+    program.note(f"max_vertices = {emitted}: the most vertices one invocation of the geometry shader emits")
+    return GeometryLayout(layout.input, layout.output, emitted,
+                          tuple(part for part in layout.assumed if part != "vertices_out"))
 
 
 def _qualifiers(stage: StageContext, count: int, arrays_of_arrays: bool) -> None:

@@ -36,7 +36,7 @@ def method_for(walker: type, node_class: type, prefix: str) -> Callable | None:
         return method
 
 
-def child_fields(cls: type) -> tuple[str, ...]:
+def child_fields(cls: type[Node]) -> tuple[str, ...]:
     """Names of the fields of ``cls`` that may hold nodes (all but spans)."""
     names = _CHILD_FIELDS.get(cls)
     if names is None:
@@ -58,14 +58,35 @@ def iter_children(node: Node) -> Iterator[Node]:
 
 
 def walk(node: Node) -> Iterator[Node]:
-    """Every node of the tree rooted at ``node``, in pre-order, iteratively."""
+    """Every node of the tree rooted at ``node``, in pre-order, iteratively.
+
+    (:func:`iter_children` inlined: the walk runs once per node of every
+    tree the linker and the rules scan.)"""
     stack = [node]
+    pop = stack.pop
+    push = stack.append
+    known = _CHILD_FIELDS
     while stack:
-        current = stack.pop()
+        current = pop()
         yield current
-        children = list(iter_children(current))
-        children.reverse()
-        stack.extend(children)
+        cls = type(current)
+        names = known.get(cls)
+        if names is None:
+            names = child_fields(cls)
+        children: list[Node] = []
+        for name in names:
+            value = getattr(current, name)
+            if isinstance(value, Node):
+                children.append(value)
+            elif isinstance(value, list):
+                for item in value:
+                    if isinstance(item, Node):
+                        children.append(item)
+        if len(children) == 1:
+            push(children[0])
+        elif children:
+            children.reverse()
+            stack.extend(children)
 
 
 class NodeVisitor:

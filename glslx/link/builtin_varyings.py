@@ -55,16 +55,24 @@ def _accesses(shader, names) -> list[tuple[str, object, ast.Identifier, bool, bo
         if symbol.name in names:
             for use in symbol.uses:
                 uses[id(use.node)] = use
+    if not uses:  # the uses are the analysis's: without one, the tree holds none
+        return []
+    # One walk: the used identifiers in tree order, and the constant index
+    # of each that is the base of an ``Index``.
     indexed = {}
+    identifiers = []
     for node in walk(shader.unit):
-        if isinstance(node, ast.Index) and isinstance(node.base, ast.Identifier) and id(node.base) in uses:
-            indexed[id(node.base)] = _index_of(shader, node)
+        if isinstance(node, ast.Index):
+            base = node.base
+            if isinstance(base, ast.Identifier) and id(base) in uses:
+                indexed[id(base)] = _index_of(shader, node)
+        elif isinstance(node, ast.Identifier) and id(node) in uses:
+            identifiers.append(node)
     found = []
-    for node in walk(shader.unit):
-        if isinstance(node, ast.Identifier) and id(node) in uses:
-            use = uses[id(node)]
-            element = indexed.get(id(node), "all") if node.name == "gl_TexCoord" else "all"
-            found.append((node.name, element, node, use.is_read, use.is_write))
+    for node in identifiers:
+        use = uses[id(node)]
+        element = indexed.get(id(node), "all") if node.name == "gl_TexCoord" else "all"
+        found.append((node.name, element, node, use.is_read, use.is_write))
     return found
 
 

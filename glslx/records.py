@@ -25,7 +25,15 @@ base classes; methods written in the class body are never replaced.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 __all__ = ["record", "field", "fields", "replace", "FrozenInstanceError"]
+
+if TYPE_CHECKING:
+    from typing import dataclass_transform
+else:  # only type checkers read it (typing has it from Python 3.11)
+    def dataclass_transform(**_):
+        return lambda function: function
 
 _MISSING = object()
 
@@ -54,8 +62,9 @@ class Field:
         return self.default is not _MISSING or self.default_factory is not _MISSING
 
 
-def field(*, default=_MISSING, default_factory=_MISSING, repr=True, compare=True) -> Field:
-    """A field with options, as :func:`dataclasses.field`."""
+def field(*, default=_MISSING, default_factory=_MISSING, repr=True, compare=True) -> Any:
+    """A field with options, as :func:`dataclasses.field` (typed ``Any`` as
+    that is: the annotation of the field it is assigned to gives its type)."""
     return Field(default, default_factory, repr, compare)
 
 
@@ -88,6 +97,7 @@ class _Options:
 _PENDING: dict[str, list[type]] = {}
 
 
+@dataclass_transform(field_specifiers=(field, Field))
 def record(cls=None, /, *, frozen=False, slots=False, eq=True, order=False, kw_only=False, init=True, repr=True):
     """Make ``cls`` a record class (the decorator; see the module docstring)."""
 

@@ -18,7 +18,7 @@ be arbitrarily deep, so walks should be iterative
 
 from __future__ import annotations
 
-from typing import Union
+from typing import ClassVar, Union
 
 from ..source import Span
 
@@ -71,6 +71,8 @@ class Node:
     """Base of every AST node."""
 
     __slots__ = ()
+    #: the annotated fields, in order (set by :func:`node`)
+    _fields: ClassVar[tuple[str, ...]]
     span: Span
 
 

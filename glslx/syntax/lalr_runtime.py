@@ -27,6 +27,7 @@ same (``tests/test_parser_runtime.py`` compares the two):
 from __future__ import annotations
 
 import re
+from typing import Any, Callable, cast
 
 from .keywords import RESERVED
 
@@ -138,7 +139,7 @@ class Tables:
 
     def bind(self, builder) -> tuple:
         """Per rule: the builder's bound method, or None for a pass-through rule."""
-        callbacks = []
+        callbacks: list[Callable[[list], object] | None] = []
         for name in self.callback_names:
             if name is None:
                 callbacks.append(None)
@@ -159,9 +160,12 @@ def _generated_tables(grammar: bytes) -> dict | None:
     from zlib import crc32
 
     try:
-        from . import _tables
+        from . import _tables as generated
     except ImportError:
         return None
+    # Read as Any: the literal tables' exact types are huge (a compiled
+    # build would unpack every tuple of them).
+    _tables: Any = generated
     if getattr(_tables, "GRAMMAR_CRC32", None) != crc32(grammar):
         return None
     return {
@@ -313,7 +317,7 @@ def run(tables: Tables, callbacks, text: str, session):
     last_lexed = None
 
     for m in lexer.scan(text):
-        kind = m.lastgroup
+        kind = cast(str, m.lastgroup)  # every alternative is a named group
         if kind in ignore:
             continue
         if kind == bad:

@@ -8,6 +8,8 @@ One method per grammar rule or alias of ``grammar/glsl.lark``: children in
 
 from __future__ import annotations
 
+from typing import Any, Callable
+
 from ..ast.nodes import (
     ArraySpecifier,
     Assignment,
@@ -118,14 +120,14 @@ def _identity_from(first, last) -> Span:
 class AstBuilder:
     """LALR callbacks: one method per grammar rule or alias, children in, node out."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.pp: Preprocessed | None = None
         self.sink: DiagnosticSink | None = None
         self.version = Version(110)
         self._paren_sequences: set[int] = set()
-        self._span = self._identity_span
-        self._tok = _identity_tok
-        self._from = _identity_from
+        self._span: Callable[[int, int], Span] = self._identity_span
+        self._tok: Callable[[Any], Span] = _identity_tok
+        self._from: Callable[[Any, Any], Span] = _identity_from
 
     def begin(self, pp: Preprocessed, sink: DiagnosticSink) -> None:
         if not _BINARY_PRECEDENCE:
@@ -263,7 +265,8 @@ class AstBuilder:
             return FullySpecifiedType([], c[0], c[0].span)
         return FullySpecifiedType(c[0], c[1], _join(c[0][0].span, c[1].span))
 
-    bare_type = fully_specified_type
+    def bare_type(self, c):
+        return self.fully_specified_type(c)
 
     def qualifier(self, c):
         return Qualifier(c[0].value, self._tok(c[0]))

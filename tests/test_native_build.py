@@ -1,0 +1,82 @@
+"""The optional mypyc build (``scripts/build-mypyc``) changes speed, never results.
+
+The comparison runs when the compiled modules are present (after the build);
+without them it is skipped, and the pure-Python modules, the default, are
+what the rest of the suite tests.  The pure-Python side of the comparison
+runs in a process whose import system loads the sources of
+:data:`glslx.native.MODULES` although their extension modules exist.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from glslx.native import MODULES, compiled_modules, is_compiled
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: Loads the listed modules from their ``.py`` files, ahead of any extension module.
+_PURE = """
+import importlib.machinery, importlib.util, sys
+from pathlib import Path
+names = set(sys.argv[1].split(","))
+class Sources:
+    @staticmethod
+    def find_spec(name, path=None, target=None):
+        if name not in names:
+            return None
+        source = Path(sys.argv[2]).joinpath(*name.split(".")).with_suffix(".py")
+        return importlib.util.spec_from_file_location(name, source)
+sys.meta_path.insert(0, Sources)
+"""
+
+_CHECK = """
+import contextlib, io, json, sys
+from glslx.cli import main
+from glslx.native import compiled_modules
+out = io.StringIO()
+with contextlib.redirect_stdout(out):
+    code = main(["check", "--no-cache", "-j", "1", "--output-format", "json", *sys.argv[3:]])
+print(json.dumps({"code": code, "compiled": compiled_modules(), "output": out.getvalue()}))
+"""
+
+
+def _sample() -> list[str]:
+    """Every program of the large corpus and the lint/link corpora: errors,
+    warnings, macros and both stages."""
+    files = sorted(str(p) for p in (ROOT / "corpus").rglob("*") if p.suffix in (".vert", ".frag"))
+    assert len(files) > 50
+    return files
+
+
+def _check(pure: bool, files: list[str]) -> dict:
+    code = (_PURE if pure else "") + _CHECK
+    run = subprocess.run([sys.executable, "-c", code, ",".join(MODULES), str(ROOT), *files], cwd=ROOT,
+                         capture_output=True, text=True, check=False)
+    assert run.returncode == 0, run.stderr[-2000:]
+    return json.loads(run.stdout)
+
+
+def test_the_build_lists_modules_that_exist_as_python_sources():
+    for name in MODULES:
+        assert ROOT.joinpath(*name.split(".")).with_suffix(".py").is_file(), name
+
+
+def test_a_module_loaded_from_its_source_is_not_reported_compiled():
+    assert not is_compiled("glslx.cli")  # never compiled: the build lists it nowhere
+
+
+@pytest.mark.skipif(not compiled_modules(), reason="the mypyc build is not present (scripts/build-mypyc)")
+def test_the_compiled_modules_give_the_pure_python_results():
+    files = _sample()
+    compiled, pure = _check(False, files), _check(True, files)
+    assert compiled["compiled"] == list(MODULES), "every module of the build must be the compiled one"
+    assert pure["compiled"] == [], "the reference run must be pure Python"
+    assert json.loads(compiled["output"]), "the sample must produce findings to compare"
+    assert compiled["code"] == pure["code"]
+    assert compiled["output"] == pure["output"]

@@ -25,7 +25,12 @@ glslangValidator, ``REPEATS`` times):
   use), each file compiled on its own.
 
 glslx runs with its byte code compiled (as a wheel install leaves it; the
-environment's ``PYTHONDONTWRITEBYTECODE`` is dropped).  Reported: the median
+environment's ``PYTHONDONTWRITEBYTECODE`` is dropped).  ``--modes
+pure,mypyc`` measures glslx twice in the same paired runs: ``pure`` with
+every module from its source (:func:`glslx.native.use_sources`, where the
+build is present), ``mypyc`` with the modules of ``scripts/build-mypyc``
+compiled (refused when the build is absent); the two modes' outputs are
+checked byte-identical, and each mode has its own rows.  Reported: the median
 and the spread (min-max) of CPU time (user + system of the child processes,
 workers included) and wall time, the ratios, and, from a separate
 in-process run over the same files, lines/s of each phase (preprocess,
@@ -99,8 +104,36 @@ def _timed(commands: list[list[str]], cwd: Path) -> tuple[float, float, list[int
     return time.perf_counter() - wall0, _children_cpu() - cpu0, codes
 
 
-def glslx_command(files: list[Path], workdir: Path, *options: str) -> list[list[str]]:
-    return [[sys.executable, "-m", "glslx", "check", *options, *(str(p.relative_to(workdir)) for p in files)]]
+MODES = ("pure", "mypyc")
+#: ``python -m glslx`` with every module of the mypyc build loaded from its source.
+_PURE_MAIN = ("import runpy, glslx.native; glslx.native.use_sources(); "
+              "runpy.run_module('glslx', run_name='__main__', alter_sys=True)")
+
+
+def _build_present() -> bool:
+    from glslx.native import MODULES
+
+    code = "from glslx.native import compiled_modules; print(len(compiled_modules()))"
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    count = int(run.stdout)
+    if count not in (0, len(MODULES)):
+        raise SystemExit(f"the mypyc build is incomplete ({count} of {len(MODULES)} modules): "
+                         "run scripts/build-mypyc again, or scripts/build-mypyc --clean")
+    return count == len(MODULES)
+
+
+def python_prefix(mode: str) -> list[str]:
+    """The interpreter command line that runs glslx in ``mode``."""
+    if mode == "mypyc":
+        return [sys.executable, "-m", "glslx"]
+    return [sys.executable, "-c", _PURE_MAIN] if BUILD_PRESENT else [sys.executable, "-m", "glslx"]
+
+
+BUILD_PRESENT = False
+
+
+def glslx_command(files: list[Path], workdir: Path, *options: str, mode: str = "pure") -> list[list[str]]:
+    return [[*python_prefix(mode), "check", *options, *(str(p.relative_to(workdir)) for p in files)]]
 
 
 def _output(command: list[str], cwd: Path) -> tuple[int, bytes, bytes]:
@@ -113,20 +146,32 @@ def glslang_commands(files: list[Path], workdir: Path) -> list[list[str]]:
     return [["glslangValidator", *names[i : i + BATCH]] for i in range(0, len(names), BATCH)]
 
 
-def paired(files: list[Path], workdir: Path) -> dict:
-    """``REPEATS`` paired whole-process runs of glslx cold, glslx warm and
-    glslangValidator over ``files``."""
+def _key(mode: str, name: str) -> str:
+    """Result keys: the pure mode's as they always were, the other modes' prefixed."""
+    return name if mode == "pure" else f"{mode}_{name}"
+
+
+def paired(files: list[Path], workdir: Path, modes: tuple[str, ...] = ("pure",)) -> dict:
+    """``REPEATS`` paired whole-process runs of glslx cold, glslx warm (in
+    each of ``modes``) and glslangValidator over ``files``."""
     env_ok = {0, 1}
     runs = defaultdict(list)
-    cold = glslx_command(files, workdir, "--no-cache", "-j", "1")
-    warm = glslx_command(files, workdir)
+    commands = []
+    reference = None
+    for mode in modes:
+        cold = glslx_command(files, workdir, "--no-cache", "-j", "1", mode=mode)
+        warm = glslx_command(files, workdir, mode=mode)
+        _timed(cold, workdir)  # byte code and the file cache warm, as after a first run
+        first = _output(warm[0], workdir)  # fills the results cache
+        if first != _output(cold[0], workdir) or first != _output(warm[0], workdir):
+            raise SystemExit(f"glslx check ({mode}): the warm run's output differs from the cold run's")
+        if reference is not None and first != reference:
+            raise SystemExit(f"glslx check: the {mode} mode's output differs from the {modes[0]} mode's")
+        reference = first
+        commands += [(_key(mode, "glslx"), cold), (_key(mode, "glslx_warm"), warm)]
     theirs = glslang_commands(files, workdir)
-    _timed(cold, workdir)  # byte code and the file cache warm, as after a first run
-    first = _output(warm[0], workdir)  # fills the results cache
-    if first != _output(cold[0], workdir) or first != _output(warm[0], workdir):
-        raise SystemExit("glslx check: the warm run's output differs from the cold run's")
     for _ in range(REPEATS):
-        for name, command in (("glslx", cold), ("glslx_warm", warm)):
+        for name, command in commands:
             wall, cpu, codes = _timed(command, workdir)
             if not set(codes) <= env_ok:
                 raise SystemExit(f"glslx check exited {codes}: the benchmark measures a failed run")
@@ -135,15 +180,18 @@ def paired(files: list[Path], workdir: Path) -> dict:
         wall, cpu, _ = _timed(theirs, workdir)
         runs["glslang_wall"].append(wall)
         runs["glslang_cpu"].append(cpu)
-    result = {}
+    result: dict = {"modes": list(modes)}
     for key, values in runs.items():
         result[key] = {"median": round(statistics.median(values), 4), "min": round(min(values), 4),
                        "max": round(max(values), 4)}
-    for name in ("glslx", "glslx_warm"):
-        prefix = "" if name == "glslx" else "warm_"
-        result[f"{prefix}cpu_ratio"] = round(result[f"{name}_cpu"]["median"] / result["glslang_cpu"]["median"], 2)
-        result[f"{prefix}wall_ratio"] = round(result[f"{name}_wall"]["median"] / result["glslang_wall"]["median"], 2)
+    for mode in modes:
+        for name in ("glslx", "glslx_warm"):
+            prefix = _key(mode, "" if name == "glslx" else "warm_")
+            cpu, wall = result[_key(mode, f"{name}_cpu")], result[_key(mode, f"{name}_wall")]
+            result[f"{prefix}cpu_ratio"] = round(cpu["median"] / result["glslang_cpu"]["median"], 2)
+            result[f"{prefix}wall_ratio"] = round(wall["median"] / result["glslang_wall"]["median"], 2)
     result["warm_output_identical"] = True
+    result["modes_output_identical"] = len(modes) > 1
     return result
 
 
@@ -219,12 +267,39 @@ def phase_table(seconds: dict[str, float], lines: int) -> dict:
     return {"phases": table, "total_seconds": round(total, 4), "rules_share": round(rules / total, 4)}
 
 
-def measure(name: str, files: list[Path], workdir: Path) -> dict:
+def phases_in(mode: str, files: list[Path], workdir: Path) -> dict[str, float]:
+    """:func:`phases` in a new process running glslx in ``mode``."""
+    listing = workdir.parent / f"{workdir.name}-files.txt"
+    listing.write_text("\n".join(str(p) for p in files))
+    script = [str(Path(__file__).resolve()), "--phases-of", str(listing)]
+    if mode == "pure" and BUILD_PRESENT:
+        code = ("import runpy, sys, glslx.native; glslx.native.use_sources(); sys.argv = sys.argv[1:]; "
+                "runpy.run_path(sys.argv[0], run_name='__main__')")
+        command = [sys.executable, "-c", code, *script]
+    else:
+        command = [sys.executable, *script]
+    run = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, env=ENV, check=False)
+    if run.returncode:
+        raise SystemExit(f"the phases of {mode} failed:\n{run.stderr[-2000:]}")
+    measured = json.loads(run.stdout)
+    from glslx.native import MODULES
+
+    if len(measured["compiled"]) != (len(MODULES) if mode == "mypyc" else 0):
+        raise SystemExit(f"the {mode} phases ran with compiled modules {measured['compiled']}")
+    return measured["seconds"]
+
+
+def measure(name: str, files: list[Path], workdir: Path, modes: tuple[str, ...] = ("pure",)) -> dict:
     lines = count_lines(files)
     print(f"{name}: {len(files)} files, {lines:,} lines", file=sys.stderr)
     result = {"files": len(files), "lines": lines, "lines_per_file": round(lines / len(files), 1)}
-    result.update(paired(files, workdir))
-    result.update(phase_table(phases(files), lines))
+    result.update(paired(files, workdir, modes))
+    for mode in modes:
+        table = phase_table(phases_in(mode, files, workdir), lines)
+        if mode == "pure":
+            result.update(table)
+        else:
+            result[f"{mode}_phases"] = table
     return result
 
 
@@ -236,8 +311,26 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=REPEATS, help="paired runs of each tool (default %(default)s)")
     parser.add_argument("--corpus", choices=("all", "real-world-style", "piglit"), default="all",
                         help="measure one corpus only (default: both)")
+    parser.add_argument("--modes", default="pure",
+                        help="comma-separated glslx modes measured in the same runs: pure (every module from "
+                             "source), mypyc (the build of scripts/build-mypyc); default %(default)s")
+    parser.add_argument("--phases-of", type=Path, help=argparse.SUPPRESS)  # the child of phases_in
     options = parser.parse_args()
+    if options.phases_of is not None:
+        from glslx.native import compiled_modules
+
+        seconds = phases([Path(p) for p in options.phases_of.read_text().split("\n")])
+        print(json.dumps({"seconds": seconds, "compiled": compiled_modules()}))
+        return
     REPEATS = options.repeats
+    modes = tuple(dict.fromkeys(m.strip() for m in options.modes.split(",") if m.strip()))
+    unknown = [m for m in modes if m not in MODES]
+    if unknown or not modes:
+        parser.error(f"--modes: unknown mode {unknown[0] if unknown else '(none)'} (choose from {', '.join(MODES)})")
+    global BUILD_PRESENT
+    BUILD_PRESENT = _build_present()
+    if "mypyc" in modes and not BUILD_PRESENT:
+        parser.error("--modes mypyc: the compiled modules are absent (run scripts/build-mypyc first)")
     import compileall
 
     compileall.compile_dir(str(ROOT / "glslx"), quiet=1)  # byte code, as a wheel install compiles it
@@ -247,13 +340,15 @@ def main() -> None:
     previous = out / "check_repo.json"
     # One corpus at a time (--corpus) keeps the other's last figures.
     results = json.loads(previous.read_text()) if options.corpus != "all" and previous.exists() else {}
+    results["load_start"] = round(os.getloadavg()[0], 1)
     with tempfile.TemporaryDirectory() as tmp:
         for name, collect in (("real-world-style", collect_large), ("piglit", collect_piglit)):
             if options.corpus not in ("all", name):
                 continue
             workdir = Path(tmp) / name
             workdir.mkdir()
-            results[name] = measure(name, collect(workdir), workdir)
+            results[name] = measure(name, collect(workdir), workdir, modes)
+    results["modes"] = list(modes)
     results["python"] = platform.python_version()
     results["cpus"] = os.cpu_count()
     results["load"] = round(os.getloadavg()[0], 1)
@@ -267,7 +362,23 @@ def _spread(entry: dict) -> str:
     return f"{entry['median']:.3f} ({entry['min']:.3f}-{entry['max']:.3f})"
 
 
+def _mode_entry(r: dict, mode: str) -> dict:
+    """The figures of one mode in the shape of the pure mode's keys."""
+    if mode == "pure":
+        return r
+    keys = ("glslx_cpu", "glslx_warm_cpu", "cpu_ratio", "warm_cpu_ratio", "wall_ratio", "warm_wall_ratio")
+    entry = {key: r[_key(mode, key)] for key in keys}
+    entry.update(r[f"{mode}_phases"])
+    return entry
+
+
+#: The issue's goal for the cold check of the real-world-style corpus.
+GOAL_RATIO = 3.0
+
+
 def render_markdown(results: dict) -> str:
+    modes = results.get("modes", ["pure"])
+    shown_modes = ",".join(modes)
     text = [
         "## `glslx check` on a repository of shaders (`benchmarks/check_repo.py`)\n\n",
         "Whole processes, paired in one run, median (min-max) of "
@@ -276,29 +387,44 @@ def render_markdown(results: dict) -> str:
         "nothing changed (output checked byte-identical to the cold run's); "
         f"against `glslangValidator` in batches of {BATCH} files on the same files. "
         f"real-world-style = `corpus/large` laid out as {COPIES} directories of its programs; "
-        "piglit = every shader of the glsl-1.10 trees.\n\n",
-        "| corpus | files | lines | lines/file | glslx cold CPU s | glslx warm CPU s | glslang CPU s "
+        "piglit = every shader of the glsl-1.10 trees. "
+        "Mode pure = every glslx module from its Python source; mypyc = the modules of `scripts/build-mypyc` "
+        "compiled (the two modes' outputs checked byte-identical in the run).\n\n",
+        "| corpus | mode | files | lines | lines/file | glslx cold CPU s | glslx warm CPU s | glslang CPU s "
         "| cold CPU ratio | warm CPU ratio | cold wall ratio | warm wall ratio | rules' share |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
     ]
     corpora = [name for name in ("real-world-style", "piglit") if name in results]
     for name in corpora:
         r = results[name]
-        text.append(
-            f"| {name} | {r['files']} | {r['lines']:,} | {r['lines_per_file']} | {_spread(r['glslx_cpu'])} "
-            f"| {_spread(r['glslx_warm_cpu'])} | {_spread(r['glslang_cpu'])} | **{r['cpu_ratio']}x** "
-            f"| **{r['warm_cpu_ratio']}x** | {r['wall_ratio']}x | {r['warm_wall_ratio']}x "
-            f"| {100 * r['rules_share']:.0f} % |\n")
+        for mode in r.get("modes", ["pure"]):
+            m = _mode_entry(r, mode)
+            text.append(
+                f"| {name} | {mode} | {r['files']} | {r['lines']:,} | {r['lines_per_file']} | {_spread(m['glslx_cpu'])} "
+                f"| {_spread(m['glslx_warm_cpu'])} | {_spread(r['glslang_cpu'])} | **{m['cpu_ratio']}x** "
+                f"| **{m['warm_cpu_ratio']}x** | {m['wall_ratio']}x | {m['warm_wall_ratio']}x "
+                f"| {100 * m['rules_share']:.0f} % |\n")
+    if "real-world-style" in results:
+        r = results["real-world-style"]
+        verdicts = []
+        for mode in r.get("modes", ["pure"]):
+            ratio = _mode_entry(r, mode)["cpu_ratio"]
+            verdicts.append(f"{mode} {ratio}x: {'holds' if ratio <= GOAL_RATIO else 'does not hold'}")
+        text.append(f"\nGoal (issue 14): cold CPU ratio <= {GOAL_RATIO:g}x on real-world-style. "
+                    + "; ".join(verdicts) + ".\n")
     for name in corpora:
         r = results[name]
-        text.append(f"\nPhases on {name} (in-process, {r['total_seconds']} s in all):\n\n"
-                    "| phase | seconds | lines/s | share |\n|---|---:|---:|---:|\n")
-        for phase, entry in sorted(r["phases"].items(), key=lambda item: -item[1]["seconds"]):
-            rate = f"{entry['lines_per_s']:,}" if entry["lines_per_s"] else "-"
-            text.append(f"| {phase} | {entry['seconds']} | {rate} | {100 * entry['share']:.1f} % |\n")
+        for mode in r.get("modes", ["pure"]):
+            m = _mode_entry(r, mode)
+            text.append(f"\nPhases on {name}, {mode} (in-process, {m['total_seconds']} s in all):\n\n"
+                        "| phase | seconds | lines/s | share |\n|---|---:|---:|---:|\n")
+            for phase, entry in sorted(m["phases"].items(), key=lambda item: -item[1]["seconds"]):
+                rate = f"{entry['lines_per_s']:,}" if entry["lines_per_s"] else "-"
+                text.append(f"| {phase} | {entry['seconds']} | {rate} | {100 * entry['share']:.1f} % |\n")
     text.append(f"\nPython {results['python']}, {results['cpus']} CPUs (shared; load average "
-                f"{results.get('load', '?')} at the end). Command: `.venv/bin/python benchmarks/check_repo.py "
-                f"--repeats {REPEATS}`.\n")
+                f"{results.get('load_start', '?')} at the start, {results.get('load', '?')} at the end). "
+                f"Command: `.venv/bin/python benchmarks/check_repo.py --repeats {REPEATS} --corpus all "
+                f"--modes {shown_modes}`.\n")
     return "".join(text)
 
 

@@ -3,8 +3,8 @@
 The comparison runs when the compiled modules are present (after the build);
 without them it is skipped, and the pure-Python modules, the default, are
 what the rest of the suite tests.  The pure-Python side of the comparison
-runs in a process whose import system loads the sources of
-:data:`glslx.native.MODULES` although their extension modules exist.
+runs in a process that loads the sources of :data:`glslx.native.MODULES`
+although their extension modules exist (:func:`glslx.native.use_sources`).
 """
 
 from __future__ import annotations
@@ -20,28 +20,16 @@ from glslx.native import MODULES, compiled_modules, is_compiled
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: Loads the listed modules from their ``.py`` files, ahead of any extension module.
-_PURE = """
-import importlib.machinery, importlib.util, sys
-from pathlib import Path
-names = set(sys.argv[1].split(","))
-class Sources:
-    @staticmethod
-    def find_spec(name, path=None, target=None):
-        if name not in names:
-            return None
-        source = Path(sys.argv[2]).joinpath(*name.split(".")).with_suffix(".py")
-        return importlib.util.spec_from_file_location(name, source)
-sys.meta_path.insert(0, Sources)
-"""
-
 _CHECK = """
 import contextlib, io, json, sys
+import glslx.native
+if sys.argv[1] == "pure":
+    glslx.native.use_sources()
 from glslx.cli import main
 from glslx.native import compiled_modules
 out = io.StringIO()
 with contextlib.redirect_stdout(out):
-    code = main(["check", "--no-cache", "-j", "1", "--output-format", "json", *sys.argv[3:]])
+    code = main(["check", "--no-cache", "-j", "1", "--output-format", "json", *sys.argv[2:]])
 print(json.dumps({"code": code, "compiled": compiled_modules(), "output": out.getvalue()}))
 """
 
@@ -55,8 +43,7 @@ def _sample() -> list[str]:
 
 
 def _check(pure: bool, files: list[str]) -> dict:
-    code = (_PURE if pure else "") + _CHECK
-    run = subprocess.run([sys.executable, "-c", code, ",".join(MODULES), str(ROOT), *files], cwd=ROOT,
+    run = subprocess.run([sys.executable, "-c", _CHECK, "pure" if pure else "compiled", *files], cwd=ROOT,
                          capture_output=True, text=True, check=False)
     assert run.returncode == 0, run.stderr[-2000:]
     return json.loads(run.stdout)
@@ -69,6 +56,13 @@ def test_the_build_lists_modules_that_exist_as_python_sources():
 
 def test_a_module_loaded_from_its_source_is_not_reported_compiled():
     assert not is_compiled("glslx.cli")  # never compiled: the build lists it nowhere
+
+
+def test_use_sources_refuses_to_come_after_a_compiled_module_was_imported():
+    code = ("import glslx.syntax.lalr_runtime, glslx.native\n"
+            "try:\n    glslx.native.use_sources()\nexcept RuntimeError as error:\n    print(error)\n")
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert "after glslx.syntax.lalr_runtime was imported" in run.stdout
 
 
 @pytest.mark.skipif(not compiled_modules(), reason="the mypyc build is not present (scripts/build-mypyc)")

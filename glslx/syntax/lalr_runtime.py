@@ -93,11 +93,11 @@ class Tables:
             dict(zip([symbols[k] for k in keys], acts)) for keys, acts in data["states"]
         ]
         rules = data["rules"]
-        self.origins = tuple(origin for origin, _, _ in rules)
-        self.sizes = tuple(size for _, size, _ in rules)
-        self.callback_names = tuple(name for _, _, name in rules)
-        self.start_state = data["start_state"]
-        self.end_state = data["end_state"]
+        self.origins: tuple[str, ...] = tuple(origin for origin, _, _ in rules)
+        self.sizes: tuple[int, ...] = tuple(size for _, size, _ in rules)
+        self.callback_names: tuple[str | None, ...] = tuple(name for _, _, name in rules)
+        self.start_state: int = data["start_state"]
+        self.end_state: int = data["end_state"]
         terminals = data["terminals"]
         self._names = tuple(name for name, _, _ in terminals)
         self._patterns = {name: pattern for name, pattern, _ in terminals}
@@ -110,7 +110,7 @@ class Tables:
         self._lexer: Lexer | None = None
         self._chains: tuple = (None, {})
 
-    def chains(self, callbacks) -> dict:
+    def chains(self, callbacks: tuple) -> dict[tuple[int, int, str], int]:
         """Memo of pass-through chains for ``callbacks``: (state below, state,
         token type) -> the state after every pass-through reduction the token
         causes there (they replace the top state and leave the rest alone, so
@@ -210,20 +210,20 @@ class ParserState:
 
     __slots__ = ("stack", "values", "feed")
 
-    def __init__(self, tables: Tables, callbacks):
-        self.stack = [tables.start_state]
+    def __init__(self, tables: Tables, callbacks: tuple):
+        self.stack: list[int] = [tables.start_state]
         self.values: list = []
         # ``feed`` is a closure over the tables (cell variables are read
         # faster than attributes: it runs once per token).
         self.feed = _feeder(tables, callbacks, self.stack, self.values)
 
 
-def _feeder(tables: Tables, callbacks, stack: list, values: list):
+def _feeder(tables: Tables, callbacks: tuple, stack: list[int], values: list) -> Callable[..., int]:
     actions = tables.actions
     origins = tables.origins
     sizes = tables.sizes
     final_state = tables.end_state
-    chains = tables.chains(callbacks)
+    chains: dict[tuple[int, int, str], int] = tables.chains(callbacks)
 
     def feed(token: Token, is_end: bool = False) -> int:
         """Reduce as the table says for ``token`` (of type ``token.type``),
@@ -253,8 +253,8 @@ def _feeder(tables: Tables, callbacks, stack: list, values: list):
                     target = actions[below][origins[rule]]
                 else:
                     key = (below, state, kind)
-                    target = chains.get(key)
-                    if target is None:
+                    known = chains.get(key)
+                    if known is None:
                         below_actions = actions[below]
                         target = below_actions[origins[rule]]
                         while True:
@@ -263,6 +263,8 @@ def _feeder(tables: Tables, callbacks, stack: list, values: list):
                                 break
                             target = below_actions[origins[~follow]]
                         chains[key] = target
+                    else:
+                        target = known
                 state = stack[-1] = target
             else:
                 size = sizes[rule]
@@ -285,7 +287,7 @@ def _feeder(tables: Tables, callbacks, stack: list, values: list):
     return feed
 
 
-def run(tables: Tables, callbacks, text: str, session):
+def run(tables: Tables, callbacks: tuple, text: str, session):
     """Lex and parse ``text``; returns the start symbol's value.
 
     ``session`` supplies the keyword table (``table``), the limits
@@ -299,9 +301,9 @@ def run(tables: Tables, callbacks, text: str, session):
     lexer = tables.lexer
     actions = tables.actions
     ignore = tables.ignore
-    words = session.table
-    max_nesting = session.max_nesting
-    max_tokens = session.max_tokens
+    words: dict[str, str] = session.table
+    max_nesting: int = session.max_nesting
+    max_tokens: int = session.max_tokens
     unless = lexer.unless
     opens = ("LPAREN", "LSQB", "LBRACE")
     closes = ("RPAREN", "RSQB", "RBRACE")
@@ -312,9 +314,9 @@ def run(tables: Tables, callbacks, text: str, session):
     stack, values = parser.stack, parser.values
     depth = 0
     count = 0
-    skipping = False
-    last = None  # the token $END takes its position from (lark's rule)
-    last_lexed = None
+    skipping: bool = False
+    last: Token | None = None  # the token $END takes its position from (lark's rule)
+    last_lexed: Token | None = None
 
     for m in lexer.scan(text):
         kind = cast(str, m.lastgroup)  # every alternative is a named group

@@ -202,6 +202,7 @@ def phases(files: list[Path]) -> dict[str, float]:
     from glslx.diagnostics import Severity  # noqa: F401  (the check path's imports, loaded before timing)
     from glslx.frontend import (
         FrontEnd,  # noqa: I001
+        collection_paused,
         front_end_bytes,
     )
     from glslx.link import link
@@ -224,24 +225,24 @@ def phases(files: list[Path]) -> dict[str, float]:
         stage = stage_from_filename(path.name)
         source = SourceFile.from_bytes(str(path), path.read_bytes())
         front = FrontEnd(source, stage)
-        t0 = clock()
-        pp = preprocess(source, stage=stage)
-        t1 = clock()
-        parsed = parse(pp)
-        t2 = clock()
-        seconds["preprocess"] += t1 - t0
-        seconds["parse"] += t2 - t1
-        front.preprocessed, front.unit = pp, parsed.unit
-        front.diagnostics.extend(pp.diagnostics + parsed.diagnostics)
-        if parsed.unit is None or front.has_errors:
-            fronts[str(path)] = front
-            continue
-        t0 = clock()
-        front.analysis = analyze(parsed.unit, stage or "fragment", pp.version, source, extensions=pp.extensions)
-        seconds["analysis"] += clock() - t0
-        front.diagnostics.extend(front.analysis.diagnostics)
+        with collection_paused():  # as run_front_end runs the three steps
+            t0 = clock()
+            pp = preprocess(source, stage=stage)
+            t1 = clock()
+            parsed = parse(pp)
+            t2 = clock()
+            seconds["preprocess"] += t1 - t0
+            seconds["parse"] += t2 - t1
+            front.preprocessed, front.unit = pp, parsed.unit
+            front.diagnostics.extend(pp.diagnostics + parsed.diagnostics)
+            if parsed.unit is not None and not front.has_errors:
+                t0 = clock()
+                front.analysis = analyze(parsed.unit, stage or "fragment", pp.version, source,
+                                         extensions=pp.extensions)
+                seconds["analysis"] += clock() - t0
+                front.diagnostics.extend(front.analysis.diagnostics)
         fronts[str(path)] = front
-        if front.has_errors:
+        if front.analysis is None or front.has_errors:
             continue
         context = RuleContext(source=source, stage=stage, version=front.version, unit=front.unit,
                               analysis=front.analysis)
@@ -271,7 +272,7 @@ def phases_in(mode: str, files: list[Path], workdir: Path) -> dict[str, float]:
     """:func:`phases` in a new process running glslx in ``mode``."""
     listing = workdir.parent / f"{workdir.name}-files.txt"
     listing.write_text("\n".join(str(p) for p in files))
-    script = [str(Path(__file__).resolve()), "--phases-of", str(listing)]
+    script = [str(Path(__file__).resolve()), "--phases-of", str(listing), "--repeats", str(REPEATS)]
     if mode == "pure" and BUILD_PRESENT:
         code = ("import runpy, sys, glslx.native; glslx.native.use_sources(); sys.argv = sys.argv[1:]; "
                 "runpy.run_path(sys.argv[0], run_name='__main__')")
@@ -319,7 +320,11 @@ def main() -> None:
     if options.phases_of is not None:
         from glslx.native import compiled_modules
 
-        seconds = phases([Path(p) for p in options.phases_of.read_text().split("\n")])
+        # Each phase's least time over the passes: on a shared machine one
+        # pass's phase times are noisy (other processes, not this one).
+        files = [Path(p) for p in options.phases_of.read_text().split("\n")]
+        passes = [phases(files) for _ in range(max(1, options.repeats))]
+        seconds = {name: min(p[name] for p in passes) for name in passes[0]}
         print(json.dumps({"seconds": seconds, "compiled": compiled_modules()}))
         return
     REPEATS = options.repeats
@@ -416,7 +421,8 @@ def render_markdown(results: dict) -> str:
         r = results[name]
         for mode in r.get("modes", ["pure"]):
             m = _mode_entry(r, mode)
-            text.append(f"\nPhases on {name}, {mode} (in-process, {m['total_seconds']} s in all):\n\n"
+            text.append(f"\nPhases on {name}, {mode} (in-process, CPU time, each phase's least over {REPEATS} "
+                        f"passes; {m['total_seconds']} s in all):\n\n"
                         "| phase | seconds | lines/s | share |\n|---|---:|---:|---:|\n")
             for phase, entry in sorted(m["phases"].items(), key=lambda item: -item[1]["seconds"]):
                 rate = f"{entry['lines_per_s']:,}" if entry["lines_per_s"] else "-"

@@ -153,7 +153,13 @@ def _share_stages(groups: list[ProgramFiles], stage_of: dict[str, str]) -> list[
         for stage in ("vertex", "fragment"):
             if stage in stages:
                 continue
-            lenders = [k for k in having.get((directories[index], stage), ()) if k != index]
+            # Only a single lender counts: a directory with three programs
+            # of the stage has two besides this one (no list of them all
+            # per program: that was quadratic in a directory's programs).
+            having_stage = having.get((directories[index], stage), ())
+            if len(having_stage) > 2:
+                continue
+            lenders = [k for k in having_stage if k != index]
             if len(lenders) == 1:
                 lender = groups[lenders[0]]
                 borrowed.setdefault(index, []).append((

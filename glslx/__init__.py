@@ -5,7 +5,16 @@
 False
 """
 
+import os as _os
+
 from .about import __version__
+
+if _os.path.exists(_os.path.join(_os.path.dirname(__file__), "_native_build.json")):
+    # The optional mypyc build is present: never run it older than its sources.
+    from .native import BUILD_RECORD as _RECORD
+    from .native import guard_stale_build as _guard
+
+    _guard(__import__("pathlib").Path(__file__).with_name(_RECORD))
 
 __all__ = ["parse", "check", "translate", "__version__"]
 

@@ -74,3 +74,38 @@ def test_the_compiled_modules_give_the_pure_python_results():
     assert json.loads(compiled["output"]), "the sample must produce findings to compare"
     assert compiled["code"] == pure["code"]
     assert compiled["output"] == pure["output"]
+
+
+def test_a_build_record_matching_the_sources_names_no_stale_module(tmp_path):
+    from glslx.native import source_digests, stale_modules
+
+    record = tmp_path / "_native_build.json"
+    record.write_text(json.dumps(source_digests()))
+    assert stale_modules(record) == []
+
+
+def test_a_source_changed_since_the_build_is_stale(tmp_path):
+    from glslx.native import source_digests, stale_modules
+
+    digests = source_digests()
+    digests["glslx.syntax.to_ast"] = "0" * 64
+    record = tmp_path / "_native_build.json"
+    record.write_text(json.dumps(digests))
+    assert stale_modules(record) == ["glslx.syntax.to_ast"]
+    record.write_text("{not json")
+    assert stale_modules(record) == list(MODULES)
+
+
+def test_a_stale_build_runs_the_sources_and_says_so(tmp_path):
+    """An extension module does not see later edits of its source: with a
+    stale record, every compiled module is loaded from its source instead."""
+    record = tmp_path / "_native_build.json"
+    record.write_text(json.dumps({name: "0" * 64 for name in MODULES}))
+    code = ("import sys, pathlib, glslx.native as n\n"
+            f"n.guard_stale_build(pathlib.Path({str(record)!r}))\n"
+            "import glslx.syntax.lalr_runtime as m\n"
+            "print(n._Sources in sys.meta_path, m.__file__.endswith('.py'))\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.split() == ["True", "True"]
+    assert "the mypyc build is older than" in run.stderr

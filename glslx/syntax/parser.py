@@ -126,6 +126,27 @@ def _user_token(token) -> str:
     return f"`{text}`"
 
 
+_WORD_BEFORE = re.compile(r"([A-Za-z_]\w*)[ \t\r\n]*\Z")
+
+
+def _interpolation_word_help(pp, start: int):
+    """Help for ``flat varying ...`` (``noperspective``, ``smooth``) below
+    GLSL 1.30, where the word is no keyword: GL_EXT_gpu_shader4 §4.3.8
+    makes ``flat`` and ``noperspective`` interpolation qualifiers of
+    varyings; core GLSL has them from 1.30."""
+    version = pp.version
+    if version.is_es or version.number >= 130:
+        return None
+    found = _WORD_BEFORE.search(pp.text, max(0, start - 64), start)
+    if found is None or found.group(1) not in ("flat", "noperspective", "smooth"):
+        return None
+    word = found.group(1)
+    if word == "smooth":
+        return "`smooth` is a qualifier from GLSL 1.30: varyings are smoothly interpolated anyway, so remove it"
+    return (f"`{word}` is an interpolation qualifier of GL_EXT_gpu_shader4 (core from GLSL 1.30): add "
+            "`#extension GL_EXT_gpu_shader4 : enable` after the #version line")
+
+
 def _expected_text(expected) -> str:
     names = set(expected)
     if _EXPRESSION_STARTS <= names:
@@ -232,6 +253,8 @@ class _Session:
             _pop_to_end(states, stack, values)
             return False
         help, fix = precision_statement_help(pp, token.start_pos)
+        if help is None:
+            help = _interpolation_word_help(pp, token.start_pos)
         sink.error("S001", pp.span(token.start_pos, token.end_pos),
                    f"unexpected {_user_token(token)}; expected {_expected_text(expected)}", help=help, fix=fix)
         _sync_states(states, stack, values)

@@ -327,3 +327,17 @@ def test_the_new_words_are_plain_names_without_the_extension():
 def test_a_reserved_unsigned_says_which_extension_makes_it_a_type():
     found = [d for d in diagnostics(OFF + frag("", "unsigned int a = 1;")) if d.code == "S003"]
     assert found and "#extension GL_EXT_gpu_shader4 : enable" in (found[0].help or "")
+
+
+@pytest.mark.parametrize("word", ["flat", "noperspective"])
+def test_an_interpolation_word_without_the_extension_says_which_extension_makes_it_a_qualifier(word):
+    """GL_EXT_gpu_shader4 §4.3.8: `flat` and `noperspective` qualify
+    varyings; without the extension (or GLSL 1.30) they are plain names, so
+    `flat varying` is a syntax error whose help names the extension."""
+    found = [d for d in diagnostics(OFF + frag(f"{word} varying float x;", "")) if d.code == "S001"]
+    assert found and "#extension GL_EXT_gpu_shader4 : enable" in (found[0].help or "")
+
+
+def test_a_syntax_error_after_an_ordinary_name_gets_no_extension_help():
+    found = [d for d in diagnostics(OFF + frag("foo varying float x;", "")) if d.code == "S001"]
+    assert found and "GL_EXT_gpu_shader4" not in (found[0].help or "")

@@ -46,7 +46,7 @@ def _index_of(shader, node: ast.Index) -> Optional[int]:
         return ANY
 
 
-def _accesses(shader, names) -> list[tuple[str, object, ast.Identifier, bool, bool]]:
+def accesses(shader, names) -> list[tuple[str, object, ast.Identifier, bool, bool]]:
     """``(name, element, identifier, read, written)`` of every use of the
     built-ins ``names``; ``element`` is the constant index of
     ``gl_TexCoord[i]``, ``ANY`` for another index, ``"all"`` for the whole array."""
@@ -92,14 +92,14 @@ def check_builtin_varyings(program: Program) -> list[Diagnostic]:
     written: dict[str, set] = {}
     for shader in vertex:
         outputs = {n for sources in SOURCES.values() for n in sources}
-        for name, element, _, _, is_write in _accesses(shader, outputs):
+        for name, element, _, _, is_write in accesses(shader, outputs):
             if is_write:
                 written.setdefault(name, set()).add(element)
     found: list[Diagnostic] = []
     reported: set = set()
     target = next((s for s in vertex if s.analysis.main is not None), vertex[0])
     for shader in fragment:
-        for name, element, node, is_read, _ in _accesses(shader, SOURCES):
+        for name, element, node, is_read, _ in accesses(shader, SOURCES):
             if not is_read:
                 continue
             elements = set().union(*(written.get(source, set()) for source in SOURCES[name]))

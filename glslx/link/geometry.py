@@ -44,8 +44,8 @@ from typing import TYPE_CHECKING
 from ..diagnostics import Diagnostic, Severity
 from ..geometry_layout import MAX_VERTICES_IN
 from ..types import ArrayType
-from .builtin_varyings import _accesses
-from .program import first_read, first_write, globals_by_name
+from .builtin_varyings import accesses
+from .program import globals_by_name, paired_inputs, read_but_not_written
 from .report import diagnostic, error, label, start_of, warning
 from .type_match import describe_pair, same_type
 
@@ -93,20 +93,18 @@ def check_geometry_interface(program: Program) -> list[Diagnostic]:
                                 "shader without a vertex shader)")]
     found: list[Diagnostic] = []
     outputs = _vertex_outputs(vertex)
-    for name, declarations in _geometry_inputs(geometry).items():
-        used = [d for d in declarations if d.symbol.uses]
-        geo = used[0] if used else declarations[0]
-        if name not in outputs:
+    for name, geo, writers, declarations, used in paired_inputs(_geometry_inputs(geometry), outputs):
+        if writers is None:
             if used:
                 found.append(_not_declared(name, geo, vertex))
             continue
-        vert = outputs[name][0]
+        vert = writers[0]
         element = geo.type.element if isinstance(geo.type, ArrayType) else geo.type
         if not same_type(vert.type, element):
             found.append(_type_mismatch(name, vert, geo, element))
             continue
-        read = first_read(declarations)
-        if read is not None and first_write(outputs[name]) is None:
+        read = read_but_not_written(declarations, writers)
+        if read is not None:
             found.append(_not_written(name, vert, *read))
     found += _builtin_inputs_not_written(geometry, vertex)
     found += _index_overruns(program, geometry)
@@ -153,7 +151,7 @@ def _builtin_inputs_not_written(geometry, vertex) -> list[Diagnostic]:
     target = next((s for s in vertex if s.analysis.main is not None), vertex[0])
     found, reported = [], set()
     for shader in geometry:
-        for name, _, node, is_read, _ in _accesses(shader, BUILTIN_INPUTS):
+        for name, _, node, is_read, _ in accesses(shader, BUILTIN_INPUTS):
             source = BUILTIN_INPUTS[name]
             if not is_read or source in written or name in reported:
                 continue

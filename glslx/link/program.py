@@ -71,3 +71,20 @@ def first_write(declarations: list[Declared]):
 
 def first_read(declarations: list[Declared]):
     return next(((d, u) for d, u in uses(declarations) if u.is_read), None)
+
+
+def paired_inputs(inputs: dict[str, list[Declared]], outputs: dict[str, list[Declared]]):
+    """``(name, reader, writers, declarations, used)`` for each input of a
+    reading stage: ``reader`` its first used declaration (or its first),
+    ``writers`` the writing stage's declarations of that name (None when it
+    declares none), ``used`` whether the reading stage uses it."""
+    for name, declarations in inputs.items():
+        used = [d for d in declarations if d.symbol.uses]
+        yield name, (used[0] if used else declarations[0]), outputs.get(name), declarations, bool(used)
+
+
+def read_but_not_written(declarations: list[Declared], writers: list[Declared]):
+    """The first read of ``declarations`` when no declaration of ``writers``
+    is written, else None."""
+    read = first_read(declarations)
+    return read if read is not None and first_write(writers) is None else None

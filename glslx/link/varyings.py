@@ -39,7 +39,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..diagnostics import Diagnostic, Severity
-from .program import first_read, first_write, globals_by_name
+from .program import first_write, globals_by_name, paired_inputs, read_but_not_written
 from .report import diagnostic, error, label, stage_word, start_of, warning
 from .type_match import describe_pair, same_type
 
@@ -57,20 +57,18 @@ def check_varyings(program: Program) -> list[Diagnostic]:
     outputs = _interface(vertex, "out")
     inputs = _interface(fragment, "in")
     found: list[Diagnostic] = []
-    for name, declarations in inputs.items():
-        used = [d for d in declarations if d.symbol.uses]
-        frag = used[0] if used else declarations[0]
-        if name not in outputs:
+    for name, frag, writers, declarations, used in paired_inputs(inputs, outputs):
+        if writers is None:
             if used:
                 found.append(_not_declared(name, frag, vertex))
             continue
-        vert = outputs[name][0]
+        vert = writers[0]
         if not same_type(vert.type, frag.type):
             found.append(_type_mismatch(name, vert, frag))
             continue
         found += _qualifier_mismatches(program, name, vert, frag)
-        read = first_read(declarations)
-        if read is not None and first_write(outputs[name]) is None:
+        read = read_but_not_written(declarations, writers)
+        if read is not None:
             found.append(_not_written(program, name, vert, *read))
     for name, declarations in outputs.items():
         write = first_write(declarations)

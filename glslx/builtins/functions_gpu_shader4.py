@@ -95,6 +95,18 @@ _DIMENSIONS = (
 _CORE_FLOAT = {"1D", "2D", "3D", "Cube"}
 
 
+def _grad_and_offset(ret: str, fn: str, sampler: str, coord: str, grad: str, offset, *, bias: bool) -> list:
+    """``fnGrad``, and where the lookup takes an offset ``fnOffset`` and
+    ``fnGradOffset`` (with a bias, in fragment shaders, when ``bias``)."""
+    rows = [T(f"{ret} {fn}Grad({sampler}, {coord}, {grad}, {grad})")]
+    if offset is not None:
+        rows.append(T(f"{ret} {fn}Offset({sampler}, {coord}, {offset})"))
+        rows.append(T(f"{ret} {fn}GradOffset({sampler}, {coord}, {grad}, {grad}, {offset})"))
+        if bias:
+            rows.append(T(f"{ret} {fn}Offset({sampler}, {coord}, {offset}, float)", stages=FRAGMENT))
+    return rows
+
+
 def _lookups():
     rows = []
     for dim, coord, projs, offset, grad, lod in _DIMENSIONS:
@@ -108,13 +120,9 @@ def _lookups():
                     if lod:
                         rows.append(T(f"{ret} {fn}({sampler}, {c}, float)", stages=FRAGMENT))
                         rows.append(T(f"{ret} {fn}Lod({sampler}, {c}, float)"))
-                rows.append(T(f"{ret} {fn}Grad({sampler}, {c}, {grad}, {grad})"))
-                if offset is not None:
-                    rows.append(T(f"{ret} {fn}Offset({sampler}, {c}, {offset})"))
-                    rows.append(T(f"{ret} {fn}GradOffset({sampler}, {c}, {grad}, {grad}, {offset})"))
-                    if lod:
-                        rows.append(T(f"{ret} {fn}Offset({sampler}, {c}, {offset}, float)", stages=FRAGMENT))
-                        rows.append(T(f"{ret} {fn}LodOffset({sampler}, {c}, float, {offset})"))
+                rows += _grad_and_offset(ret, fn, sampler, c, grad, offset, bias=lod)
+                if offset is not None and lod:
+                    rows.append(T(f"{ret} {fn}LodOffset({sampler}, {c}, float, {offset})"))
     return rows
 
 
@@ -170,12 +178,7 @@ def _shadow():
                 rows.append(T(f"vec4 {fn}({sampler}, {c})"))
                 if bias:
                     rows.append(T(f"vec4 {fn}({sampler}, {c}, float)", stages=FRAGMENT))
-            rows.append(T(f"vec4 {fn}Grad({sampler}, {c}, {grad}, {grad})"))
-            if offset is not None:
-                rows.append(T(f"vec4 {fn}Offset({sampler}, {c}, {offset})"))
-                rows.append(T(f"vec4 {fn}GradOffset({sampler}, {c}, {grad}, {grad}, {offset})"))
-                if bias:
-                    rows.append(T(f"vec4 {fn}Offset({sampler}, {c}, {offset}, float)", stages=FRAGMENT))
+            rows += _grad_and_offset("vec4", fn, sampler, c, grad, offset, bias=bias)
             if lod:
                 lod_name = f"{fn}Lod"
                 if dim == "1DArray":

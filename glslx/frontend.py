@@ -12,10 +12,9 @@ Input bounds (hostile input gets a diagnostic, not a traceback):
 
 from __future__ import annotations
 
-import gc
 import re
-from contextlib import contextmanager
 
+from .collector import paused_collector
 from .diagnostics import Diagnostic, DiagnosticSink, Severity
 from .records import field, record
 from .source import SourceFile, Span
@@ -70,25 +69,8 @@ def source_from_bytes(path: str, data: bytes) -> tuple[SourceFile, list[Diagnost
     return source, sink.items
 
 
-@contextmanager
-def collection_paused():
-    """Python's cyclic garbage collector paused while the block runs (and
-    left as it was found after it).
-
-    The front end allocates the nodes, spans and analysis records of a
-    whole file and keeps nearly all of them: every few hundred allocations
-    the collector would scan them again, and over a long file (or the
-    many files of one ``glslx check``, whose trees stay alive) that took
-    about a third of the parse and analysis time.  Nothing of the front end
-    depends on when cycles are collected; they are collected after it."""
-    enabled = gc.isenabled()
-    if enabled:
-        gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
+#: The collector paused over the front end (:mod:`glslx.collector`).
+collection_paused = paused_collector
 
 
 def run_front_end(source: SourceFile, stage: str | None = None, *, semantic: bool = True,
@@ -104,9 +86,9 @@ def run_front_end(source: SourceFile, stage: str | None = None, *, semantic: boo
     directories and preludes.  Spans inside included files and preludes
     lie in ``source.regions``; :func:`glslx.diagnostics.relocate` (which
     the renderers and reports apply) names those files.  Never raises on
-    bad input.  Runs with the cyclic collector paused (:func:`collection_paused`).
+    bad input.  Runs with the cyclic collector paused (:mod:`glslx.collector`).
     """
-    with collection_paused():
+    with paused_collector():
         return _run_front_end(source, stage, semantic, later_builtins, options)
 
 

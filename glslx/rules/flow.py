@@ -6,15 +6,15 @@ stage's inputs) and keeps the flows of the last shaders."""
 
 from __future__ import annotations
 
-import gc
 import weakref
 
 from ..ast import nodes as ast
+from ..collector import paused_collector
 from ..semantic.analysis import Analysis, Symbol
 from .dataflow import NORMAL, POSITION_DIVIDED, POSITION_HOMOGENEOUS, PROJECTIVE, Facts, Flow
 from .flow_eval import Evaluator
 
-__all__ = ["flow_of", "paused_collector"]
+__all__ = ["flow_of"]
 
 
 #: The flows of the last shaders whose rules ran (a few, not every shader of a
@@ -37,23 +37,6 @@ def flow_of(analysis: Analysis, unit: ast.TranslationUnit, upstream: dict[Symbol
         _CACHE.insert(0, (weakref.ref(analysis), key, flow))
         del _CACHE[_CACHED:]
     return flow
-
-
-class paused_collector:  # noqa: N801 - used as a context manager, like contextlib's
-    """Pause Python's cycle collector over a computation that allocates many
-    small containers and makes no reference cycles (the data flow's facts
-    and summaries, the trace's tables): its passes there find nothing to
-    free, and in a large check each pass that reaches the older generations
-    also walks every tree and analysis kept so far.  It catches up once
-    afterwards.  Left disabled if it was (the caller's choice)."""
-
-    def __enter__(self) -> None:
-        self.collecting = gc.isenabled()
-        gc.disable()
-
-    def __exit__(self, *exc) -> None:
-        if self.collecting:
-            gc.enable()
 
 
 def _evaluate(analysis: Analysis, unit: ast.TranslationUnit, given: dict[Symbol, Facts]) -> Flow:

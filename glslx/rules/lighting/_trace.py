@@ -27,8 +27,8 @@ import weakref
 from typing import Optional
 
 from ...ast import nodes as ast
+from ...collector import paused_collector
 from ...semantic.analysis import BUILTIN, FunctionInfo, Symbol
-from ..flow import paused_collector
 
 _KEEPS_DIRECTION = frozenset({"normalize"})
 
@@ -214,7 +214,7 @@ def trace_of(analysis, unit: ast.TranslationUnit) -> Trace:
     """The one :class:`Trace` of an analysed shader, shared by the rules."""
     trace = next((t for a, t in _TRACES if a() is analysis and t.unit is unit), None)
     if trace is None:
-        with paused_collector():  # see glslx.rules.flow.flow_of
+        with paused_collector():  # see glslx.collector
             trace = Trace(analysis, unit)
         _TRACES.insert(0, (weakref.ref(analysis), trace))
         del _TRACES[_CACHED:]

@@ -41,7 +41,8 @@ def check(sources, path: str | None = None, stage: str | None = None, options=No
     or from the name), a dict name -> text, or a list of ``(name, text[,
     stage])`` or a :class:`glslx.program.Program` (its sources), as
     :func:`glslx.translate` takes.  ``select``/``extend_select``/
-    ``ignore`` take codes as ``--select`` does; ``program``, ``config`` and
+    ``ignore`` take codes as ``--select`` does (the opt-in W007 is reported
+    only where one of them selects it); ``program``, ``config`` and
     ``isolated`` are ``--program``, ``--config`` and ``--isolated``;
     ``default_version``, ``defines`` (``"NAME"`` or ``"NAME=VALUE"``),
     ``undefines``, ``include_dirs``, ``preludes``, ``variants``

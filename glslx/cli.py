@@ -62,7 +62,7 @@ def _add_check_parser(commands) -> None:
     check.add_argument("--select", type=_selectors, action="append", metavar="CODES",
                        help="report only these codes, prefixes or rule names (comma-separated; ALL for all)")
     check.add_argument("--extend-select", type=_selectors, action="append", default=[], metavar="CODES",
-                       help="report these as well")
+                       help="report these as well (opt-in rules, such as W007, need a selector)")
     check.add_argument("--ignore", type=_selectors, action="append", default=[], metavar="CODES",
                        help="do not report these (errors too)")
     check.add_argument("--per-file-ignores", action="append", default=[], metavar="GLOB:CODES",

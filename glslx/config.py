@@ -6,7 +6,7 @@ directory wins; in one directory ``glslx.toml`` comes before
 passed over.  Keys (``glslx.toml`` at the top level)::
 
     select = ["ALL"]                  # codes, prefixes, names (see glslx.rules.selection)
-    extend-select = []
+    extend-select = ["W007"]          # added (W007 is opt-in: only a selector turns it on)
     ignore = ["W007"]
     output-format = "full"            # full concise json json-lines sarif github
     fail-on = "warning"               # error warning note

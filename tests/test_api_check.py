@@ -58,6 +58,21 @@ def test_the_api_reports_what_the_command_line_reports(files, capsys, monkeypatc
         assert _api(glslx.check(sources[name], name, isolated=True)) == expected
 
 
+@pytest.mark.parametrize("options,cli", [
+    ({}, []), ({"extend_select": ["W007"]}, ["--extend-select", "W007"]), ({"select": ["ALL"]}, ["--select", "ALL"]),
+    ({"select": ["W"]}, ["--select", "W"]), ({"extend_select": ["bool-uniform"], "ignore": ["W006"]},
+                                             ["--extend-select", "bool-uniform", "--ignore", "W006"]),
+])
+def test_the_api_selects_the_opt_in_rule_as_the_command_line_does(options, cli, capsys, monkeypatch):
+    monkeypatch.chdir(CORPUS.parent)
+    files = ["corpus/lambert/lambert-broken.vert", "corpus/lambert/lambert-broken.frag"]
+    main(["check", "--isolated", "--no-summary", "--output-format", "json", *cli, *files])
+    expected = json.loads(capsys.readouterr().out)
+    found = glslx.check({f: Path(f).read_text() for f in files}, isolated=True, **options)
+    assert _api(found) == expected
+    assert ("W007" in {d.code for d in found}) is bool(options)  # opt-in: only where a selector is given
+
+
 def test_the_stage_comes_from_the_extension(monkeypatch):
     monkeypatch.chdir(CORPUS.parent)
     name = "corpus/lambert/lambert-broken.vert"

@@ -60,6 +60,7 @@ def _forbid_checking(monkeypatch) -> None:
 
 def test_warm_run_reports_byte_for_byte_what_a_cold_run_reports(workdir, capsys, monkeypatch):
     files = _copy_corpus(workdir)
+    (workdir / "glslx.toml").write_text('extend-select = ["W007"]\n')  # the opt-in rule too
     cold = _run(capsys, "check", "--no-cache", "-j", "1", *files)
     assert cold[0] == 1 and "W007" in cold[1] and "L0" in cold[1]
     assert not (workdir / ".glslx_cache").exists()
@@ -138,13 +139,18 @@ def test_an_include_that_appears_earlier_on_the_search_path_is_a_miss(workdir, c
 
 def test_configuration_and_options_are_part_of_the_key(workdir, capsys):
     (workdir / "a.frag").write_text("uniform bool flag;\nvoid main() { gl_FragColor = vec4(float(flag)); }\n")
+    assert "W007" not in _run(capsys, "check", "a.frag")[1]  # opt-in
+    assert "W007" in _run(capsys, "check", "--extend-select", "W007", "a.frag")[1]
+    assert "W007" not in _run(capsys, "check", "a.frag")[1]
+    (workdir / "glslx.toml").write_text('extend-select = ["W007"]\n')
     assert "W007" in _run(capsys, "check", "a.frag")[1]
-    (workdir / "glslx.toml").write_text('ignore = ["W007"]\n')
+    (workdir / "glslx.toml").write_text('extend-select = ["W007"]\nignore = ["W007"]\n')
     assert "W007" not in _run(capsys, "check", "a.frag")[1]
     assert "W007" not in _run(capsys, "check", "--ignore", "W006", "a.frag")[1]
     (workdir / "glslx.toml").write_text("")
-    assert "W007" in _run(capsys, "check", "a.frag")[1]
-    assert "W007" not in _run(capsys, "check", "--ignore", "W007", "a.frag")[1]
+    assert "W007" not in _run(capsys, "check", "a.frag")[1]
+    assert "W007" in _run(capsys, "check", "--select", "ALL", "a.frag")[1]
+    assert "W007" not in _run(capsys, "check", "--select", "ALL", "--ignore", "W007", "a.frag")[1]
     (workdir / "b.frag").write_text("void main() {\n#ifdef BAD\n  int x = 1.0;\n#endif\n"
                                     "  gl_FragColor = vec4(1.0); }\n")
     assert _run(capsys, "check", "b.frag")[0] == 0

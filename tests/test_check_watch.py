@@ -31,7 +31,7 @@ def test_watch_checks_again_when_a_file_or_its_partner_changes(tmp_path):
     frag.write_text("#version 110\nvarying vec3 v;\nvoid main() { gl_FragColor = vec4(v, 1.0); }\n")
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     proc = subprocess.Popen([sys.executable, "-m", "glslx", "check", "--watch", "--output-format", "concise",
-                             str(vert)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+                             "--extend-select", "W007", str(vert)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     seen: list[str] = []
     try:
         _wait_for(seen, proc, "watching 2 files")  # the given file and its partner

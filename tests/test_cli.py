@@ -139,23 +139,27 @@ BOOL_FRAG = "uniform bool lit;\nvoid main() { gl_FragColor = vec4(float(lit)); }
 
 def test_lint_rules_run_on_clean_files(tmp_path, capsys):
     path = write(tmp_path, "lit.frag", BOOL_FRAG)
-    assert main(["check", "--output-format", "concise", "--no-summary", path]) == 1
+    assert main(["check", "--output-format", "concise", "--no-summary", "--extend-select", "W007", path]) == 1
     assert capsys.readouterr().out.startswith(f"{path}:1:14: warning: W007 `lit` is a `uniform bool`")
 
 
 def test_lint_rules_do_not_run_on_files_with_errors(tmp_path, capsys):
     path = write(tmp_path, "lit.frag", "uniform bool lit;\nvoid main() { gl_FragColor = vec4(1.0) }\n")
-    main(["check", "--output-format", "concise", "--no-summary", path])
+    main(["check", "--output-format", "concise", "--no-summary", "--extend-select", "W007", path])
     assert " W007 " not in capsys.readouterr().out
 
 
 @pytest.mark.parametrize(
     "options,status",
     [
-        (["--ignore", "W007"], 0), (["--ignore", "bool-uniform"], 0), (["--ignore", "W"], 0),
+        ([], 0), (["--extend-select", "W007"], 1), (["--extend-select", "bool-uniform"], 1),
+        (["--extend-select", "W0"], 1), (["--select", "W"], 1),
+        (["--extend-select", "W007", "--ignore", "W007"], 0), (["--select", "ALL", "--ignore", "bool-uniform"], 0),
+        (["--extend-select", "W007", "--ignore", "W"], 1),  # the most specific selector wins
         (["--select", "S,E"], 0), (["--select", "ALL"], 1), (["--select", "S", "--extend-select", "W007"], 1),
-        (["--per-file-ignores", "*.frag:W007"], 0), (["--per-file-ignores", "*.vert:W007"], 1),
-        (["--fail-on", "error"], 0),
+        (["--extend-select", "W007", "--per-file-ignores", "*.frag:W007"], 0),
+        (["--extend-select", "W007", "--per-file-ignores", "*.vert:W007"], 1),
+        (["--extend-select", "W007", "--fail-on", "error"], 0),
     ],
 )
 def test_selection_options_decide_what_is_reported(tmp_path, capsys, options, status):
@@ -177,9 +181,9 @@ def test_unknown_selector_suggests_the_code(tmp_path, capsys):
 
 
 def test_stdin_finds_the_configuration_of_the_given_file_name(tmp_path, monkeypatch, capsys):
-    (tmp_path / "glslx.toml").write_text('ignore = ["W007"]\n')
+    (tmp_path / "glslx.toml").write_text('extend-select = ["W007"]\n')
     monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(BOOL_FRAG.encode())))
-    assert main(["check", "--no-summary", "--stdin-filename", str(tmp_path / "piped.frag"), "-"]) == 0
+    assert main(["check", "--no-summary", "--stdin-filename", str(tmp_path / "piped.frag"), "-"]) == 1
 
 
 def test_rule_command_prints_the_page_by_code_or_name(capsys):
@@ -196,6 +200,11 @@ def test_rule_all_prints_every_page(capsys):
     assert main(["rule", "--all"]) == 0
     out = capsys.readouterr().out
     assert all(f"# {rule.code} {rule.name}\n" in out for rule in all_rules())
+    # each page says whether its rule is in the default selection; W007 is the opt-in one
+    for rule in all_rules():
+        head = out.split(f"# {rule.code} {rule.name}\n", 1)[1].split("\n## ", 1)[0]
+        assert ("Selected by default." in head) is not rule.opt_in and ("Opt-in:" in head) is rule.opt_in
+    assert "Opt-in: not in the default selection; `--extend-select W007`" in out
 
 
 @pytest.mark.parametrize("argv", [["rule", "W999"], ["rule"], ["rule", "W007", "--all"]])

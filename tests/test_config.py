@@ -108,7 +108,8 @@ def test_tomli_is_the_fallback_without_tomllib(monkeypatch):
 
 
 def test_check_uses_the_configuration_of_each_file(tmp_path, capsys):
-    write(tmp_path / "quiet" / "glslx.toml", 'ignore = ["bool-uniform"]\n')
+    write(tmp_path / "quiet" / "glslx.toml", 'extend-select = ["W007"]\nignore = ["bool-uniform"]\n')
+    write(tmp_path / "loud" / "glslx.toml", 'extend-select = ["W007"]\n')
     quiet = write(tmp_path / "quiet" / "a.frag", BOOL_FRAG)
     loud = write(tmp_path / "loud" / "a.frag", BOOL_FRAG)
     assert main(["check", "--output-format", "concise", "--no-summary", str(quiet), str(loud)]) == 1
@@ -116,13 +117,15 @@ def test_check_uses_the_configuration_of_each_file(tmp_path, capsys):
 
 
 def test_per_file_ignores_are_relative_to_the_configuration(tmp_path, capsys):
-    write(tmp_path / "glslx.toml", '[per-file-ignores]\n"legacy/*.frag" = ["W007"]\n')
+    write(tmp_path / "glslx.toml", 'extend-select = ["W007"]\n[per-file-ignores]\n"legacy/*.frag" = ["W007"]\n')
     old = write(tmp_path / "legacy" / "a.frag", BOOL_FRAG)
+    new = write(tmp_path / "current" / "a.frag", BOOL_FRAG)
     assert main(["check", "--no-summary", str(old)]) == 0
+    assert main(["check", "--no-summary", str(new)]) == 1
 
 
 def test_output_format_and_fail_on_come_from_the_current_directory(tmp_path, capsys, monkeypatch):
-    write(tmp_path / "glslx.toml", 'output-format = "json"\nfail-on = "error"\n')
+    write(tmp_path / "glslx.toml", 'output-format = "json"\nfail-on = "error"\nextend-select = ["W007"]\n')
     shader = write(tmp_path / "a.frag", BOOL_FRAG)
     monkeypatch.chdir(tmp_path)
     assert main(["check", "--no-summary", "a.frag"]) == 0
@@ -132,10 +135,24 @@ def test_output_format_and_fail_on_come_from_the_current_directory(tmp_path, cap
 
 
 def test_command_line_select_replaces_the_configured_selection(tmp_path, capsys):
-    write(tmp_path / "glslx.toml", 'ignore = ["W007"]\n')
+    write(tmp_path / "glslx.toml", 'extend-select = ["W007"]\nignore = ["W007"]\n')
     shader = write(tmp_path / "a.frag", BOOL_FRAG)
     assert main(["check", "--no-summary", str(shader)]) == 0
     assert main(["check", "--no-summary", "--select", "W007", str(shader)]) == 1
+
+
+@pytest.mark.parametrize("configured,status", [
+    ("", 0), ('extend-select = ["W007"]\n', 1), ('extend-select = ["bool-uniform"]\n', 1),
+    ('select = ["ALL"]\n', 1), ('select = ["W"]\n', 1), ('select = ["E", "L"]\n', 0),
+    ('[tool.glslx]\nextend-select = ["W007"]\n', 1),
+])
+def test_the_opt_in_bool_uniform_is_reported_only_where_the_configuration_selects_it(tmp_path, capsys, configured,
+                                                                                      status):
+    name = "pyproject.toml" if configured.startswith("[tool.glslx]") else "glslx.toml"
+    write(tmp_path / name, configured)
+    shader = write(tmp_path / "a.frag", BOOL_FRAG)
+    assert main(["check", "--no-summary", "--no-cache", "--output-format", "concise", str(shader)]) == status
+    assert (" W007 " in capsys.readouterr().out) is bool(status)
 
 
 def test_an_invalid_configuration_exits_two_with_its_message(tmp_path, capsys):
@@ -149,10 +166,12 @@ def test_an_invalid_configuration_exits_two_with_its_message(tmp_path, capsys):
 
 
 def test_explicit_config_and_isolated(tmp_path, capsys):
-    write(tmp_path / "glslx.toml", 'ignore = ["W007"]\n')
+    write(tmp_path / "glslx.toml", 'extend-select = ["W007"]\n')
     other = write(tmp_path / "elsewhere.toml", 'select = ["S"]\n')
     shader = write(tmp_path / "a.frag", BOOL_FRAG)
-    assert main(["check", "--no-summary", "--isolated", str(shader)]) == 1
+    assert main(["check", "--no-summary", str(shader)]) == 1
+    # isolated: the default selection, without the opt-in W007
+    assert main(["check", "--no-summary", "--isolated", str(shader)]) == 0
     assert main(["check", "--no-summary", "--config", str(tmp_path / "missing.toml"), str(shader)]) == 2
     # --config takes any file name for a glslx.toml-style table
     assert main(["check", "--no-summary", "--config", str(other), str(shader)]) == 0

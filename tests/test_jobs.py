@@ -73,7 +73,7 @@ def test_a_run_served_from_the_cache_does_not_import_the_checker(tmp_path):
 
     (tmp_path / "a.frag").write_text("uniform bool flag;\nvoid main() { gl_FragColor = vec4(float(flag)); }\n")
     env = {k: v for k, v in os.environ.items() if k != "GLSLX_NO_CACHE"}
-    code = ("import sys\nfrom glslx.cli import main\ncode = main(['check', 'a.frag'])\n"
+    code = ("import sys\nfrom glslx.cli import main\ncode = main(['check', '--extend-select', 'W007', 'a.frag'])\n"
             "print(sorted(m for m in sys.modules if m.startswith(('glslx.checking', 'glslx.syntax.parser', "
             "'glslx.semantic', 'glslx.link.program', 'glslx.program'))))\nsys.exit(code)")
     first = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True)

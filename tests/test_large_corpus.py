@@ -32,7 +32,18 @@ def test_check_reports_exactly_the_expected_findings():
     expected = (LARGE / "expected.txt").read_text()
     assert result.stderr == ""
     assert sorted(result.stdout.splitlines()) == sorted(expected.splitlines())
-    assert result.returncode == (1 if expected.strip() else 0)
+    # notes do not fail the run (--fail-on warning); the opt-in W007 is not selected
+    failing = [line for line in expected.splitlines() if ": warning: " in line or ": error: " in line]
+    assert result.returncode == (1 if failing else 0)
+
+
+def test_the_opt_in_bool_uniform_rule_reports_the_large_programs_booleans_when_selected():
+    files = [f"corpus/large/{stem}{suffix}" for suffix in (".vert", ".frag") for stem in PROGRAMS]
+    result = subprocess.run([sys.executable, "-m", "glslx", "check", "--output-format", "concise", "--no-summary",
+                             "--no-cache", "--extend-select", "W007", *files], cwd=ROOT, capture_output=True, text=True)
+    found = [line for line in result.stdout.splitlines() if " W007 " in line]
+    assert len(found) == 10 and result.returncode == 1
+    assert "corpus/large/postprocess.frag:30:14: warning: W007 `gradingEnabled` is a `uniform bool`" in result.stdout
 
 
 @pytest.mark.parametrize("stem", PROGRAMS)

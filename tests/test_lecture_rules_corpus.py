@@ -17,9 +17,10 @@ STAGES = {".vert": "vertex", ".frag": "fragment"}
 LECTURE_CODES = ("W001", "W002", "W003", "W004", "W005", "W006")
 
 
-def diagnostics(name: str):
+def diagnostics(name: str, extend_select=()):
     path = CORPUS / name
-    return check_file(str(path), path.read_bytes(), STAGES[path.suffix], Selection.build()).diagnostics
+    selection = Selection.build(extend_select=extend_select)
+    return check_file(str(path), path.read_bytes(), STAGES[path.suffix], selection).diagnostics
 
 
 @pytest.mark.parametrize("name", ["lambert.vert", "lambert.frag", "phong.vert", "phong.frag"])
@@ -28,17 +29,19 @@ def test_correct_lecture_programs_check_clean(name):
 
 
 def test_the_broken_copy_trips_every_lecture_rule():
-    found = Counter(d.code for name in ("lambert-broken.vert", "lambert-broken.frag") for d in diagnostics(name))
+    found = Counter(d.code for name in ("lambert-broken.vert", "lambert-broken.frag")
+                    for d in diagnostics(name, ["W007"]))
     assert {code: found[code] for code in LECTURE_CODES} == {
         "W001": 1, "W002": 1, "W003": 1, "W004": 2, "W005": 1, "W006": 3}
-    assert found["W007"] == 1
+    assert found["W007"] == 1  # the opt-in rule, selected
+    assert "W007" not in {d.code for d in diagnostics("lambert-broken.vert")}  # not in the default selection
     assert not [code for code in found if code[0] != "W"], "the broken copy must still compile"
 
 
 def test_each_broken_line_is_the_one_its_comment_names():
     for name in ("lambert-broken.vert", "lambert-broken.frag"):
         lines = (CORPUS / name).read_text().splitlines()
-        for d in diagnostics(name):
+        for d in diagnostics(name, ["W007"]):
             line = d.source.physical_line_col(d.span.start)[0]
             context = "\n".join(lines[max(0, line - 4):line])
             assert d.code in context, f"{name}:{line}: {d.code} is not announced in a comment above it"

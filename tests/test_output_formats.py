@@ -122,7 +122,8 @@ def test_sarif_results_point_at_rules_with_relative_forward_slash_uris():
     assert related[1]["message"]["text"] == "declared"
     w007 = next(rule for rule in rules if rule["id"] == "W007")
     assert w007["defaultConfiguration"]["level"] == "warning" and w007["help"]["markdown"].startswith("# W007")
-    assert next(rule for rule in rules if rule["id"] == "S001")["defaultConfiguration"]["level"] == "error"
+    assert next(rule for rule in rules if rule["id"] == "S001")["defaultConfiguration"] == {"level": "error"}
+    assert w007["defaultConfiguration"]["enabled"] is False  # opt-in: outside the default selection
 
 
 def test_sarif_uris_are_relative_to_the_root(tmp_path):
@@ -166,10 +167,13 @@ def test_check_writes_the_report_to_a_file_and_the_summary_to_stderr(tmp_path, c
     shader = tmp_path / "a.frag"
     shader.write_text(BOOL_FRAG)
     report = tmp_path / "out.sarif"
-    assert main(["check", "--output-format", "sarif", "-o", str(report), str(shader)]) == 1
+    assert main(["check", "--output-format", "sarif", "--extend-select", "W007", "-o", str(report), str(shader)]) == 1
     captured = capsys.readouterr()
     assert captured.out == "" and "1 file checked: 1 warning" in captured.err
-    jsonschema.Draft4Validator(SCHEMA).validate(json.loads(report.read_text()))
+    log = json.loads(report.read_text())
+    jsonschema.Draft4Validator(SCHEMA).validate(log)
+    w007 = next(rule for rule in log["runs"][0]["tool"]["driver"]["rules"] if rule["id"] == "W007")
+    assert w007["defaultConfiguration"] == {"level": "warning", "enabled": False}  # W007 is opt-in
 
 
 def test_check_to_an_unwritable_file_is_an_io_error(tmp_path, capsys):
@@ -182,7 +186,7 @@ def test_check_to_an_unwritable_file_is_an_io_error(tmp_path, capsys):
 def test_check_statistics_replace_the_diagnostics(tmp_path, capsys):
     shader = tmp_path / "a.frag"
     shader.write_text(BOOL_FRAG)
-    main(["check", "--statistics", "--no-summary", str(shader)])
+    main(["check", "--statistics", "--no-summary", "--extend-select", "W007", str(shader)])
     assert capsys.readouterr().out == "1  W007  bool-uniform\n"
 
 
@@ -190,7 +194,9 @@ def test_check_colour_always_colours_and_never_does_not(tmp_path, capsys, monkey
     shader = tmp_path / "a.frag"
     shader.write_text(BOOL_FRAG)
     monkeypatch.setenv("FORCE_COLOR", "1")
-    main(["check", "--output-format", "concise", "--no-summary", "--color", "never", str(shader)])
-    assert "\x1b" not in capsys.readouterr().out
-    main(["check", "--output-format", "concise", "--no-summary", str(shader)])
+    main(["check", "--output-format", "concise", "--no-summary", "--extend-select", "W007", "--color", "never",
+          str(shader)])
+    out = capsys.readouterr().out
+    assert "\x1b" not in out and " W007 " in out
+    main(["check", "--output-format", "concise", "--no-summary", "--extend-select", "W007", str(shader)])
     assert "\x1b[1;33mwarning" in capsys.readouterr().out

@@ -10,7 +10,9 @@ rewrites it.  Every registered rule has a page named ``<CODE>-<NAME>.md``
 and every page belongs to a rule or to a link code (``L...``): on a link
 page, consecutive blocks marked ``program`` (```` ```glsl vertex program ````,
 ```` ```glsl fragment program ````) are linked as one program and each
-block reports exactly its markers.
+block reports exactly its markers.  A page's blocks are checked under the
+default selection with the page's own code selected too (``--extend-select
+CODE``), so an opt-in rule's page (W007) shows what it reports once selected.
 """
 
 from __future__ import annotations
@@ -49,20 +51,21 @@ def markers(body: str) -> Counter:
     return found
 
 
-def check_block(info: list[str], body: str, program=()):
+def check_block(info: list[str], body: str, program=(), code: str | None = None):
     """The diagnostics of one block; ``program`` are the ``(info, body)`` of
-    the blocks linked with it (the block itself among them)."""
+    the blocks linked with it (the block itself among them); ``code``: the
+    page's code, selected as well."""
     stage = ALIASES[info[1]] if len(info) > 1 else "fragment"
     path = f"test.{SUFFIX[stage]}"
+    selection = Selection.build(extend_select=[code] if code else [])
     if not program:
-        return check_file(path, body.encode(), stage, Selection.build()).diagnostics
+        return check_file(path, body.encode(), stage, selection).diagnostics
     from glslx.checking import check_files
 
     inputs = []
     for other_info, other_body in program:
         other_stage = ALIASES[other_info[1]]
         inputs.append((f"test.{SUFFIX[other_stage]}", other_body.encode(), other_stage))
-    selection = Selection.build()
     reports = check_files(inputs, selection.for_path)
     return [d for r in reports for d in r.diagnostics if d.source.path == path]
 
@@ -82,6 +85,11 @@ def program_of(glsl: list, index: int) -> list:
         groups[-1].append(i)
     group = next(g for g in groups if index in g)
     return [(glsl[i][0], glsl[i][1]) for i in group]
+
+
+def page_code(page: Path) -> str:
+    """``W007`` for ``W007-bool-uniform.md``."""
+    return page.stem.split("-", 1)[0]
 
 
 def reported(diagnostics) -> Counter:
@@ -112,7 +120,7 @@ def _cases():
 def test_page_block_reports_exactly_its_markers(page, index):
     glsl = [b for b in blocks(page.read_text()) if b[0][:1] == ["glsl"]]
     info, body, _ = glsl[index]
-    assert reported(check_block(info, body, program_of(glsl, index))) == markers(body)
+    assert reported(check_block(info, body, program_of(glsl, index), page_code(page))) == markers(body)
 
 
 @pytest.mark.parametrize("page", sorted(PAGES.glob("*.md")), ids=lambda p: p.stem)
@@ -127,7 +135,7 @@ def test_page_snapshots_match_the_full_rendering(page, request):
             continue
         snapshots += 1
         program = program_of(glsl, next(i for i, b in enumerate(glsl) if b[2] is block))
-        rendered = render("full", check_block(info, body, program), OutputContext()).rstrip("\n") + "\n"
+        rendered = render("full", check_block(info, body, program, page_code(page)), OutputContext()).rstrip("\n") + "\n"
         if request.config.getoption("--update-goldens"):
             updated = updated.replace(match.group(0), f"```snapshot\n{rendered}```", 1)
         else:

@@ -8,14 +8,14 @@ include directories).  A program is deliberately broken where a file says
 so: ``Deliberately wrong (W005)`` in its header (``corpus/bench``) or a
 file named ``*-broken.*`` whose comments name the codes of its lines; its
 findings must be among the codes it names, every one of them reported.
-A correct program must report no rule finding at all, except the two that
-are about the application, not the shader's data flow:
-
-* W007 (``uniform bool``): fires on every declaration by design, "a
-  reminder for the code that feeds it" (its page);
-* W006 on ``translate/variants.frag`` in the default configuration: the
-  sampler is read only under ``USE_MAP``, so without it the uniform really
-  is inactive (location -1).
+A correct program must report no rule finding at all under the default
+selection (which leaves out the opt-in W007, ``uniform bool``: it fires on
+every declaration by design), except one that is about the application,
+not the shader's data flow: W006 on ``translate/variants.frag`` in the
+default configuration, where the sampler is read only under ``USE_MAP``, so
+without it the uniform really is inactive (location -1).  A broken program
+that announces an opt-in code is checked with ``--extend-select`` of it, so
+that everything it announces must be reported.
 
 The ``broken-*`` sources do not compile (their ``expected.txt`` says
 which error), so no rule runs on them and they are not listed.
@@ -29,7 +29,7 @@ from pathlib import Path
 import pytest
 
 from glslx.cli import main
-from glslx.rules.registry import all_rules
+from glslx.rules.registry import OPT_IN, all_rules
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "corpus"
@@ -83,18 +83,22 @@ def test_the_corpus_programs_are_all_listed():
 @pytest.mark.parametrize("name,arguments", PROGRAMS, ids=[name for name, _ in PROGRAMS])
 def test_no_rule_fires_on_a_correct_program(name, arguments, capsys, monkeypatch):
     monkeypatch.chdir(ROOT)
-    main(["check", "--output-format", "concise", "--no-summary", *arguments])
+    files = sorted({p for p in arguments if p.endswith((".vert", ".frag", ".glsl"))})
+    opt_in = sorted({code for path in files for code in (_announced(ROOT / path) or set()) & OPT_IN})
+    extend = ["--extend-select", ",".join(opt_in)] if opt_in else []
+    main(["check", "--output-format", "concise", "--no-summary", *extend, *arguments])
     out = capsys.readouterr().out
     found: dict[str, set[str]] = {}
     for match in FINDING.finditer(out):
-        if match.group("code") in RULE_CODES and match.group("code") != "W007":
+        if match.group("code") in RULE_CODES:
             if (match.group("path"), match.group("code")) not in ABOUT_THE_APPLICATION:
                 found.setdefault(match.group("path"), set()).add(match.group("code"))
-    for path in {p for p in arguments if p.endswith((".vert", ".frag", ".glsl"))}:
+    for path in files:
         announced = _announced(ROOT / path)
         codes = found.pop(path, set())
         if announced is None:
             assert codes == set(), f"{path} is correct but reports {sorted(codes)}:\n{out}"
         else:
-            assert codes == announced - {"W007"}, f"{path} announces {sorted(announced)}:\n{out}"
+            assert codes == announced, f"{path} announces {sorted(announced)}:\n{out}"
     assert found == {}, f"findings in files not given (includes, preludes): {found}\n{out}"
+

@@ -102,6 +102,27 @@ def test_a_module_breaking_the_contract_is_rejected(attributes, complaint):
         rule_from_module(fake_module(**attributes), "fake")
 
 
+def test_an_opt_in_module_must_be_listed_as_opt_in_and_a_listed_one_must_say_so():
+    with pytest.raises(RegistryError, match="OPT_IN is True but W100 is not in"):
+        rule_from_module(fake_module(OPT_IN=True), "fake")
+    with pytest.raises(RegistryError, match="OPT_IN is False but W007 is in"):
+        rule_from_module(fake_module(CODE="W007", NAME="bool-uniform"), "warnings")
+    with pytest.raises(RegistryError, match="OPT_IN must be True or False"):
+        rule_from_module(fake_module(OPT_IN="yes"), "fake")
+
+
+def test_the_opt_in_rules_are_discovered_rules_and_bool_uniform_is_one():
+    assert registry.OPT_IN == {rule.code for rule in all_rules() if rule.opt_in}
+    assert rule_for("W007").opt_in and not rule_for("W004").opt_in
+
+
+def test_a_rule_page_says_whether_the_rule_is_selected_by_default():
+    assert "\nOpt-in: not in the default selection; `--extend-select W007`" in rule_for("W007").page()
+    assert "Selected by default" not in rule_for("W007").page()
+    assert "\nSelected by default.\n" in rule_for("W004").page()
+    assert "opt-in" in rule_for("W007").sections["What it does"].lower()
+
+
 def test_reserved_code_with_its_reserved_name_is_accepted():
     assert rule_from_module(fake_module(CODE="W006", NAME="unused-uniform"), "warnings").code == "W006"
 
@@ -197,9 +218,20 @@ def test_an_unknown_selector_names_close_matches(selector, suggestion):
         resolve(selector, TABLE)
 
 
-def test_default_selection_enables_everything():
+def test_default_selection_enables_everything_but_the_opt_in_rules():
     selection = Selection.build(table=TABLE)
-    assert all(selection.is_enabled(code) for code in TABLE)
+    assert [code for code in TABLE if not selection.is_enabled(code)] == ["W007"]
+
+
+@pytest.mark.parametrize("select,extend", [(None, ["W007"]), (None, ["bool-uniform"]), (None, ["W"]), (["ALL"], []),
+                                           (["W"], []), (["W0"], []), (["W007"], []), (["S"], ["W007"])])
+def test_a_selector_that_is_given_turns_an_opt_in_rule_on(select, extend):
+    assert Selection.build(select=select, extend_select=extend, table=TABLE).is_enabled("W007")
+
+
+def test_an_opt_in_rule_selected_by_all_is_still_ignored_by_name():
+    assert not Selection.build(select=["ALL"], ignore=["bool-uniform"], table=TABLE).is_enabled("W007")
+    assert not Selection.build(extend_select=["W"], ignore=["W007"], table=TABLE).is_enabled("W007")
 
 
 def test_the_most_specific_selector_wins_and_ignore_wins_ties():
@@ -221,7 +253,7 @@ def test_errors_can_be_ignored_too():
 )
 def test_per_file_ignores_match_globs_relative_to_their_base(tmp_path, pattern, path, ignored):
     rule = parse_per_file_ignore(f"{pattern}:W007,E102", TABLE, base=str(tmp_path))
-    selection = Selection.build(per_file_ignores=[rule], table=TABLE)
+    selection = Selection.build(extend_select=["W007"], per_file_ignores=[rule], table=TABLE)
     assert selection.is_enabled("W007", str(tmp_path / path)) is not ignored
     assert selection.for_path(str(tmp_path / path)).is_enabled("W001")
 

@@ -145,15 +145,39 @@ def test_diagnostics_of_other_files_are_not_suppressed():
 def test_the_check_command_applies_suppressions(tmp_path, capsys):
     path = tmp_path / "s.frag"
     path.write_text("uniform bool a; // glslx: ignore[W007]\nuniform bool b;\nvoid main() { gl_FragColor = vec4(float(a || b)); }\n")
-    assert main(["check", "--output-format", "concise", "--no-summary", str(path)]) == 1
+    assert main(["check", "--output-format", "concise", "--no-summary", "--extend-select", "W007", str(path)]) == 1
     assert capsys.readouterr().out.splitlines() == [
         f"{path}:2:14: warning: W007 `b` is a `uniform bool`: set it with glUniform1i"]
+
+
+@pytest.mark.parametrize("comment", ["// glslx: ignore[bool-uniform]", "// glslx: ignore[W007]", "// noqa: W007",
+                                     "// glslx: ignore-next-line[W007]", "// glslx: file-ignore[bool-uniform]"])
+def test_a_suppression_of_the_opt_in_rule_is_not_unused_while_the_rule_is_not_selected(tmp_path, capsys, comment):
+    # W007 is opt-in: a comment that silences it stays right for whoever selects it, so it is not nagged
+    # about as unused (W090) under the default selection -- nor where the rule is selected and silenced
+    path = tmp_path / "s.frag"
+    line = f"{comment}\nuniform bool a;" if "next-line" in comment or "file-" in comment else f"uniform bool a; {comment}"
+    path.write_text(f"{line}\nvoid main() {{ gl_FragColor = vec4(float(a)); }}\n")
+    assert main(["check", "--output-format", "concise", "--no-summary", "--no-cache", str(path)]) == 0
+    assert capsys.readouterr().out == ""
+    assert main(["check", "--output-format", "concise", "--no-summary", "--no-cache", "--extend-select", "W007",
+                 str(path)]) == 0
+    assert capsys.readouterr().out == ""
+
+
+def test_an_unused_suppression_of_the_opt_in_rule_is_reported_once_the_rule_is_selected(tmp_path, capsys):
+    path = tmp_path / "s.frag"
+    path.write_text("uniform float a; // glslx: ignore[W007]\nvoid main() { gl_FragColor = vec4(a); }\n")
+    assert main(["check", "--output-format", "concise", "--no-summary", "--no-cache", str(path)]) == 0
+    assert main(["check", "--output-format", "concise", "--no-summary", "--no-cache", "--extend-select", "W007",
+                 str(path)]) == 1
+    assert " W090 unused suppression: no W007 (bool-uniform)" in capsys.readouterr().out
 
 
 def test_unused_rule_suppressions_are_not_reported_in_files_with_errors(tmp_path, capsys):
     path = tmp_path / "s.frag"
     path.write_text("uniform bool a; // glslx: ignore[W007]\nvoid main() { gl_FragColor = vec4(1.0) }\n")
-    main(["check", "--output-format", "concise", "--no-summary", str(path)])
+    main(["check", "--output-format", "concise", "--no-summary", "--extend-select", "W007", str(path)])
     assert [line.split(": ")[2].split()[0] for line in capsys.readouterr().out.splitlines()] == ["S001"]
 
 
@@ -166,7 +190,8 @@ def test_a_suppression_inside_an_included_file_silences_its_line(tmp_path, capsy
     (tmp_path / "a.frag").write_text(_INCLUDING)
     (tmp_path / "k.glsl").write_text(f"uniform bool flag; {comment}\nuniform bool other;\n"
                                      "float f() { return flag || other ? 1.0 : 0.0; }\n")
-    assert main(["check", "--output-format", "concise", "--no-summary", "--no-link", str(tmp_path / "a.frag")]) == 1
+    assert main(["check", "--output-format", "concise", "--no-summary", "--no-link", "--extend-select", "W007",
+                 str(tmp_path / "a.frag")]) == 1
     assert capsys.readouterr().out.splitlines() == [
         f"{tmp_path / 'k.glsl'}:2:14: warning: W007 `other` is a `uniform bool`: set it with glUniform1i"]
 
@@ -175,7 +200,8 @@ def test_an_included_files_suppressions_are_its_own_not_the_including_files(tmp_
     (tmp_path / "a.frag").write_text(_INCLUDING.replace('#include "k.glsl"', '#include "k.glsl" // noqa: W007'))
     (tmp_path / "k.glsl").write_text("// glslx: file-ignore[W001]\nuniform bool flag;\n"
                                      "float f() { return flag ? 1.0 : 0.0; }\n")
-    main(["check", "--output-format", "concise", "--no-summary", "--no-link", str(tmp_path / "a.frag")])
+    main(["check", "--output-format", "concise", "--no-summary", "--no-link", "--extend-select", "W007",
+          str(tmp_path / "a.frag")])
     out = capsys.readouterr().out
     # the including line's noqa does not reach into k.glsl (it is reported as unused there), and
     # k.glsl's own unused file-ignore is not reported: other shaders include it too

@@ -41,6 +41,8 @@ def _rule_descriptor(code: str, context: OutputContext) -> dict:
         "fullDescription": {"text": summary},
         "defaultConfiguration": {"level": _default_level(code)},
     }
+    if rule is not None and rule.code == code and rule.opt_in:
+        descriptor["defaultConfiguration"]["enabled"] = False  # outside the default selection
     uri = _help_uri(code, rule)
     if uri:
         descriptor["helpUri"] = uri

@@ -25,6 +25,11 @@ W006  unused-uniform                a uniform that is never read (location -1)
 ``mixed-spaces`` and ``W010`` ``normalize-may-vanish`` are the lighting rules
 (:mod:`glslx.rules.lighting`); ``W011`` is ``uniform-storage-exceeded``; ``W090``-``W099`` belong to inline
 suppressions (:mod:`glslx.suppress`).
+
+A rule may be *opt-in* (``OPT_IN = True`` in its module, and listed in
+:data:`glslx.rules.selection.OPT_IN`): outside the default selection, as
+ruff's rules outside its default set, it is reported only where a selector
+given on the command line or in a configuration matches it.
 """
 
 from __future__ import annotations
@@ -39,6 +44,7 @@ from types import ModuleType
 from ..codes import declare
 from ..diagnostics import Severity
 from ..records import record
+from .selection import OPT_IN
 
 SECTIONS = ("What it does", "Why is this bad?", "Example", "Use instead", "Fix safety")
 
@@ -50,6 +56,7 @@ RESERVED: dict[str, str] = {
     "W005": "unclamped-lambert",
     "W006": "unused-uniform",
 }
+
 
 # Codes that belong to other parts of glslx; a rule must not take them.
 _FOREIGN_RANGES = (("W090", "W099"),)
@@ -76,6 +83,8 @@ class Rule:
     module: str
     doc: str
     check: Callable
+    #: outside the default selection (:data:`glslx.rules.selection.OPT_IN`)
+    opt_in: bool = False
 
     @property
     def sections(self) -> dict[str, str]:
@@ -91,10 +100,18 @@ class Rule:
 
     def page(self) -> str:
         """The rule's documentation page in markdown, titled with code and name."""
-        lines = [f"# {self.code} {self.name}", "", f"Default severity: {self.severity}.", ""]
+        lines = [f"# {self.code} {self.name}", "", f"Default severity: {self.severity}.", "", self.selection_note(), ""]
         for heading, body in self.sections.items():
             lines += [f"## {heading}", body, ""]
         return "\n".join(lines).rstrip() + "\n"
+
+
+    def selection_note(self) -> str:
+        """Whether the rule is in the default selection, and how to turn an opt-in rule on."""
+        if not self.opt_in:
+            return "Selected by default."
+        return (f"Opt-in: not in the default selection; `--extend-select {self.code}` "
+                f'(`extend-select = ["{self.code}"]` in the configuration) turns it on.')
 
 
 def parse_sections(doc: str) -> dict[str, str]:
@@ -129,13 +146,19 @@ def rule_from_module(module: ModuleType, category: str) -> Rule:
     check = getattr(module, "check", None)
     if not callable(check):
         raise RegistryError(f"{where}: no check(ctx) function")
+    opt_in = getattr(module, "OPT_IN", False)
+    if not isinstance(opt_in, bool):
+        raise RegistryError(f"{where}: OPT_IN must be True or False")
+    if opt_in != (code in OPT_IN):
+        listed = "is not" if opt_in else "is"
+        raise RegistryError(f"{where}: OPT_IN is {opt_in} but {code} {listed} in glslx.rules.selection.OPT_IN")
     doc = (module.__doc__ or "").strip()
     found = tuple(parse_sections(doc))
     if found != SECTIONS:
         raise RegistryError(f"{where}: the docstring sections must be {list(SECTIONS)}, found {list(found)}")
     if doc[: doc.find("## ")].strip():
         raise RegistryError(f"{where}: the docstring must start with '## What it does'")
-    return Rule(code, name, severity, category, where, doc, check)
+    return Rule(code, name, severity, category, where, doc, check, opt_in)
 
 
 def discover(package: str = __package__) -> tuple[Rule, ...]:

@@ -14,7 +14,16 @@ through a pre-commit hook.  Only an ``ignore`` (or a per-file ignore) that
 names the code, its group (``--ignore S`` hides syntax errors) or its name
 silences one -- ``ALL`` does not -- and so does a suppression comment.  Lint
 rules still only run on files without errors, whatever is selected: they
-need a sound syntax tree.  By default everything is selected.
+need a sound syntax tree.
+
+Without a ``select`` (on the command line or in a configuration) the
+*default selection* applies: every code except the opt-in rules
+(:data:`OPT_IN`, W007 ``bool-uniform``), as ruff's
+default set leaves out the rules one must ask for.  A selector that is given
+turns an opt-in rule on wherever it matches it: its code or name, a prefix
+(``W``, ``W0``) or ``ALL`` -- so ``--select ALL`` and ``--select W`` report
+W007, and ``--extend-select W007`` adds it to the default selection.  The
+default selection has specificity 0, as ``ALL`` has.
 
 >>> selection = Selection.build(select=["W"], ignore=["W0"], extend_select=["W007"],
 ...                             table={"W007": ("bool-uniform", ""), "W090": ("unused-suppression", ""),
@@ -23,6 +32,9 @@ need a sound syntax tree.  By default everything is selected.
 ['W007']
 >>> selection.is_ignored("S001")
 False
+>>> default = Selection.build(table={"W007": ("bool-uniform", ""), "W090": ("unused-suppression", "")})
+>>> [code for code in ("W007", "W090") if default.is_enabled(code)]
+['W090']
 """
 
 from __future__ import annotations
@@ -36,6 +48,13 @@ from functools import cache
 from ..records import field, record
 
 _CODE_PREFIX = re.compile(r"[A-Za-z][0-9]{0,3}")
+
+#: The opt-in rules: outside the default selection (a selector that is given
+#: must match them).  Kept here, not only as ``OPT_IN = True`` in the rule
+#: modules, so that choosing what to report imports no rule (a run served
+#: from the results cache imports none); discovery
+#: (:func:`glslx.rules.registry.rule_from_module`) checks that they agree.
+OPT_IN: frozenset[str] = frozenset({"W007"})
 
 
 class SelectionError(Exception):
@@ -74,6 +93,12 @@ def resolve(text: str, table: dict[str, tuple[str, str]] | None = None) -> Selec
     if by_name:
         return Selector(selector, 4, by_name)
     raise SelectionError(unknown_message("selector", selector, table))
+
+
+def default_selector(table: dict[str, tuple[str, str]] | None = None) -> Selector:
+    """The default selection: every code of ``table`` but the opt-in rules."""
+    table = code_table() if table is None else table
+    return Selector("(default)", 0, frozenset(table) - OPT_IN)
 
 
 def unknown_message(what: str, text: str, table: dict[str, tuple[str, str]]) -> str:
@@ -158,8 +183,11 @@ class Selection:
         per_file_ignores: Sequence[PerFileIgnore] = (),
         table: dict[str, tuple[str, str]] | None = None,
     ) -> "Selection":
-        """``select`` None means ``ALL``."""
-        enable = tuple(resolve(s, table) for s in (["ALL"] if select is None else select))
+        """``select`` None means the default selection (:func:`default_selector`)."""
+        if select is None:
+            enable: tuple[Selector, ...] = (default_selector(table),)
+        else:
+            enable = tuple(resolve(s, table) for s in select)
         enable += tuple(resolve(s, table) for s in extend_select)
         disable = tuple(resolve(s, table) for s in ignore)
         return cls(enable, disable, tuple(per_file_ignores))

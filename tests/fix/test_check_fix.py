@@ -28,20 +28,24 @@ def _copy_broken(directory: Path) -> list[Path]:
     return paths
 
 
-def _codes(path: Path) -> Counter:
-    report = check_file(str(path), path.read_bytes(), stage_from_filename(str(path)), Selection.build())
+def _codes(path: Path, extend_select=()) -> Counter:
+    selection = Selection.build(extend_select=extend_select)
+    report = check_file(str(path), path.read_bytes(), stage_from_filename(str(path)), selection)
     return Counter(d.code for d in report.diagnostics)
 
 
-def test_fix_on_the_broken_lambert_leaves_only_warnings_without_a_safe_fix(tmp_path, capsys):
+@pytest.mark.parametrize("selected,bool_uniforms", [([], 0), (["--extend-select", "W007"], 1)])
+def test_fix_on_the_broken_lambert_leaves_only_warnings_without_a_safe_fix(tmp_path, capsys, selected,
+                                                                           bool_uniforms):
     vert, frag = _copy_broken(tmp_path)
-    status = main(["check", "--fix", "--output-format", "concise", str(vert), str(frag)])
+    status = main(["check", "--fix", "--output-format", "concise", *selected, str(vert), str(frag)])
     captured = capsys.readouterr()
     assert status == 1
     remaining = Counter(line.split(": ")[2].split()[0] for line in captured.out.splitlines())
-    # W006 (trust decides), W007 (display-only note), W001 (unsafe), L004 (the fragment never reads it).
-    assert remaining == Counter({"W006": 3, "W007": 1, "W001": 1, "L004": 1})
-    assert "5 fixed, 6 remaining" in captured.err
+    # W006 (trust decides), W001 (unsafe), L004 (the fragment never reads it), and the opt-in W007
+    # (display-only note) where it is selected.
+    assert remaining == Counter({"W006": 3, "W001": 1, "L004": 1}) + Counter({"W007": bool_uniforms})
+    assert f"5 fixed, {5 + bool_uniforms} remaining" in captured.err
     text = vert.read_text()
     assert "vec3 myvert = myvert4.xyz / myvert4.w;" in text
     assert "gl_NormalMatrix * gl_Normal" in text and "gl_ModelViewMatrix * vec4(gl_Normal" not in text
@@ -125,11 +129,11 @@ FIXES = [
 def test_each_safe_fix_rewrites_and_the_result_checks_clean_of_it(stage, before, after, code, tmp_path, capsys):
     shader = tmp_path / f"case.{stage}"
     shader.write_text("#version 110\n" + before)
-    assert code in _codes(shader)
-    main(["check", "--fix", "--no-link", str(shader)])
+    assert code in _codes(shader, ["W007"])  # the W090 cases suppress the opt-in W007: it is selected
+    main(["check", "--fix", "--no-link", "--extend-select", "W007", str(shader)])
     capsys.readouterr()
     assert shader.read_text() == "#version 110\n" + after
-    codes = _codes(shader)
+    codes = _codes(shader, ["W007"])
     assert code not in codes
     assert not any(c[0] in "XPSE" and c != "S004" for c in codes)
 
@@ -138,10 +142,10 @@ def test_unused_suppression_keeps_the_codes_that_are_used(tmp_path, capsys):
     shader = tmp_path / "case.frag"
     shader.write_text("#version 110\nuniform bool b; // glslx: ignore[W007, W001]\n"
                       "void main() { gl_FragColor = vec4(b ? 1.0 : 0.0); }\n")
-    main(["check", "--fix", str(shader)])
+    main(["check", "--fix", "--extend-select", "W007", str(shader)])
     capsys.readouterr()
     assert "uniform bool b; // glslx: ignore[W007]\n" in shader.read_text()
-    assert _codes(shader) == Counter()
+    assert _codes(shader, ["W007"]) == Counter()
 
 
 UNSAFE_W003 = ("void main() { vec3 n = normalize(vec3(gl_ModelViewMatrixInverse * vec4(gl_Normal, 0.0)));\n"
@@ -164,11 +168,11 @@ def test_display_only_fix_of_bool_uniform_is_never_applied(tmp_path, capsys):
     shader = tmp_path / "case.frag"
     text = "#version 110\nuniform bool b;\nvoid main() { gl_FragColor = vec4(b ? 1.0 : 0.0); }\n"
     shader.write_text(text)
-    report = check_file(str(shader), shader.read_bytes(), None, Selection.build())
+    report = check_file(str(shader), shader.read_bytes(), None, Selection.build(extend_select=["W007"]))
     (w007,) = [d for d in report.diagnostics if d.code == "W007"]
     assert w007.fix.applicability.value == "display-only"
     assert [e.replacement for e in w007.fix.edits] == [" // glslx: ignore[bool-uniform]"]
-    assert main(["check", "--fix", "--unsafe-fixes", str(shader)]) == 1
+    assert main(["check", "--fix", "--unsafe-fixes", "--extend-select", "W007", str(shader)]) == 1
     capsys.readouterr()
     assert shader.read_text() == text
 
@@ -232,7 +236,8 @@ def test_vec4_position_varying_fix_changes_both_stages_only_where_readers_take_a
 
 def test_broken_lambert_with_unsafe_fixes_compiles_and_links(tmp_path, capsys):
     vert, frag = _copy_broken(tmp_path)
-    main(["check", "--fix", "--unsafe-fixes", "--output-format", "concise", str(vert), str(frag)])
+    main(["check", "--fix", "--unsafe-fixes", "--output-format", "concise", "--extend-select", "W007", str(vert),
+          str(frag)])
     out = capsys.readouterr().out
     remaining = Counter(line.split(": ")[2].split()[0] for line in out.splitlines())
     assert remaining == Counter({"W006": 3, "W007": 1, "L004": 1})
@@ -273,6 +278,8 @@ def test_json_output_places_each_edit_of_a_two_stage_fix_in_its_file(tmp_path, c
 def test_summary_without_fix_counts_what_fix_would_apply(tmp_path, capsys):
     vert, frag = _copy_broken(tmp_path)
     main(["check", str(vert), str(frag)])
+    assert "10 warnings (5 fixable with --fix)" in capsys.readouterr().err
+    main(["check", "--extend-select", "W007", str(vert), str(frag)])  # W007's note is display-only
     assert "11 warnings (5 fixable with --fix)" in capsys.readouterr().err
 
 

@@ -31,6 +31,7 @@ def run(coroutine):
 
 def test_diagnostics_on_open_change_and_save_with_link_information_into_the_other_stage(program):
     vert, frag = program
+    (vert.parent / "glslx.toml").write_text('extend-select = ["W007"]\n')  # the opt-in rule, from the configuration
 
     async def scenario():
         async with Client(vert.parent) as client:
@@ -48,7 +49,7 @@ def test_diagnostics_on_open_change_and_save_with_link_information_into_the_othe
             frag_uri = await client.open(frag)
             assert "W006" in {d.code for d in client.diagnostics[frag_uri]}
             # A save re-reads the configuration: ignoring W006 in glslx.toml takes effect.
-            (vert.parent / "glslx.toml").write_text('ignore = ["W006"]\n')
+            (vert.parent / "glslx.toml").write_text('extend-select = ["W007"]\nignore = ["W006"]\n')
             event = client.expect(frag_uri)
             client.client.text_document_did_save(lsp.DidSaveTextDocumentParams(client.doc(frag_uri)))
             await client.wait(event)

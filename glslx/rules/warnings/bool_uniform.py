@@ -1,6 +1,12 @@
 """## What it does
 Flags `uniform` declarations of type `bool`, `bvec2`, `bvec3` or `bvec4`.
 
+Opt-in: the rule is not in the default selection, since it fires on every
+boolean uniform of a correct program.  Turn it on with
+`glslx check --extend-select W007` (or `bool-uniform`), with
+`extend-select = ["W007"]` in `glslx.toml` or `[tool.glslx]`, or with a
+`--select`/`select` that matches it (`W007`, `W`, `ALL`).
+
 ## Why is this bad?
 OpenGL has no `glUniform*b` setter, so the application code that feeds a
 boolean uniform is easy to get wrong.  GL 2.0 §2.15.3 lets either the integer
@@ -44,6 +50,8 @@ from ..context import RuleContext
 
 CODE = "W007"
 NAME = "bool-uniform"
+#: not in the default selection (glslx.rules.selection.OPT_IN)
+OPT_IN = True
 
 _COMPONENTS = {"bool": 1, "bvec2": 2, "bvec3": 3, "bvec4": 4}
 

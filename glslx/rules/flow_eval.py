@@ -441,9 +441,11 @@ class Evaluator(OperatorFacts):
         return _EMPTY if handler is None else handler(self, node, values, env, record)
 
     def _identifier(self, node, values, env, record) -> Facts:
-        facts = self.read(node, env)
-        symbol = self.analysis.symbol_of.get(node)
-        if symbol is not None and (symbol in env.members or symbol in self.global_members):
+        symbol = self.symbol_of.get(node)
+        if symbol is None:
+            return _EMPTY
+        facts = self.read_symbol(symbol, node, env)
+        if symbol in env.members or symbol in self.global_members:
             facts = facts | self.fields_of(symbol, env)  # a whole struct: its members' own facts
         return facts
 
@@ -514,10 +516,8 @@ class Evaluator(OperatorFacts):
     def type(self, node):
         return self.types.get(node, ERROR_TYPE)
 
-    def read(self, node: ast.Identifier, env: dict) -> Facts:
-        symbol = self.symbol_of.get(node)
-        if symbol is None:
-            return frozenset()
+    def read_symbol(self, symbol: Symbol, node: ast.Identifier, env: dict) -> Facts:
+        """The facts of a read of ``symbol`` at ``node``."""
         written_only = id(node) in self.written_only
         if symbol.kind == BUILTIN:
             if not written_only:

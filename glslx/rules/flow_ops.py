@@ -322,13 +322,21 @@ def _arithmetic(left: Facts, right: Facts, left_type, right_type) -> Facts:
     (no matrix operand): the union, less what arithmetic does not keep
     (:func:`_scalar_positions`, the facts of ``_NOT_KEPT_BY_ARITHMETIC``) and
     less the model-view matrix tags."""
-    both = left | right
-    if not both:
-        return both
-    dropped = _NOT_KEPT_WITH_A_SCALAR if left_type.is_scalar or right_type.is_scalar else _NOT_KEPT_BY_ARITHMETIC
-    both = both - dropped
-    matrices = _matrices(both)
-    return both - matrices if matrices else both
+    if not left and not right:
+        return _EMPTY
+    key = (left, right, left_type.is_scalar or right_type.is_scalar)
+    known = _ARITHMETIC.get(key)
+    if known is None:
+        if len(_ARITHMETIC) > 4096:
+            _ARITHMETIC.clear()
+        both = (left | right) - (_NOT_KEPT_WITH_A_SCALAR if key[2] else _NOT_KEPT_BY_ARITHMETIC)
+        matrices = _matrices(both)
+        known = _ARITHMETIC[key] = both - matrices if matrices else both
+    return known
+
+
+#: Memo of :func:`_arithmetic` by (left facts, right facts, whether an operand is a scalar).
+_ARITHMETIC: dict[tuple, Facts] = {}
 
 
 def _scalar_positions(left_type, right_type) -> frozenset:
@@ -341,7 +349,18 @@ def _scalar_positions(left_type, right_type) -> frozenset:
 
 def _fields(facts: Facts) -> frozenset:
     """The :data:`FIELDS` facts of a whole struct value."""
-    return frozenset(f for f in facts if isinstance(f, tuple) and f[0] == FIELDS)
+    if not facts:
+        return _EMPTY
+    known = _FIELDS_OF.get(facts)
+    if known is None:
+        if len(_FIELDS_OF) > 4096:
+            _FIELDS_OF.clear()
+        known = _FIELDS_OF[facts] = frozenset(f for f in facts if isinstance(f, tuple) and f[0] == FIELDS) or _EMPTY
+    return known
+
+
+#: Memo of :func:`_fields` (a value's facts are looked at for fields at every assignment).
+_FIELDS_OF: dict[Facts, frozenset] = {}
 
 
 def _directs(facts: Facts) -> set:

@@ -48,7 +48,7 @@ def basis_coordinates(ctx: RuleContext) -> set[int]:
 
     found: set[int] = set()
     components: dict = {}
-    for node in trace_of(ctx.analysis, ctx.unit).nodes:
+    for node in trace_of(ctx.analysis, ctx.unit).nodes_of(ast.Constructor, ast.Assignment):
         kind = type(node)
         if kind is ast.Constructor:
             dots = [a for a in node.arguments if _is_dot(a)]

@@ -127,8 +127,8 @@ def _projection_axes(ctx: RuleContext) -> dict[int, object]:
     from ..lighting._trace import trace_of
 
     axes: dict[int, object] = {}
-    for node in trace_of(ctx.analysis, ctx.unit).nodes:
-        if type(node) is not ast.BinaryOp or node.op != "*":
+    for node in trace_of(ctx.analysis, ctx.unit).nodes_of(ast.BinaryOp):
+        if node.op != "*":
             continue
         for dot, other in ((node.left, node.right), (node.right, node.left)):
             if isinstance(dot, ast.Call) and dot.callee.name == "dot" and len(dot.arguments) == 2:

@@ -47,11 +47,28 @@ class Trace:
         #: Every expression of the unit, parents before children, in source order.
         self.nodes: list[ast.Node] = []
         self._leaves: dict[int, list[tuple[ast.Expr, int]]] = {}
+        self._by_kind: dict[type, list[int]] | None = None
+        self._of_kinds: dict[tuple, list[ast.Node]] = {}
         self._index()
 
     def calls(self, *names: str) -> list[ast.Call]:
         """The calls of the built-in (or user) functions ``names``, in source order."""
-        return [n for n in self.nodes if isinstance(n, ast.Call) and n.callee.name in names]
+        return [n for n in self.nodes_of(ast.Call) if n.callee.name in names]
+
+    def nodes_of(self, *kinds: type) -> list[ast.Node]:
+        """The expressions of exactly these node types, in the order of
+        :attr:`nodes` (each list built once: several rules look for the
+        same few kinds among every expression)."""
+        known = self._of_kinds.get(kinds)
+        if known is None:
+            if self._by_kind is None:
+                by_kind: dict[type, list[int]] = {}
+                for position, node in enumerate(self.nodes):
+                    by_kind.setdefault(type(node), []).append(position)
+                self._by_kind = by_kind
+            positions = sorted(p for kind in kinds for p in self._by_kind.get(kind, ()))
+            known = self._of_kinds[kinds] = [self.nodes[p] for p in positions]
+        return known
 
     def _index(self) -> None:
         """Definitions from the analysis, without walking the tree: every

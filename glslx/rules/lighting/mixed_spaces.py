@@ -72,8 +72,8 @@ def check(ctx: RuleContext) -> None:
     upstream = upstream_of(ctx)
     spaces = Spaces(flow, trace, upstream.spaces() if upstream else None)
     findings: list[tuple[ast.Node, str]] = []
-    for node in trace.nodes:
-        if isinstance(node, ast.Call) and node.callee.name == "dot" and len(node.arguments) == 2:
+    for node in trace.nodes_of(ast.Call, ast.BinaryOp):
+        if type(node) is ast.Call and node.callee.name == "dot" and len(node.arguments) == 2:
             left, right = (spaces.of(a) for a in node.arguments)
             if len(left) == 1 and len(right) == 1 and left != right:
                 a, b = node.arguments

@@ -104,8 +104,8 @@ def _vanishing(flow, trace, vector):
 def _guarded(trace) -> set[int]:
     """Definitions whose length is compared somewhere: ``length(v) < e``, ``dot(v, v) > e``."""
     guarded: set[int] = set()
-    for node in trace.nodes:
-        if not (isinstance(node, ast.BinaryOp) and node.op in ("<", ">", "<=", ">=")):
+    for node in trace.nodes_of(ast.BinaryOp):
+        if node.op not in ("<", ">", "<=", ">="):
             continue
         for side in (node.left, node.right):
             for leaf, _ in trace.leaves(side):
@@ -120,7 +120,8 @@ def check(ctx: RuleContext) -> None:
     if flow is None:
         return
     trace = trace_of(ctx.analysis, ctx.unit)
-    candidates = [(node, vector) for node in trace.nodes if (vector := _normalised(node)) is not None]
+    candidates = [(node, vector) for node in trace.nodes_of(ast.Call, ast.BinaryOp)
+                  if (vector := _normalised(node)) is not None]
     if not candidates:
         return
     guarded = _guarded(trace)

@@ -197,8 +197,10 @@ def paired(files: list[Path], workdir: Path, modes: tuple[str, ...] = ("pure",))
 
 def phases(files: list[Path]) -> dict[str, float]:
     """Seconds spent in each phase of ``glslx check`` over ``files``, in this
-    process, with the calls the command makes: the front end per file, the
-    enabled rules on each file without errors, the linker per program."""
+    process, with the calls the command makes in its order: the front end
+    per file, the linker per program, then the rules of the default
+    selection on each file without errors, given the programs it is linked
+    in (a fragment shader's rules read what the vertex shader wrote)."""
     from glslx.diagnostics import Severity  # noqa: F401  (the check path's imports, loaded before timing)
     from glslx.frontend import (
         FrontEnd,  # noqa: I001
@@ -210,6 +212,7 @@ def phases(files: list[Path]) -> dict[str, float]:
     from glslx.program import Program
     from glslx.rules.context import RuleContext
     from glslx.rules.registry import all_rules
+    from glslx.rules.selection import OPT_IN
     from glslx.semantic import analyze
     from glslx.source import SourceFile
     from glslx.stages import stage_from_filename
@@ -219,7 +222,7 @@ def phases(files: list[Path]) -> dict[str, float]:
     front_end_bytes(str(files[0]), files[0].read_bytes())  # tables built once, as in the command
     seconds: dict[str, float] = defaultdict(float)
     fronts = {}
-    rules = list(all_rules())
+    rules = [rule for rule in all_rules() if rule.code not in OPT_IN]  # the default selection
     clock = time.process_time  # CPU time: the machine is shared, wall time of a phase is noise
     for path in files:
         stage = stage_from_filename(path.name)
@@ -242,20 +245,24 @@ def phases(files: list[Path]) -> dict[str, float]:
                 seconds["analysis"] += clock() - t0
                 front.diagnostics.extend(front.analysis.diagnostics)
         fronts[str(path)] = front
+    programs_with: dict[int, list] = {}
+    t0 = clock()
+    for group in group_files([(p, fronts[p].stage) for p in fronts]):
+        program = Program([fronts[p] for p in group.given], name=group.name)
+        link(program)
+        for shader in program.shaders:
+            programs_with.setdefault(id(shader), []).append(program)
+    seconds["link"] += clock() - t0
+    for front in fronts.values():
         if front.analysis is None or front.has_errors:
             continue
-        context = RuleContext(source=source, stage=stage, version=front.version, unit=front.unit,
-                              analysis=front.analysis)
+        context = RuleContext(source=front.source, stage=front.stage, version=front.version, unit=front.unit,
+                              analysis=front.analysis, programs=tuple(programs_with.get(id(front), ())))
         for rule in rules:
             context.rule = rule
             t0 = clock()
             rule.check(context)
             seconds[f"rule {rule.code}"] += clock() - t0
-    t0 = clock()
-    for group in group_files([(p, fronts[p].stage) for p in fronts]):
-        shaders = [fronts[p] for p in group.given]
-        link(Program(shaders, name=group.name))
-    seconds["link"] += clock() - t0
     return dict(seconds)
 
 

@@ -142,11 +142,17 @@ class OperatorFacts:
                 for value in (left, right):
                     if POSITION_XYZ in value:  # the point itself, combined with another vector
                         record.as_point |= _xyz_of(value)
-            if op == "-" and self.points_away(left, right, node.right):
+            if op == "-" and left_type.is_vector and self.points_away(left, right, node.right):
                 return (tags | (left & {LIGHT_DIRECTION})) | {LIGHT_DIRECTION}
             if op == "-" and is_position(left) and is_position(right):
                 return tags
             both = _arithmetic(left, right, left_type, right_type)
+            if left_type.is_vector and right_type.is_vector and is_position(left) != is_position(right):
+                # A point moved by a vector is a point: ``p + n * h`` displaces
+                # the vertex along its normal (or biases a shadow lookup), and
+                # the sum is no normal nor light direction.
+                point = left if is_position(left) else right
+                return both - (_ROLE_FACTS - point)
             if left_type.is_scalar or right_type.is_scalar:
                 # A vector moved along (1, 1, 1) is no longer a direction:
                 # ``n * 0.5 + 0.5`` is a colour made from a normal.
@@ -155,7 +161,9 @@ class OperatorFacts:
         return tags
 
     def points_away(self, left: Facts, right: Facts, right_node: ast.Expr) -> bool:
-        """``lightpos - vertexpos``: a fixed point minus the surface point."""
+        """``lightpos - vertexpos``: a fixed point minus the surface point (the
+        caller has made sure the left operand is a vector: ``1.0 - v`` is a
+        complement, no point minus the surface point)."""
         if is_position(left) or INTERPOLATED in left or NORMAL in right or LIGHT_DIRECTION in right:
             return False
         if is_position(right) and PROJECTIVE not in right:

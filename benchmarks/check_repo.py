@@ -5,12 +5,17 @@ Two corpora, each written out as a directory of shader files:
 * **piglit**: every shader of piglit's ``glsl-1.10`` trees (compiler tests
   and the shader sections of the ``.shader_test`` files; 12 lines a file on
   average, where process start-up weighs);
-* **real-world-style**: the large programs of ``corpus/large`` (fixed-function
-  emulation with eight lights, a forward renderer with a light array of
-  structs, terrain, a post-processing chain; 20-250 lines a file) laid out as
-  a repository of ``COPIES`` directories, one copy of every program in each
-  (each copy's text differs by its first comment line, so no result can be
-  shared between copies).
+* **real-world-style**: the large programs of ``corpus/large`` (two
+  fixed-function emulations with eight lights, one of them the whole
+  OpenGL 2.1 vertex and fragment pipeline; a forward renderer with a light
+  array of structs; a skinned character with linear and dual-quaternion
+  skinning, parallax and PCF shadows; a Gerstner-wave ocean in GLSL ES 1.00;
+  a procedural-materials noise library; terrain; a post-processing chain:
+  20-532 lines a file, 3.7k lines in all) laid out as a repository of
+  ``COPIES`` directories, one copy of every program in each (each copy's text
+  differs by its first comment line, so no result can be shared between
+  copies).  ``COPIES`` keeps that repository at about 75k lines, the size of
+  the shipped-project corpus of issue 14, so one run stays a few minutes.
 
 Both tools run as whole processes, paired in one run (glslx, then
 glslangValidator, ``REPEATS`` times):
@@ -63,7 +68,8 @@ from parse import collect as collect_piglit  # noqa: E402
 from parse import write_results_section  # noqa: E402
 
 LARGE = ROOT / "corpus" / "large"
-COPIES = 40
+#: 20 copies of corpus/large's 3.7k lines: a repository of about 75k lines.
+COPIES = 20
 BATCH = 200
 REPEATS = 5
 

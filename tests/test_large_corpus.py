@@ -1,6 +1,7 @@
-"""The large real-world-style programs of ``corpus/large`` (a fixed-function
-emulation with eight lights, a forward renderer with an array of light
-structs, terrain, a post-processing chain): ``glslx check`` reports exactly
+"""The large real-world-style programs of ``corpus/large`` (two fixed-function
+emulations with eight lights, a forward renderer with an array of light
+structs, a skinned character, an ES 1.00 ocean, a procedural-materials
+noise library, terrain, a post-processing chain): ``glslx check`` reports exactly
 what ``corpus/large/expected.txt`` lists, and glslangValidator compiles and
 links every program as it is.  (The translator's corpus properties run on
 them too: see ``tests/translate/helpers.py``.)"""
@@ -23,6 +24,16 @@ def test_large_programs_are_large():
     lines = {p.name: p.read_text().count("\n") for p in LARGE.glob("*.*") if p.suffix in (".vert", ".frag")}
     assert sum(lines.values()) >= 1000
     assert max(lines.values()) >= 200
+
+
+def test_every_program_has_the_size_of_shipped_code():
+    """Issue 14: programs of 100 to 1,000 lines (both stages), four of them
+    at least 400, so the benchmark's figure does not hinge on tiny files."""
+    sizes = {stem: sum((LARGE / f"{stem}{suffix}").read_text().count("\n") for suffix in (".vert", ".frag"))
+             for stem in PROGRAMS}
+    assert all(100 <= size <= 1000 for size in sizes.values()), sizes
+    assert sum(size >= 400 for size in sizes.values()) >= 4, sizes
+    assert sum(sizes.values()) >= 3000
 
 
 def test_check_reports_exactly_the_expected_findings():

@@ -187,7 +187,10 @@ def render_concise(diagnostic: Diagnostic) -> str:
     return f"{_position(diagnostic.source, diagnostic.span)}: {diagnostic.severity}: {diagnostic.code} {diagnostic.message}"
 
 
-def _snippet(source: SourceFile, span: Span, marker: str, label: str = "") -> list[str]:
+def _snippet(source: SourceFile, span: Span, marker: str, label: str = "", width: int = 0) -> list[str]:
+    """The lines that show ``span`` with ``marker`` under it; the gutter is
+    ``width`` wide, or as wide as the line number when that is wider (every
+    snippet of one diagnostic shares the widest, so their bars line up)."""
     line, column = source.physical_line_col(span.start)
     end_line, end_column = source.physical_line_col(max(span.start, span.end - 1))
     text = source.line_text(line)
@@ -195,7 +198,7 @@ def _snippet(source: SourceFile, span: Span, marker: str, label: str = "") -> li
     shown = "".join(ch if ch.isprintable() or ch == "\t" else "\ufffd" for ch in text[:200])
     if len(text) > 200:
         shown += " ..."
-    width = len(str(line))
+    width = max(width, len(str(line)))
     gutter = " " * width
     if end_line == line:
         length = max(1, end_column - column + 1)
@@ -207,7 +210,11 @@ def _snippet(source: SourceFile, span: Span, marker: str, label: str = "") -> li
     caret_line = f"{gutter} | {prefix}{marker * length}"
     if label:
         caret_line += f" {label}"
-    return [f"{gutter} |", f"{line} | {shown}", caret_line]
+    return [f"{gutter} |", f"{line:>{width}} | {shown}", caret_line]
+
+
+def _line_width(source: SourceFile, span: Span) -> int:
+    return len(str(source.physical_line_col(span.start)[0]))
 
 
 def render_full(diagnostic: Diagnostic) -> str:
@@ -222,22 +229,23 @@ def render_full(diagnostic: Diagnostic) -> str:
     diagnostic = relocate(diagnostic)
     lines = [f"{diagnostic.severity}[{diagnostic.code}]: {diagnostic.message}"]
     source = diagnostic.source
-    lines.append(f" --> {_position(source, diagnostic.span)}")
+    shown = [(label.source or source, label) for label in diagnostic.labels if (label.source or source) is not None]
+    width = max([_line_width(s, label.span) for s, label in shown]
+                + ([_line_width(source, diagnostic.span)] if source is not None else []), default=1)
+    margin = " " * width  # the arrows and notes line up with the gutter's bar, as rustc's and ruff's do
+    lines.append(f"{margin}--> {_position(source, diagnostic.span)}")
     if source is not None:
-        lines.extend(_snippet(source, diagnostic.span, "^"))
-    for label in diagnostic.labels:
-        label_source = label.source or source
-        if label_source is None:
-            continue
+        lines.extend(_snippet(source, diagnostic.span, "^", width=width))
+    for label_source, label in shown:
         if label.source is not None and label.source is not source:
-            lines.append(f" ::: {_position(label_source, label.span)}")
-        lines.extend(_snippet(label_source, label.span, "-", label.message))
+            lines.append(f"{margin}::: {_position(label_source, label.span)}")
+        lines.extend(_snippet(label_source, label.span, "-", label.message, width=width))
     expansion = diagnostic.span.expansion
     if expansion is not None and source is not None:
         root = source.including or source
         for exp in expansion.chain():
             where = f" (defined at {_position(root, exp.definition)})" if exp.definition else ""
-            lines.append(f"  = note: in expansion of macro `{exp.macro}`{where}")
+            lines.append(f"{margin} = note: in expansion of macro `{exp.macro}`{where}")
     if diagnostic.help:
-        lines.append(f"  = help: {diagnostic.help}")
+        lines.append(f"{margin} = help: {diagnostic.help}")
     return "\n".join(lines)

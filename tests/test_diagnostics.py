@@ -82,3 +82,22 @@ def test_sink_collects_everything_up_to_its_limit():
     for _ in range(5):
         sink.error("E001", Span(0, 0), "m")
     assert len(sink.items) == 3 and sink.truncated and sink.has_errors
+
+
+def test_snippets_of_one_diagnostic_share_the_widest_gutter_and_the_arrow_lines_up():
+    text = "".join(f"float v{n};\n" for n in range(1, 13))
+    source = SourceFile("many.frag", text)
+    start_of = {n: text.index(f"v{n};") for n in (8, 12)}
+    diagnostic = Diagnostic("L053", Severity.NOTE, "too many", Span(start_of[12], start_of[12] + 3), source,
+                            [Label(Span(start_of[8], start_of[8] + 2), "here")], help="fewer")
+    assert render_full(diagnostic).splitlines() == [
+        "note[L053]: too many",
+        "  --> many.frag:12:7",
+        "   |",
+        "12 | float v12;",
+        "   |       ^^^",
+        "   |",
+        " 8 | float v8;",
+        "   |       -- here",
+        "   = help: fewer",
+    ]

@@ -16,9 +16,11 @@ triangle strip out, 3 vertices), and the translation's manifest says so.
 
 from __future__ import annotations
 
-from typing import Optional
-
 from .records import record
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 #: gl_VerticesIn of each input primitive type (EXT_geometry_shader4 table
 #: "Geometry shader input primitive types").

@@ -21,12 +21,15 @@ checked on its own before its program is known, a shader read by
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from typing import Optional
 
 from .frontend import FrontEnd, align_program_dialect, front_end_bytes, run_front_end
 from .records import field, record
 from .source import SourceFile
 from .version import Version
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 STAGE_ORDER = ("vertex", "geometry", "fragment")
 

@@ -25,14 +25,13 @@ base classes; methods written in the class body are never replaced.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
-
 from .codecache import compile_cached
 
 __all__ = ["record", "field", "fields", "replace", "FrozenInstanceError"]
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:
-    from typing import dataclass_transform
+    from typing import Any, dataclass_transform
 else:  # only type checkers read it (typing has it from Python 3.11)
     def dataclass_transform(**_):
         return lambda function: function

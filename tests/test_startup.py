@@ -117,6 +117,22 @@ def test_check_imports_neither_the_translator_nor_what_only_other_commands_need(
     assert result.stdout.strip().splitlines()[-1] == "[]"
 
 
+def test_check_does_not_import_typing(tmp_path):
+    """typing (and contextlib with it) costs a cold check about a twentieth of
+    its start-up; its names are only needed by type checkers
+    (``TYPE_CHECKING = False`` guards them on the check path)."""
+    (tmp_path / "a.vert").write_text("varying vec4 n; void main() { n = vec4(gl_Normal, 0.0); gl_Position = ftransform(); }\n")
+    (tmp_path / "a.frag").write_text("varying vec3 n; void main() { gl_FragColor = vec4(normalize(n), 1.0); }\n")
+    code = ("import sys; before = set(sys.modules); from glslx.cli import main; "
+            "main(['check', '--no-cache', '--no-summary', '--output-format', 'concise', 'a.frag']); "
+            "print(sorted(m for m in set(sys.modules) - before if m in ('typing', 'contextlib')))")
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                            check=True)
+    assert "L002" in result.stdout, "the program was checked and linked"
+    assert result.stdout.strip().splitlines()[-1] == "[]"
+
+
 @pytest.mark.parametrize("columns", ["60", "100"])
 def test_the_help_is_as_wide_as_argparse_makes_it(columns, monkeypatch):
     monkeypatch.setenv("COLUMNS", columns)

@@ -18,10 +18,12 @@ be arbitrarily deep, so walks should be iterative
 
 from __future__ import annotations
 
-from typing import ClassVar, Union
-
 from ..codecache import compile_cached
 from ..source import Span
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import ClassVar
 
 
 def node(cls):
@@ -129,7 +131,7 @@ class LayoutQualifier(Node):
     span: Span
 
 
-AnyQualifier = Union[Qualifier, LayoutQualifier]
+AnyQualifier = Qualifier | LayoutQualifier
 
 
 @node
@@ -573,9 +575,9 @@ class InitializerList(Expr):
     span: Span
 
 
-ExternalDeclaration = Union[
-    VariableDeclaration, QualifierDeclaration, PrecisionDeclaration, InterfaceBlock, FunctionPrototype, FunctionDefinition
-]
+ExternalDeclaration = (
+    VariableDeclaration | QualifierDeclaration | PrecisionDeclaration | InterfaceBlock | FunctionPrototype | FunctionDefinition
+)
 
 
 _build_constructors()

@@ -15,9 +15,11 @@ The visitor uses it with ``visit_``, the semantic checker with ``expr_`` and
 
 from __future__ import annotations
 
-from typing import Callable, Iterator
-
 from .nodes import Node
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Callable, Iterator
 
 _CHILD_FIELDS: dict[type, tuple[str, ...]] = {}
 

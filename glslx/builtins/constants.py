@@ -17,12 +17,14 @@ specs require; an implementation may report larger ones.
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..records import record
 from ..types import INT, Type
 from ..version import Version
 from .signatures import Availability
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 
 @record(frozen=True, slots=True)

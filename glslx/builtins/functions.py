@@ -14,12 +14,15 @@ by name, so a lookup is a dict hit plus a filter on the row's columns.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Iterable, Optional
 
 from ..records import record
 from ..version import Version
 from . import functions_common, functions_gpu_shader4, functions_texture
 from .signatures import Availability, Builtin, FunctionSignature, Stage, as_stage, dedupe
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Iterable, Optional
 
 #: Every function row, in spec order (common functions first, then lookups).
 FUNCTION_ROWS: tuple[Builtin, ...] = functions_common.ROWS + functions_texture.ROWS + functions_gpu_shader4.ROWS

@@ -25,11 +25,14 @@ from __future__ import annotations
 
 import re
 from enum import Enum
-from typing import Iterable, Optional
 
 from ..records import field, record
 from ..types import Type, type_by_name
 from ..version import Version
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Iterable, Optional
 
 
 class Stage(str, Enum):

@@ -27,13 +27,16 @@ from __future__ import annotations
 
 import re
 from enum import Enum
-from typing import Optional
 
 from ..records import record
 from ..types import ArrayType, StructField, StructType, Type, type_by_name
 from ..version import Version
 from .constants import constant_value
 from .signatures import ALL, COMPUTE, FRAGMENT, GEOMETRY, VERTEX, Availability, Stage, as_stage
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 # ---------------------------------------------------------------------------
 # Built-in struct types (GLSL 1.10 §7.5; ES 1.00 §7.5 for gl_DepthRangeParameters)

@@ -21,8 +21,6 @@ linking a partial program would report problems that are not there.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from ..diagnostics import Diagnostic
 from .builtin_varyings import check_builtin_varyings
 from .codes import CODES
@@ -39,6 +37,7 @@ CHECKS = (check_versions, check_functions, check_stage_globals, check_uniforms,
           check_varyings, check_builtin_invariance, check_position_written, check_fragment_outputs,
           check_builtin_varyings, check_resource_limits, check_geometry_interface)
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
     from ..program import Program
 

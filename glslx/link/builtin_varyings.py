@@ -18,14 +18,15 @@ fragment-only program is fed by fixed function and is not checked.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional
-
 from ..ast import nodes as ast
 from ..ast.visit import walk
 from ..diagnostics import Diagnostic
 from .report import label, stage_word, start_of, warning
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
+    from typing import Optional
+
     from ..program import Program
 
 #: Fragment input -> the vertex outputs it is derived from (GLSL 1.10 §7.6).

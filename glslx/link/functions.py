@@ -19,15 +19,16 @@ function, which must then be defined in the stage.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional
-
 from ..diagnostics import Diagnostic
 from ..frontend import FrontEnd
 from ..source import Span
 from .report import error, label, start_of
 from .type_match import same_type
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
+    from typing import Optional
+
     from ..program import Program
 
 

@@ -39,8 +39,6 @@ The geometry -> fragment side is :mod:`.varyings` and
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from ..diagnostics import Diagnostic, Severity
 from ..geometry_layout import MAX_VERTICES_IN
 from ..types import ArrayType
@@ -49,6 +47,7 @@ from .program import globals_by_name, paired_inputs, read_but_not_written
 from .report import diagnostic, error, label, start_of, warning
 from .type_match import describe_pair, same_type
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
     from ..program import Program
 

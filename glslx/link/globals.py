@@ -20,14 +20,13 @@ Uniforms are compared program-wide in :mod:`.uniforms`.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from ..diagnostics import Diagnostic
 from ..types import ArrayType
 from .program import Declared, globals_by_name
 from .report import error, label
 from .type_match import describe_pair, same_or_implicitly_sized
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
     from ..program import Program
 

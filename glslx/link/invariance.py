@@ -16,15 +16,16 @@ has no such rule (1.20 §4.6.1 speaks only of varyings).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional
-
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic
 from ..frontend import FrontEnd
 from ..source import Span
 from .report import error, label, start_of
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
+    from typing import Optional
+
     from ..program import Program
 
 #: Fragment built-in -> the vertex built-in whose invariance it needs.

@@ -27,7 +27,6 @@ left, four to a row.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 from ..builtins.constants import constant_value
 from ..diagnostics import Diagnostic, Severity
@@ -35,6 +34,7 @@ from ..frontend import FrontEnd
 from ..types import ArrayType, MatrixType, StructType, Type
 from .report import diagnostic, label
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
     from ..program import Program
 

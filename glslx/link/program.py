@@ -9,11 +9,13 @@ across its shaders.
 
 from __future__ import annotations
 
-from typing import Iterator, Optional
-
 from ..frontend import FrontEnd
 from ..records import record
 from ..source import SourceFile, Span
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Iterator, Optional
 
 
 @record(eq=False, slots=True)

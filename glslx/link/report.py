@@ -7,11 +7,13 @@ the other.
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..diagnostics import Diagnostic, Label, Severity
 from ..frontend import FrontEnd
 from ..source import Span
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 STAGE_NOUN = {"vertex": "vertex", "fragment": "fragment", "geometry": "geometry"}
 

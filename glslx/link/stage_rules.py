@@ -18,12 +18,11 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from ..diagnostics import Diagnostic, Severity
 from ..source import Span
 from .report import diagnostic, error, label, start_of
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
     from ..program import Program
 

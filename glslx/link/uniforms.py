@@ -18,8 +18,6 @@ int;``; both predeclare ``lowp`` for ``sampler2D`` and ``samplerCube``).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional
-
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic
 from ..types import ArrayType, MatrixType, SamplerType, ScalarKind, ScalarType, VectorType
@@ -27,7 +25,10 @@ from .globals import check_shared
 from .program import Declared, globals_by_name
 from .report import error, label
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:  # the program model imports the link checks
+    from typing import Optional
+
     from ..program import Program
 
 PRECISIONS = ("lowp", "mediump", "highp")

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
-from typing import TYPE_CHECKING
 
 from ..ast.visit import walk
 from ..diagnostics import Diagnostic, Fix, Label, Severity
 from ..records import field, record
 from ..source import SourceFile, Span
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:
     from ..version import Version
     from .registry import Rule

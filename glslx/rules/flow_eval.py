@@ -10,8 +10,6 @@ one by one, and the work and call-depth bounds the module docstring of
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..semantic.analysis import BUILTIN, Analysis, FunctionInfo, Symbol
 from ..types import ERROR_TYPE
@@ -35,6 +33,10 @@ from .dataflow import (
     inputs_of,
 )
 from .flow_ops import OperatorFacts, _fields, _xyz_of
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 _MAX_ROUNDS = 8
 _MAX_LOCAL_ITERATIONS = 12

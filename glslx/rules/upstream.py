@@ -29,8 +29,6 @@ without its own upstream.
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..diagnostics import Label
 from ..records import field, record
 from .dataflow import (
@@ -49,6 +47,10 @@ from .dataflow import (
     TRANSFORMED_BY_NORMAL_MATRIX,
     Facts,
 )
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 #: The facts a varying keeps from the stage that wrote it: roles, spaces and
 #: the form of a point.  Tags name nodes and symbols of the other stage and

@@ -10,14 +10,16 @@ dataclasses hash by ``id``).
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..diagnostics import Diagnostic
 from ..records import field, record
 from ..source import Span
 from ..types import Type
 from ..version import Version
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 #: Symbol kinds.
 VARIABLE, FUNCTION, STRUCT, PARAMETER, BUILTIN = "variable", "function", "struct", "parameter", "builtin"

@@ -16,7 +16,6 @@ indexing), :mod:`.calls` (overload resolution and constructors) and
 from __future__ import annotations
 
 import sys
-from typing import Iterable, Optional
 
 from ..ast import nodes as ast
 from ..diagnostics import DiagnosticSink, Label
@@ -39,6 +38,10 @@ from .gpu_shader4 import GpuShader4Checks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
 from .stmts import StatementChecks
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Iterable, Optional
 
 GPU_SHADER4 = "GL_EXT_gpu_shader4"
 

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import math
 import struct
-from typing import Callable, Iterable, Optional, Sequence
 
 from ..records import record
 from ..types import (
@@ -41,6 +40,10 @@ from ..types import (
     Type,
     vector_of,
 )
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Callable, Iterable, Optional, Sequence
 
 _BOOL, _INT, _UINT, _FLOAT, _DOUBLE = (ScalarKind.BOOL, ScalarKind.INT, ScalarKind.UINT,
                                         ScalarKind.FLOAT, ScalarKind.DOUBLE)

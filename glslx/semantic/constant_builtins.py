@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import math
 import struct
-from typing import Callable, Optional, Sequence
 
 from ..types import ScalarKind, Type
 from .constant import (
@@ -43,10 +42,15 @@ from .constant import (
     wrap_uint,
 )
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Callable, Optional, Sequence
+
+    Folder = Callable[[Sequence[ConstValue], Type], Optional[ConstValue]]
+
 _BOOL, _INT, _UINT, _FLOAT, _DOUBLE = (ScalarKind.BOOL, ScalarKind.INT, ScalarKind.UINT,
                                         ScalarKind.FLOAT, ScalarKind.DOUBLE)
 
-Folder = Callable[[Sequence[ConstValue], Type], Optional[ConstValue]]
 _FOLDERS: dict[str, Folder] = {}
 
 

@@ -7,14 +7,16 @@ the reference (the piglit tests are written against it).
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..diagnostics import Label
 from ..source import Span
 from ..types import ERROR_TYPE, ArrayType, StructField, StructType, Type, type_available, type_by_name, type_extension
 from .analysis import STRUCT, VARIABLE, Symbol
 from .scope import unsized_builtin_bound
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 STORAGE_WORDS = ("const", "attribute", "varying", "uniform", "in", "out", "inout", "buffer", "shared")
 PRECISION_WORDS = ("highp", "mediump", "lowp")

@@ -8,8 +8,6 @@ it, its value goes to ``Analysis.constants``.
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..ast.visit import method_for
 from ..source import Span
@@ -27,6 +25,10 @@ from ..types import (
     matrix_of,
     vector_of,
 )
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 try:  # the folder is optional: without it constants are simply unknown
     from . import constant as _constant

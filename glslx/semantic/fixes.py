@@ -15,11 +15,14 @@ to edit is the macro's, not the use's.
 from __future__ import annotations
 
 import re
-from typing import Iterable, Optional
 
 from ..ast import nodes as ast
 from ..diagnostics import Applicability, Edit, Fix
 from ..source import SourceFile, Span
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Iterable, Optional
 
 #: GLSL 1.10 §3.3: "Shaders that do not include a #version directive will
 #: be treated as targeting version 1.10."

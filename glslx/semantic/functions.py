@@ -8,14 +8,16 @@ the reference (the piglit tests are written against it).
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..diagnostics import Label
 from ..types import ERROR_TYPE, ArrayType, Type
 from .analysis import FUNCTION, PARAMETER, FunctionInfo, ParameterInfo, Symbol
 from .decls import INTERPOLATION_WORDS, STORAGE_WORDS
 from .scope import FunctionGroup
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 
 class FunctionDeclarationChecks:

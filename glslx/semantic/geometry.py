@@ -27,12 +27,14 @@ them:
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..diagnostics import Label
 from ..source import Span
 from ..types import ERROR_TYPE, ArrayType, Type
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 EXTENSION = "GL_EXT_geometry_shader4"
 

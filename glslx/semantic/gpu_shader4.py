@@ -27,10 +27,12 @@ are table rows (:mod:`glslx.builtins.functions_gpu_shader4`,
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..types import ArrayType, ScalarKind, Type
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 EXTENSION = "GL_EXT_gpu_shader4"
 

@@ -11,14 +11,16 @@ the end of a vector, an int where 1.10 wants a float.
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..diagnostics import Fix
 from ..types import ScalarKind, Type
 from . import fixes
 
-Help = tuple[str, Optional[Fix]]
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
+
+Help = tuple[str, Fix | None]
 
 #: GLSL 1.10 §5.5: "The component names x, y, z, w ..."
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")

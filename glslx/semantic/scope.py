@@ -20,7 +20,6 @@ are per shader), made only for the names a shader mentions.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Optional, Union
 
 from ..builtins.constants import lookup_constant
 from ..builtins.functions import all_overloads, lookup_functions
@@ -29,6 +28,10 @@ from ..records import field, record
 from ..types import INT, ArrayType, Type
 from ..version import Version
 from .analysis import BUILTIN, STRUCT, FunctionInfo, Symbol
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 #: Implementation limits used for built-in constants and the built-in arrays
 #: they size, where an implementation usually reports more than the spec
@@ -84,7 +87,7 @@ class FunctionGroup:
         return bool(self.user)
 
 
-Entry = Union[Symbol, FunctionGroup]
+Entry = Symbol | FunctionGroup
 
 
 class Scope:

@@ -6,14 +6,16 @@ GLSL 1.10 §6 (1.20 §6, ES 1.00 §6).
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..ast.visit import method_for
 from ..diagnostics import Label
 from ..types import BOOL, Type
 from . import returns
 from .analysis import FunctionInfo
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 
 class StatementChecks:

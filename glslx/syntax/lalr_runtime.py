@@ -27,9 +27,12 @@ same (``tests/test_parser_runtime.py`` compares the two):
 from __future__ import annotations
 
 import re
-from typing import Any, Callable, cast
 
 from .keywords import RESERVED, UNSIGNED, join_unsigned
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Any, Callable
 
 END = "$END"
 
@@ -322,7 +325,7 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
     if words.get("unsigned") == UNSIGNED:
         matches = join_unsigned(matches, ignore)
     for m in matches:
-        kind = cast(str, m.lastgroup)  # every alternative is a named group
+        kind: str = m.lastgroup  # type: ignore[assignment]  # every alternative is a named group
         if kind in ignore:
             continue
         if kind == bad:

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import _thread  # the lock alone; `threading` costs the hook start-up time
 import re
-from typing import TYPE_CHECKING
 
 from ..codes import declare
 from ..diagnostics import Diagnostic, DiagnosticSink
@@ -95,6 +94,7 @@ _EXPRESSION_STARTS = frozenset(("IDENTIFIER", "INTCONSTANT", "FLOATCONSTANT", "L
 _MAX_EXPECTED_SHOWN = 6
 
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:
     from ..ast.nodes import TranslationUnit
 

@@ -16,9 +16,12 @@ C); GLSL ES forbids them ("undefined macro in expression").
 from __future__ import annotations
 
 import re
-from typing import Callable
 
 from .pp_lexer import Tok
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Callable
 
 _INT = re.compile(r"(?:0[xX]([0-9a-fA-F]+)|(0[0-7]*)|([1-9][0-9]*))[uU]?\Z")
 

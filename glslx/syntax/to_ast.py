@@ -8,8 +8,6 @@ One method per grammar rule or alias of ``grammar/glsl.lark``: children in
 
 from __future__ import annotations
 
-from typing import Any, Callable
-
 from ..ast.nodes import (
     ArraySpecifier,
     Assignment,
@@ -66,6 +64,10 @@ from ..source import Span
 from ..version import Version
 from .pp_extensions import enabled_extensions
 from .preprocessed import Preprocessed
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Any, Callable
 
 # glslx.ast.printer.PRECEDENCE, imported on the first parse (the printer is not
 # needed to check a file).

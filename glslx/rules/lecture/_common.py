@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ...ast import nodes as ast
 from ..context import RuleContext
 from ..dataflow import Flow
 from ..flow import flow_of
 from ..upstream import upstream_of
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 _LONGEST = 40
 

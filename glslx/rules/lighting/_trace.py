@@ -24,11 +24,14 @@ with the analysis like the data flow): the tree is walked once, and
 from __future__ import annotations
 
 import weakref
-from typing import Optional
 
 from ...ast import nodes as ast
 from ...collector import paused_collector
 from ...semantic.analysis import BUILTIN, FunctionInfo, Symbol
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 _KEEPS_DIRECTION = frozenset({"normalize"})
 

@@ -174,15 +174,24 @@ def _command_word(argv: Sequence[str] | None) -> str | None:
     return next((w for w in words if not w.startswith("-")), None)
 
 
-def _parser(command: str | None = None) -> argparse.ArgumentParser:
+def _parser(command: str | None = None, alone: bool = False) -> argparse.ArgumentParser:
     """The argument parser; the full parser of ``command`` (None: every
-    command's), and a one-line entry for the others so ``--help`` lists them."""
+    command's), and a one-line entry for the others so ``--help`` lists them.
+
+    ``alone`` (``check`` only): the command line starts with the command
+    word, so nothing but the command's own parser reads it (the top level
+    takes its options only before the word, and ``check`` is a valid
+    choice): the entries of the other commands are left out, as building
+    them takes about 1.5 ms of a cold check."""
     import importlib
 
     parser = _ArgumentParser(prog="glslx", description="Check, link and translate legacy GLSL.")
     parser.add_argument("--version", action="version", version=f"glslx {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_check_parser(commands)
+    if alone and command == "check":
+        parser.commands = commands.choices
+        return parser
     for name, module, help_text in _COMMAND_MODULES:
         if command is None or command == name:
             importlib.import_module(module).add_parser(commands)
@@ -460,7 +469,7 @@ def _check_options(args: argparse.Namespace, settings: "_Settings") -> dict:
 
 def check_arguments(argv: Sequence[str]) -> argparse.Namespace:
     """``glslx check`` options parsed from ``argv`` (no files needed)."""
-    return _parser("check").parse_args(["check", *argv])
+    return _parser("check", alone=True).parse_args(["check", *argv])
 
 
 def run_check(args: argparse.Namespace, out=None) -> int:
@@ -658,7 +667,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(argv: Sequence[str] | None, command: str | None) -> int:
-    parser = _parser(command)
+    words = sys.argv[1:] if argv is None else argv
+    parser = _parser(command, alone=bool(words) and words[0] == command)
     try:
         args, unknown = parser.parse_known_args(argv)
         if unknown:

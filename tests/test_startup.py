@@ -199,3 +199,37 @@ def test_a_script_run_as_main_is_not_cached(tmp_path, monkeypatch):
     namespace: dict = {}
     exec(codecache.compile_cached("x = 6\n", "__main__", "test"), namespace)
     assert namespace["x"] == 6 and not (tmp_path / "__pycache__").exists()
+
+
+@pytest.mark.parametrize("argv", [["check", "--bogus", "a.frag"], ["check", "--help"], ["check", "--output-format", "nope"],
+                                  ["check", "--stage", "nope", "a.frag"], ["check", "a.frag", "--no-cache"]])
+def test_check_alone_parses_and_explains_as_the_full_parser_does(argv, capsys, monkeypatch):
+    """``glslx check ...`` builds no entry for the other commands (start-up);
+    what it parses, its usage, help and errors are the full parser's."""
+    from glslx.cli import _parser
+
+    monkeypatch.setenv("COLUMNS", "100")
+    monkeypatch.setattr(_HelpFormatter, "_width_found", None)
+
+    def outcome(alone: bool):
+        parser = _parser("check", alone=alone)
+        try:
+            result = ("parsed", vars(parser.parse_known_args(argv)[0]))
+        except SystemExit as exit_:
+            result = ("exit", exit_.code)
+        captured = capsys.readouterr()
+        return result, captured.out, captured.err, sorted(parser.commands)
+
+    lean, full = outcome(True), outcome(False)
+    assert lean[:3] == full[:3]
+    assert lean[3] == ["check"] and len(full[3]) > 5
+
+
+@pytest.mark.parametrize("argv", [["--help"], ["-h", "check"]])
+def test_the_top_level_help_still_lists_every_command(argv, capsys):
+    from glslx.cli import main
+
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    for name in ("check", "translate", "verify", "shader-test", "bench", "server", "clean", "rule"):
+        assert f"    {name}" in out

@@ -12,8 +12,9 @@ lecture program alone in a directory, each command a new process:
   unchanged file);
 * first: the cold command as the very first run after the install, with
   the byte code of the generated methods (:mod:`glslx.codecache`, which the
-  first run writes beside the package's own byte code) removed before each
-  run.
+  first run writes beside the package's own byte code) and the bundle of the
+  modules' byte code (:mod:`glslx.startup`, written by that run too)
+  removed before each run.
 
 CPU time (user + system of the child) and wall time, min and median of
 ``RUNS`` runs each, interleaved, and the ratios to bare Python.  No timing is
@@ -43,8 +44,9 @@ RUNS = 21
 
 
 def _forget_generated(site: Path) -> None:
-    for entry in site.rglob("*.generated"):
-        entry.unlink()
+    for pattern in ("*.generated", "startup.*.bundle"):
+        for entry in site.rglob(pattern):
+            entry.unlink()
 
 
 def _run(command: list[str], cwd: Path, env: dict, site: Path | None = None) -> tuple[float, float]:
@@ -111,8 +113,9 @@ def render_markdown(r: dict) -> str:
             f"(`lambert.vert` found on disk and linked), a new process each time, {RUNS} runs of each command "
             "interleaved; min / median. Goal (issue 14): cold within 4x of bare Python. The first run after the "
             "install also compiles the methods glslx generates for its record classes and writes their byte code "
-            "beside the package's own (`glslx/codecache.py`, as Python caches a module's byte code); the cold and "
-            "warm rows find it there, the last row has it removed before each run.\n\n"
+            "beside the package's own (`glslx/codecache.py`, as Python caches a module's byte code), and the bundle of "
+            "the modules' byte code the `glslx` command imports them from (`glslx/startup.py`); the cold and "
+            "warm rows find them there, the last row has them removed before each run.\n\n"
             "| command | CPU ms | wall ms | CPU ratio to Python | wall ratio |\n|---|---:|---:|---:|---:|\n"
             + "".join(rows)
             + f"\nShared 2-CPU machine, load average {r['load']} at the end: compare the ratios, not the times. "

@@ -41,8 +41,11 @@ from importlib._bootstrap_external import MAGIC_NUMBER, cache_from_source, spec_
 from importlib.machinery import SourceFileLoader
 
 _PACKAGE = os.path.dirname(os.path.abspath(__file__))
-#: Bumped when the layout of the file changes.
-_FORMAT = 1
+#: Bumped when the layout of the file changes: the length of the index
+#: (8 bytes, little-endian), the index (marshalled: the magic number, this
+#: format, and name -> (source, is package, source mtime_ns, source size,
+#: offset, length)), then the modules' byte code, one after another.
+_FORMAT = 2
 
 
 def bundle_path() -> str | None:
@@ -108,13 +111,22 @@ def read_bundle(path: str | None) -> dict:
         return {}
     try:
         with open(path, "rb") as handle:
-            content = marshal.loads(handle.read())
+            content = memoryview(handle.read())
+        length = int.from_bytes(content[:8], "little")
+        header = marshal.loads(content[8:8 + length])
+        if not (isinstance(header, tuple) and len(header) == 3 and header[0] == MAGIC_NUMBER
+                and header[1] == _FORMAT and isinstance(header[2], dict)):
+            return {}
+        blob = content[8 + length:]
+        entries = {}
+        for name, (origin, package, mtime_ns, size, offset, count) in header[2].items():
+            if offset < 0 or offset + count > len(blob):
+                return {}
+            # A slice of the file's bytes, unmarshalled when the module is imported.
+            entries[name] = (origin, package, mtime_ns, size, blob[offset:offset + count])
+        return entries
     except (OSError, EOFError, ValueError, TypeError):
         return {}
-    if (isinstance(content, tuple) and len(content) == 3 and content[0] == MAGIC_NUMBER
-            and content[1] == _FORMAT and isinstance(content[2], dict)):
-        return content[2]
-    return {}
 
 
 def install() -> BundleFinder | None:
@@ -188,8 +200,15 @@ def save(finder: BundleFinder | None) -> bool:
     temporary = f"{path}.{os.getpid()}.tmp"
     try:
         os.makedirs(os.path.dirname(path), exist_ok=True)
+        index, offset = {}, 0
+        for name, (origin, package, mtime_ns, size, data) in entries.items():
+            index[name] = (origin, package, mtime_ns, size, offset, len(data))
+            offset += len(data)
+        header = marshal.dumps((MAGIC_NUMBER, _FORMAT, index))
         with open(temporary, "wb") as handle:
-            handle.write(marshal.dumps((MAGIC_NUMBER, _FORMAT, entries)))
+            handle.write(len(header).to_bytes(8, "little") + header)
+            for entry in entries.values():
+                handle.write(entry[4])
         os.replace(temporary, path)
     except OSError:
         try:

@@ -109,7 +109,8 @@ def test_a_broken_or_foreign_bundle_is_ignored_and_rewritten(package, content):
     if content is None:  # another Python's: a different magic number
         import marshal
 
-        content = marshal.dumps((b"\x00\x00\r\n", 1, {"glslx.cli": ("x", False, 0, 0, b"")}))
+        header = marshal.dumps((b"\x00\x00\r\n", startup._FORMAT, {"glslx.cli": ("x", False, 0, 0, 0, 0)}))
+        content = len(header).to_bytes(8, "little") + header
     bundle.write_bytes(content)
     again = _command(package)
     assert (again.stdout, again.returncode) == (first.stdout, first.returncode)

@@ -43,9 +43,11 @@ from importlib.machinery import SourceFileLoader
 _PACKAGE = os.path.dirname(os.path.abspath(__file__))
 #: Bumped when the layout of the file changes: the length of the index
 #: (8 bytes, little-endian), the index (marshalled: the magic number, this
-#: format, and name -> (source, is package, source mtime_ns, source size,
-#: offset, length)), then the modules' byte code, one after another.
-_FORMAT = 2
+#: format, name -> (source, is package, source mtime_ns, source size,
+#: offset, length) and, for the generated methods' entries of
+#: :mod:`glslx.codecache`, path -> (offset, length)), then the modules' byte
+#: code and those entries, one after another.
+_FORMAT = 3
 
 
 def bundle_path() -> str | None:
@@ -86,8 +88,10 @@ class _Loader(SourceFileLoader):
 class BundleFinder:
     """A :data:`sys.meta_path` finder for the modules of one bundle."""
 
-    def __init__(self, entries: dict):
+    def __init__(self, entries: dict, generated: dict | None = None):
         self.entries = entries
+        #: the entries of :mod:`glslx.codecache` (path -> bytes) the bundle holds
+        self.generated = generated or {}
         #: the modules whose byte code came from the bundle
         self.served: set[str] = set()
         #: the modules imported before the finder was installed (this one's package)
@@ -104,29 +108,32 @@ class BundleFinder:
                                        submodule_search_locations=[os.path.dirname(origin)] if package else None)
 
 
-def read_bundle(path: str | None) -> dict:
-    """The entries of the bundle at ``path`` (empty: none, unreadable, or
-    another Python's)."""
+def read_bundle(path: str | None) -> tuple[dict, dict]:
+    """The module entries and the generated methods' entries of the bundle
+    at ``path`` (empty: none, unreadable, or another Python's)."""
     if path is None:
-        return {}
+        return {}, {}
     try:
         with open(path, "rb") as handle:
             content = memoryview(handle.read())
         length = int.from_bytes(content[:8], "little")
         header = marshal.loads(content[8:8 + length])
-        if not (isinstance(header, tuple) and len(header) == 3 and header[0] == MAGIC_NUMBER
-                and header[1] == _FORMAT and isinstance(header[2], dict)):
-            return {}
+        if not (isinstance(header, tuple) and len(header) == 4 and header[0] == MAGIC_NUMBER
+                and header[1] == _FORMAT and isinstance(header[2], dict) and isinstance(header[3], dict)):
+            return {}, {}
         blob = content[8 + length:]
-        entries = {}
-        for name, (origin, package, mtime_ns, size, offset, count) in header[2].items():
-            if offset < 0 or offset + count > len(blob):
-                return {}
-            # A slice of the file's bytes, unmarshalled when the module is imported.
-            entries[name] = (origin, package, mtime_ns, size, blob[offset:offset + count])
-        return entries
+
+        def part(offset: int, count: int):
+            if offset < 0 or count < 0 or offset + count > len(blob):
+                raise ValueError("an entry past the end of the bundle")
+            return blob[offset:offset + count]  # a slice of the file's bytes, unmarshalled when used
+
+        entries = {name: (origin, package, mtime_ns, size, part(offset, count))
+                   for name, (origin, package, mtime_ns, size, offset, count) in header[2].items()}
+        generated = {path: part(offset, count) for path, (offset, count) in header[3].items()}
+        return entries, generated
     except (OSError, EOFError, ValueError, TypeError):
-        return {}
+        return {}, {}
 
 
 def install() -> BundleFinder | None:
@@ -135,8 +142,11 @@ def install() -> BundleFinder | None:
     imported, not the sources' byte code)."""
     if os.path.exists(os.path.join(_PACKAGE, "_native_build.json")):
         return None
-    finder = BundleFinder(read_bundle(bundle_path()))
+    finder = BundleFinder(*read_bundle(bundle_path()))
     sys.meta_path.insert(0, finder)
+    from . import codecache
+
+    codecache.PRELOADED = finder.generated
     return finder
 
 
@@ -185,9 +195,12 @@ def save(finder: BundleFinder | None) -> bool:
     entries whose sources did not change.  Whether it was written."""
     if finder is None or sys.dont_write_bytecode:
         return False
+    from . import codecache
+
     path = bundle_path()
     modules = [module for module in _glslx_sources() if module[0] not in finder.preloaded]
-    if path is None or all(name in finder.served for name, _, _ in modules):
+    if path is None or (all(name in finder.served for name, _, _ in modules)
+                        and codecache.SEEN.keys() <= finder.generated.keys()):
         return False
     entries = {name: entry for name, entry in finder.entries.items() if _still_fresh(entry)}
     for name, origin, package in modules:
@@ -200,15 +213,24 @@ def save(finder: BundleFinder | None) -> bool:
     temporary = f"{path}.{os.getpid()}.tmp"
     try:
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        index, offset = {}, 0
+        # The generated methods' entries used now, and those of other runs
+        # that are still on disk (each is checked against its text when used).
+        generated = {path: data for path, data in finder.generated.items() if os.path.exists(path)}
+        generated.update(codecache.SEEN)
+        index, generated_index, parts, offset = {}, {}, [], 0
         for name, (origin, package, mtime_ns, size, data) in entries.items():
             index[name] = (origin, package, mtime_ns, size, offset, len(data))
+            parts.append(data)
             offset += len(data)
-        header = marshal.dumps((MAGIC_NUMBER, _FORMAT, index))
+        for entry_path, data in generated.items():
+            generated_index[entry_path] = (offset, len(data))
+            parts.append(data)
+            offset += len(data)
+        header = marshal.dumps((MAGIC_NUMBER, _FORMAT, index, generated_index))
         with open(temporary, "wb") as handle:
             handle.write(len(header).to_bytes(8, "little") + header)
-            for entry in entries.values():
-                handle.write(entry[4])
+            for data in parts:
+                handle.write(data)
         os.replace(temporary, path)
     except OSError:
         try:

@@ -109,7 +109,7 @@ def test_a_broken_or_foreign_bundle_is_ignored_and_rewritten(package, content):
     if content is None:  # another Python's: a different magic number
         import marshal
 
-        header = marshal.dumps((b"\x00\x00\r\n", startup._FORMAT, {"glslx.cli": ("x", False, 0, 0, 0, 0)}))
+        header = marshal.dumps((b"\x00\x00\r\n", startup._FORMAT, {"glslx.cli": ("x", False, 0, 0, 0, 0)}, {}))
         content = len(header).to_bytes(8, "little") + header
     bundle.write_bytes(content)
     again = _command(package)
@@ -129,3 +129,19 @@ def test_no_bundle_is_used_beside_the_compiled_modules(tmp_path, monkeypatch):
     before = list(sys.meta_path)
     assert startup.install() is None
     assert sys.meta_path == before
+
+
+def test_the_generated_methods_are_read_from_the_bundle(package):
+    """The methods :mod:`glslx.codecache` keeps beside each module's byte code
+    come from the bundle too: with those files gone, nothing is compiled
+    (nothing written again) and the bundle stays as it is."""
+    first = _command(package)
+    generated = sorted((package / "lib").rglob("*.generated"))
+    assert generated, "the first command wrote the generated methods' byte code"
+    for entry in generated:
+        entry.unlink()
+    probe = _probe(package)
+    assert probe["served"] == probe["imported"] and probe["written"] is False
+    assert sorted((package / "lib").rglob("*.generated")) == []
+    again = _command(package)
+    assert (again.stdout, again.returncode) == (first.stdout, first.returncode)

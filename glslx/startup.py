@@ -249,6 +249,6 @@ def main() -> int:
 
         return cli_main()
     finally:
-        if finder is not None:
+        if finder is not None and finder in sys.meta_path:
             sys.meta_path.remove(finder)
             save(finder)

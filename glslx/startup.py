@@ -32,6 +32,7 @@ does an install with the optional compiled modules (:mod:`glslx.native`).
 from __future__ import annotations
 
 import marshal
+import mmap
 import os
 import sys
 
@@ -115,7 +116,9 @@ def read_bundle(path: str | None) -> tuple[dict, dict]:
         return {}, {}
     try:
         with open(path, "rb") as handle:
-            content = memoryview(handle.read())
+            # Mapped, not read: only the pages of the modules imported are
+            # touched (the bundle is replaced by renaming, never rewritten in place).
+            content = memoryview(mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ))
         length = int.from_bytes(content[:8], "little")
         header = marshal.loads(content[8:8 + length])
         if not (isinstance(header, tuple) and len(header) == 4 and header[0] == MAGIC_NUMBER

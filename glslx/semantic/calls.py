@@ -16,6 +16,7 @@ from ..ast import nodes as ast
 from ..builtins.signatures import as_stage
 from ..types import ERROR_TYPE, ArrayType, ScalarKind, StructType, Type
 from .exprs import _describe
+from .scope import builtin_signatures
 
 _MAX_LISTED = 6
 
@@ -31,6 +32,35 @@ _MAX_LISTED = 6
 #: initializer with an argument that is a constant expression"; both oracles
 #: accept them in 1.20).
 _NOT_CONSTANT = frozenset({"noise1", "noise2", "noise3", "noise4", "ftransform"})
+
+
+#: Remembered resolutions of built-in calls, per (version, stage,
+#: extensions): ``(name, argument types) -> candidate``; at most
+#: ``_MAX_RESOLVED`` calls for each of at most ``_MAX_KEYS`` keys.
+_RESOLVED: dict[tuple, dict[tuple, tuple]] = {}
+_MAX_RESOLVED = 4096
+_MAX_KEYS = 256
+
+
+def resolved_calls(version, stage: str, extensions: frozenset) -> dict[tuple, tuple]:
+    """The remembered resolutions of built-in calls for one key (a fresh,
+    unshared dict once the table is full)."""
+    key = (version, stage, extensions)
+    memo = _RESOLVED.get(key)
+    if memo is None:
+        memo = {}
+        if len(_RESOLVED) < _MAX_KEYS:
+            _RESOLVED[key] = memo
+    return memo
+
+
+@lru_cache(maxsize=4096)
+def builtin_candidates(name: str, version, stage: str, extensions: frozenset) -> tuple:
+    """``(signature, parameter types, qualifiers, return type)`` of each
+    built-in overload of ``name`` (the entries of the built-in scope's
+    group), made once per version, stage and extensions."""
+    return tuple((s, s.param_types, tuple(p.qualifier for p in s.params), s.return_type)
+                 for s in builtin_signatures(name, version, stage, extensions))
 
 
 @lru_cache(maxsize=1)
@@ -69,20 +99,37 @@ class CallChecks:
                            help="pass a value; a void function call has none")
                 return ERROR_TYPE
         groups = found
+        args = tuple(arg_types)
         user = [f for g in groups for f in g.user]
-        builtins = [s for g in groups for s in g.builtins]
+        memo = None
+        if not user and self.later_builtins is None:
+            # Only built-in overloads: the choice depends on the name and the
+            # argument types alone (the version, stage and extensions are the
+            # checker's), so a successful resolution is remembered.
+            memo = self.resolved_calls
+            chosen = memo.get((name, args))
+            if chosen is not None:
+                return self.finish_call(node, name, chosen)
         candidates = [(f, f.parameter_types, tuple(p.qualifier for p in f.parameters), f.return_type)
                       for f in user]
         if not user or self.es:
             # Desktop: "a user-defined function hides every built-in of that
             # name" (Mesa, 1.10 §4.2.3 scoping); ES: user overloads add.
-            candidates += [(s, s.param_types, tuple(p.qualifier for p in s.params), s.return_type)
-                           for s in builtins]
+            for g in groups:
+                if g.builtins:
+                    candidates += builtin_candidates(g.name, self.version, self.stage, self.extensions)
         if self.later_builtins is not None and (not user or self.es):
-            candidates += self.later_builtin_overload(node, name, candidates, tuple(arg_types))
-        chosen = self.resolve_overload(node, name, candidates, tuple(arg_types))
+            candidates += self.later_builtin_overload(node, name, candidates, args)
+        chosen = self.resolve_overload(node, name, candidates, args)
         if chosen is None:
             return ERROR_TYPE
+        if memo is not None and len(memo) < _MAX_RESOLVED:
+            memo[(name, args)] = chosen
+        return self.finish_call(node, name, chosen)
+
+    def finish_call(self, node: ast.Call, name: str, chosen: tuple) -> Type:
+        """Record the call of the resolved overload ``chosen`` and check its
+        ``out`` arguments; the type of the call."""
         target, params, qualifiers, return_type = chosen
         self.analysis.callee_of[node] = target
         row = getattr(target, "row", None)

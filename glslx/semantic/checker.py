@@ -30,7 +30,7 @@ from ..syntax.pp_extensions import (
 from ..types import Type
 from ..version import Version
 from .analysis import Analysis, FunctionInfo, Symbol, Use
-from .calls import CallChecks
+from .calls import CallChecks, resolved_calls
 from .decls import DeclarationChecks
 from .exprs import ExpressionChecks
 from .functions import FunctionDeclarationChecks
@@ -81,6 +81,8 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         self.varying_outs: set[ast.FullySpecifiedType] = set()
         self.analysis = Analysis(stage, version, extensions=tuple(sorted(enabled)))
         self.builtin_scope = BuiltinScope(version, stage, self.extensions)
+        #: Built-in calls resolved before: (name, argument types) -> overload.
+        self.resolved_calls = resolved_calls(version, self.stage, self.extensions)
         self.global_scope = Scope(self.builtin_scope, is_global=True)
         self.scope: Scope = self.global_scope
         self.function: Optional[FunctionInfo] = None

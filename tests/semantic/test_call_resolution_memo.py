@@ -1,0 +1,56 @@
+"""Built-in calls resolved once per (version, stage, extensions) and
+remembered: what a shader of one version, stage or extension set resolved
+never decides a call in a shader of another, and a failed resolution is
+reported again every time."""
+
+from __future__ import annotations
+
+from glslx.semantic.calls import resolved_calls
+
+from .test_basics import analyze_text, error_codes
+
+MIXED = "void main() { float x = max(1, 2.0); gl_FragColor = vec4(x); }\n"
+
+
+def test_a_call_resolved_by_conversion_in_120_is_still_an_error_in_110():
+    assert error_codes("#version 120\n" + MIXED) == []
+    assert error_codes(MIXED) == ["E070"]
+    assert error_codes("#version 120\n" + MIXED) == []
+
+
+def test_a_call_failing_in_110_does_not_decide_120():
+    text = "void main() { float x = min(3, 4.0); gl_FragColor = vec4(x); }\n"
+    assert error_codes(text) == ["E070"]
+    assert error_codes(text) == ["E070"]  # reported again, not remembered
+    assert error_codes("#version 120\n" + text) == []
+
+
+def test_a_stage_only_builtin_resolved_in_one_stage_is_refused_in_the_other():
+    vertex = ("uniform sampler2D s; void main() { gl_Position = texture2DLod(s, vec2(0.0), 0.0); }\n")
+    fragment = ("uniform sampler2D s; void main() { gl_FragColor = texture2DLod(s, vec2(0.0), 0.0); }\n")
+    assert error_codes(vertex, stage="vertex") == []
+    assert error_codes(fragment) == ["E075"]
+
+
+def test_a_user_function_hides_a_remembered_builtin():
+    assert error_codes("void main() { gl_FragColor = vec4(sin(1.0)); }\n") == []
+    text = "float sin(int x) { return 1.0; }\nvoid main() { gl_FragColor = vec4(sin(1.0)); }\n"
+    assert error_codes(text) == ["E070"]
+
+
+def test_a_remembered_call_records_its_callee_and_constant_value_in_each_analysis():
+    text = "#version 120\nconst float c = max(1.0, 2.0);\nvoid main() { gl_FragColor = vec4(c); }\n"
+    first, second = analyze_text(text), analyze_text(text)
+    for analysis in (first, second):
+        calls = [node for node in analysis.callee_of if getattr(node.callee, "name", "") == "max"]
+        assert len(calls) == 1
+        assert str(analysis.callee_of[calls[0]]) == "float max(float, float)"
+        assert float(analysis.constants[calls[0]].data[0]) == 2.0
+
+
+def test_the_memory_is_shared_per_version_stage_and_extensions():
+    from glslx.version import GLSL_110, GLSL_120
+
+    assert resolved_calls(GLSL_110, "fragment", frozenset()) is resolved_calls(GLSL_110, "fragment", frozenset())
+    assert resolved_calls(GLSL_110, "fragment", frozenset()) is not resolved_calls(GLSL_120, "fragment", frozenset())
+    assert resolved_calls(GLSL_110, "fragment", frozenset()) is not resolved_calls(GLSL_110, "vertex", frozenset())

@@ -132,8 +132,9 @@ class CallChecks:
         ``out`` arguments; the type of the call."""
         target, params, qualifiers, return_type = chosen
         self.analysis.callee_of[node] = target
-        row = getattr(target, "row", None)
-        self.extension_used(getattr(row, "extension", None), node.callee.span, f"`{name}`")
+        extension = getattr(getattr(target, "row", None), "extension", None)
+        if extension is not None and extension in self.warned_extensions:
+            self.extension_used(extension, node.callee.span, f"`{name}`")
         self.analysis.call_sites[node] = self.function
         for arg, qualifier in zip(node.arguments, qualifiers):
             if qualifier in ("out", "inout"):

@@ -31,10 +31,10 @@ from ..types import Type
 from ..version import Version
 from .analysis import Analysis, FunctionInfo, Symbol, Use
 from .calls import CallChecks, resolved_calls
-from .decls import DeclarationChecks
-from .exprs import ExpressionChecks
+from .decls import DeclarationChecks, core_types
+from .exprs import ExpressionChecks, dispatch_table
 from .functions import FunctionDeclarationChecks
-from .geometry import GeometryChecks
+from .geometry import GeometryChecks, geometry4_in_force
 from .gpu_shader4 import GpuShader4Checks
 from .help import HelpFixes
 from .scope import BuiltinScope, Scope
@@ -62,6 +62,16 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         #: on any detectable use of that extension" (E400 at each use).
         self.warned_extensions = with_same_language(warned_extensions(extensions, version))
         self.extensions = frozenset(enabled)
+        #: Whether GL_EXT_gpu_shader4 adds to this desktop shader below 1.30
+        #: (from 1.30 its integer additions are core).
+        self.gpu_shader4 = not self.es and self.number < 130 and GPU_SHADER4 in self.extensions
+        #: GLSL 1.10 keeps function names apart from variables; 1.20 and ES
+        #: 1.00 §4.2.6 do not.
+        self.separate_function_namespace = not self.es and self.number < 120
+        self.geometry4 = geometry4_in_force(self.stage, self.extensions)
+        self.expr_methods = dispatch_table(type(self), "expr_")
+        self.stmt_methods = dispatch_table(type(self), "stmt_")
+        self.core_types = core_types(version)
         self.sink = DiagnosticSink(source)
         for directive in extensions or ():
             missing = FEATURES_NOT_IMPLEMENTED.get(getattr(directive, "name", None))
@@ -109,12 +119,6 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         needed = es if self.es else desktop
         return needed is not None and self.number >= needed
 
-    @property
-    def gpu_shader4(self) -> bool:
-        """Whether GL_EXT_gpu_shader4 adds to this desktop shader below 1.30
-        (from 1.30 its integer additions are core)."""
-        return not self.es and self.number < 130 and GPU_SHADER4 in self.extensions
-
     def integer_features(self, span: Span, what: str) -> bool:
         """Whether the integer operators, ``u`` literals and unsigned types
         exist here: GLSL 1.30 / ES 3.00, or GL_EXT_gpu_shader4 ("The
@@ -143,7 +147,9 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         self.sink.warning(code, span, message, help=help, labels=labels)
 
     def extension_used(self, extension: Optional[str], span: Span, what: str) -> None:
-        """E400 where ``what`` comes from an extension under ``warn``."""
+        """E400 where ``what`` comes from an extension under ``warn``
+        (callers on hot paths test ``extension in self.warned_extensions``
+        first, so that ``what`` is only written for a warning)."""
         if extension is not None and extension in self.warned_extensions:
             self.warning("E400", span, f"{what} is a feature of {extension}, enabled with `warn`",
                          help=f"write `#extension {extension} : enable` to use it without warnings")
@@ -162,14 +168,16 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         function hiding in GLSL 1.20+ (returns ``None`` when a function
         name hides it or it is undeclared)."""
         scope: Optional[Scope] = self.scope
-        separate = not self.es and self.number < 120  # separate_function_namespace
+        separate = self.separate_function_namespace
         while scope is not None:
             symbol = scope.names.get(name)
-            if symbol is None and scope.parent is None and isinstance(scope, BuiltinScope):
-                scope.fill(name)
-                symbol = scope.names.get(name)
             if symbol is not None:
                 return symbol
+            if scope.parent is None and isinstance(scope, BuiltinScope):
+                scope.fill(name)
+                symbol = scope.names.get(name)
+                if symbol is not None:
+                    return symbol
             if not separate and name in scope.functions:
                 return None
             scope = scope.parent
@@ -203,12 +211,6 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
             scope = scope.parent
         return None, None
 
-    @property
-    def separate_function_namespace(self) -> bool:
-        """GLSL 1.10 keeps function names apart from variables; 1.20 and ES
-        1.00 §4.2.6 do not."""
-        return not self.es and self.number < 120
-
     # -- recording -------------------------------------------------------
     def record_symbol(self, symbol: Symbol, node: Optional[ast.Node]) -> None:
         self.analysis.symbols.append(symbol)
@@ -221,10 +223,12 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         self.analysis.symbol_of[node] = symbol
         self.use_of[node] = use
         if symbol.kind == "builtin":
-            self.extension_used(getattr(symbol.row, "extension", None), node.span, f"`{node.name}`")
-        if symbol.kind == "builtin" and symbol not in self._builtin_symbols_seen:
-            self._builtin_symbols_seen.add(symbol)
-            self.analysis.symbols.append(symbol)
+            extension = getattr(symbol.row, "extension", None)
+            if extension is not None and extension in self.warned_extensions:
+                self.extension_used(extension, node.span, f"`{node.name}`")
+            if symbol not in self._builtin_symbols_seen:
+                self._builtin_symbols_seen.add(symbol)
+                self.analysis.symbols.append(symbol)
         return use
 
     def set_type(self, node: ast.Node, type_: Type) -> Type:

@@ -25,8 +25,22 @@ def _is_float_vec_or_mat(t: Type) -> bool:
     return t.is_float_based and (t.is_scalar or t.is_vector or t.is_matrix)
 
 
+#: Version -> {keyword: the built-in type it names in that version's core
+#: language} (filled as the checker meets them; the keyword set is finite).
+_CORE_TYPES: dict = {}
+
+
+def core_types(version) -> dict[str, Type]:
+    """The built-in types known to be in ``version``'s core language, by
+    keyword (shared by every analysis of that version)."""
+    return _CORE_TYPES.setdefault(version, {})
+
+
 class DeclarationChecks:
     """Mixin of :class:`~glslx.semantic.checker.Checker`."""
+
+    #: :func:`core_types` of the checker's version.
+    core_types: dict[str, Type]
 
     # ------------------------------------------------------------------
     # Types
@@ -52,6 +66,9 @@ class DeclarationChecks:
         return base
 
     def type_from_name(self, name: str, span: Span) -> Type:
+        builtin = self.core_types.get(name)
+        if builtin is not None:  # a built-in type of the core language here
+            return builtin
         builtin = type_by_name(name)
         if builtin is not None:
             if not type_available(name, self.version, self.extensions):
@@ -67,6 +84,8 @@ class DeclarationChecks:
             core = type_available(name, self.version)
             if not core:
                 self.extension_used(type_extension(name, self.version), span, f"type `{name}`")
+            else:
+                self.core_types[name] = builtin
             return builtin
         symbol = self.lookup(name)
         if symbol is not None and symbol.kind == STRUCT:
@@ -286,12 +305,14 @@ class DeclarationChecks:
             self.error("E040", span, f"`{storage[0]}` and `{storage[1]}` cannot be combined",
                        help="keep one storage qualifier")
         for i, word in enumerate(words):
-            span = [q for q in full.qualifiers if isinstance(q, ast.Qualifier)][i].span
             if word in PRECISION_WORDS and self.es is False and self.number < 130:
                 # Precision qualifiers are GLSL 1.30 / ES keywords; Mesa accepts
                 # them in 1.10 and 1.20 through ARB_ES2_compatibility.
-                pass
-            elif word in INTERPOLATION_WORDS and not self.at_least(130, 300):
+                continue
+            if word not in INTERPOLATION_WORDS and word not in ("buffer", "shared"):
+                continue
+            span = [q for q in full.qualifiers if isinstance(q, ast.Qualifier)][i].span
+            if word in INTERPOLATION_WORDS and not self.at_least(130, 300):
                 if self.gpu_shader4 and word in ("flat", "noperspective"):
                     self.extension_used("GL_EXT_gpu_shader4", span, f"`{word}`")
                 else:

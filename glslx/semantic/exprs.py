@@ -45,6 +45,17 @@ _ARITHMETIC = ("+", "-", "*", "/")
 
 
 
+#: (checker class, prefix) -> {node class: method or None}
+_DISPATCH: dict[tuple[type, str], dict] = {}
+
+
+def dispatch_table(walker: type, prefix: str) -> dict:
+    """The table of ``<prefix><ClassName>`` methods of ``walker``, filled
+    on first use of each node class (one dict hit per node instead of a
+    call of :func:`~glslx.ast.visit.method_for`)."""
+    return _DISPATCH.setdefault((walker, prefix), {})
+
+
 def _describe(t: Type) -> str:
     return "void" if t.is_void else f"`{t}`"
 
@@ -55,8 +66,15 @@ class ExpressionChecks:
     # ------------------------------------------------------------------
     # Dispatch and constants
 
+    #: Node class -> ``expr_<ClassName>`` (or None), per checker class (set
+    #: by the checker from :func:`dispatch_table`).
+    expr_methods: dict
+
     def expr(self, node: ast.Expr) -> Type:
-        method = method_for(self.__class__, node.__class__, "expr_")
+        try:
+            method = self.expr_methods[node.__class__]
+        except KeyError:
+            method = self.expr_methods[node.__class__] = method_for(self.__class__, node.__class__, "expr_")
         if method is None:
             self.error("E101", node.span, f"`{type(node).__name__}` expressions are not supported here",
                        help="rewrite the expression with GLSL 1.x operators")

@@ -67,16 +67,20 @@ def is_per_vertex_symbol(symbol, declarators=()) -> bool:
     return "varying" in qualifiers and "in" in qualifiers
 
 
+def geometry4_in_force(stage: str, extensions: frozenset) -> bool:
+    """Whether a ``stage`` shader with ``extensions`` enabled is a geometry
+    shader with GL_EXT_geometry_shader4 in force."""
+    return stage == "geometry" and EXTENSION in extensions
+
+
 class GeometryChecks:
     """Mixin of :class:`~glslx.semantic.checker.Checker`."""
 
     #: Declarators of arrays implicitly sized by gl_VerticesIn.
     per_vertex_declarators: set
-
-    @property
-    def geometry4(self) -> bool:
-        """Whether this is a geometry shader with GL_EXT_geometry_shader4 in force."""
-        return self.stage == "geometry" and EXTENSION in self.extensions
+    #: Whether this is a geometry shader with GL_EXT_geometry_shader4 in
+    #: force (set once by the checker: :func:`geometry4_in_force`).
+    geometry4: bool
 
     def geometry_varying_words(self, full: ast.FullySpecifiedType, words: tuple[str, ...]) -> bool:
         """Check ``varying in`` / ``varying out``; True when the pair is

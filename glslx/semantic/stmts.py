@@ -84,8 +84,14 @@ class StatementChecks:
         for statement in statements:
             self.statement(statement)
 
+    #: Node class -> ``stmt_<ClassName>`` (or None), set by the checker.
+    stmt_methods: dict
+
     def statement(self, node: ast.Stmt) -> None:
-        method = method_for(self.__class__, node.__class__, "stmt_")
+        try:
+            method = self.stmt_methods[node.__class__]
+        except KeyError:
+            method = self.stmt_methods[node.__class__] = method_for(self.__class__, node.__class__, "stmt_")
         if method is not None:
             method(self, node)
 

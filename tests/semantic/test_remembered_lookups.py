@@ -1,7 +1,8 @@
-"""Built-in calls resolved once per (version, stage, extensions) and
-remembered: what a shader of one version, stage or extension set resolved
-never decides a call in a shader of another, and a failed resolution is
-reported again every time."""
+"""What the checker remembers across shaders: built-in calls resolved once
+per (version, stage, extensions), and the built-in type keywords of a
+version's core language.  What a shader of one version, stage or extension
+set resolved never decides one of another, and a failure is reported again
+every time."""
 
 from __future__ import annotations
 
@@ -54,3 +55,17 @@ def test_the_memory_is_shared_per_version_stage_and_extensions():
     assert resolved_calls(GLSL_110, "fragment", frozenset()) is resolved_calls(GLSL_110, "fragment", frozenset())
     assert resolved_calls(GLSL_110, "fragment", frozenset()) is not resolved_calls(GLSL_120, "fragment", frozenset())
     assert resolved_calls(GLSL_110, "fragment", frozenset()) is not resolved_calls(GLSL_110, "vertex", frozenset())
+
+
+def test_a_type_of_120_remembered_there_is_still_unavailable_in_110():
+    text = "uniform mat2x3 m;\nvoid main() { gl_FragColor = vec4(1.0); }\n"
+    assert error_codes("#version 120\n" + text) == []
+    assert error_codes(text) == ["E008"]
+
+
+def test_a_type_from_an_extension_under_warn_is_warned_at_every_use():
+    text = ("#extension GL_ARB_texture_rectangle : warn\nuniform sampler2DRect a;\nuniform sampler2DRect b;\n"
+            "void main() { gl_FragColor = vec4(1.0); }\n")
+    for _ in range(2):
+        warnings = [d.code for d in analyze_text(text).diagnostics if not d.is_error]
+        assert warnings.count("E400") == 2, warnings

@@ -32,7 +32,7 @@ from ..version import Version
 from .analysis import Analysis, FunctionInfo, Symbol, Use
 from .calls import CallChecks, resolved_calls
 from .decls import DeclarationChecks, core_types
-from .exprs import ExpressionChecks, dispatch_table
+from .exprs import ExpressionChecks, binary_results, dispatch_table
 from .functions import FunctionDeclarationChecks
 from .geometry import GeometryChecks, geometry4_in_force
 from .gpu_shader4 import GpuShader4Checks
@@ -72,6 +72,7 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         self.expr_methods = dispatch_table(type(self), "expr_")
         self.stmt_methods = dispatch_table(type(self), "stmt_")
         self.core_types = core_types(version)
+        self.binary_results = binary_results(version)
         self.sink = DiagnosticSink(source)
         for directive in extensions or ():
             missing = FEATURES_NOT_IMPLEMENTED.get(getattr(directive, "name", None))
@@ -90,6 +91,10 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         #: Declarations of GL_EXT_gpu_shader4 `varying out` fragment outputs.
         self.varying_outs: set[ast.FullySpecifiedType] = set()
         self.analysis = Analysis(stage, version, extensions=tuple(sorted(enabled)))
+        #: The analysis' tables, written on every expression.
+        self.types = self.analysis.types
+        self.constants = self.analysis.constants
+        self.symbol_of = self.analysis.symbol_of
         self.builtin_scope = BuiltinScope(version, stage, self.extensions)
         #: Built-in calls resolved before: (name, argument types) -> overload.
         self.resolved_calls = resolved_calls(version, self.stage, self.extensions)
@@ -220,7 +225,7 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
     def record_use(self, symbol: Symbol, node: ast.Identifier) -> Use:
         use = Use(node, node.span)
         symbol.uses.append(use)
-        self.analysis.symbol_of[node] = symbol
+        self.symbol_of[node] = symbol
         self.use_of[node] = use
         if symbol.kind == "builtin":
             extension = getattr(symbol.row, "extension", None)
@@ -232,7 +237,7 @@ class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, Ex
         return use
 
     def set_type(self, node: ast.Node, type_: Type) -> Type:
-        self.analysis.types[node] = type_
+        self.types[node] = type_
         return type_
 
     # -- driver ------------------------------------------------------------

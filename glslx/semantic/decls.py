@@ -407,7 +407,8 @@ class DeclarationChecks:
         full = decl.type
         name = declarator.name
         vtype = base
-        per_vertex = self.geometry_input_type(declarator, words, base)
+        # Only geometry shaders have per-vertex inputs.
+        per_vertex = self.geometry_input_type(declarator, words, base) if self.stage == "geometry" else None
         if per_vertex is not None:
             vtype = per_vertex
         elif declarator.array is not None and not base.is_error:

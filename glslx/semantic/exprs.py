@@ -45,6 +45,21 @@ _ARITHMETIC = ("+", "-", "*", "/")
 
 
 
+#: Swizzle name -> (component indices, the largest index), for names of one
+#: component set and at most four letters (valid on a vector that large).
+_SWIZZLES: dict[str, tuple[tuple[int, ...], int]] = {}
+#: The most entries a remembered table takes.
+_MAX_REMEMBERED = 4096
+#: Version -> {(operator, id(left type), id(right type)): (left, right, result)}.
+_BINARY_RESULTS: dict = {}
+
+
+def binary_results(version) -> dict:
+    """The binary operator results remembered for ``version`` (see
+    :meth:`ExpressionChecks.binary`)."""
+    return _BINARY_RESULTS.setdefault(version, {})
+
+
 #: (checker class, prefix) -> {node class: method or None}
 _DISPATCH: dict[tuple[type, str], dict] = {}
 
@@ -80,7 +95,7 @@ class ExpressionChecks:
                        help="rewrite the expression with GLSL 1.x operators")
             return self.set_type(node, ERROR_TYPE)
         type_ = method(self, node)
-        self.analysis.types[node] = type_
+        self.types[node] = type_
         return type_
 
     def fold(self, node: ast.Node, function: str, *args) -> None:
@@ -102,7 +117,7 @@ class ExpressionChecks:
             self.analysis.constants[node] = value
 
     def value_of(self, node: ast.Node):
-        return self.analysis.constants.get(node)
+        return self.constants.get(node)
 
     def all_constant(self, nodes) -> bool:
         return all(n in self.constant_nodes for n in nodes)
@@ -241,7 +256,17 @@ class ExpressionChecks:
             self.error("E114", node.span, f"operator `{op}` used on a void value",
                        help="a void function call has no value; use it as a statement")
             return ERROR_TYPE
-        result = self.binary_result(node, op, lt, rt)
+        # The result depends on the operator, the two types and the version
+        # only; one found without a diagnostic is remembered (keyed by the
+        # types' identities, the entry holding the types themselves).
+        key = (op, id(lt), id(rt))
+        known = self.binary_results.get(key)
+        if known is not None and known[0] is lt and known[1] is rt:
+            result = known[2]
+        else:
+            result = self.binary_result(node, op, lt, rt)
+            if result is not None and not result.is_error and len(self.binary_results) < _MAX_REMEMBERED:
+                self.binary_results[key] = (lt, rt, result)
         if result is None:
             help, fix = ("", None) if self.implicit_conversions else self.mixed_operands_help(op, left, lt, right, rt)
             self.error("E101", node.span, f"operator `{op}` does not take {_describe(lt)} and {_describe(rt)}",
@@ -663,24 +688,13 @@ class ExpressionChecks:
         q] ... The component names can be used to select up to 4 components
         ... it is illegal to mix component names from different sets ... It
         is illegal to use a component beyond the vector's size."""
-        letters = next((s for s in _SWIZZLE_SETS if name and all(ch in s for ch in name)), None)
-        if letters is None:
-            mixed = all(any(ch in s for s in _SWIZZLE_SETS) for ch in name)
-            self.error("E107", node.span,
-                       f"`.{name}` mixes component sets" if mixed else f"`.{name}` is not a swizzle of a {base}",
-                       help="use components from one set: xyzw, rgba or stpq")
-            return ERROR_TYPE
-        if len(name) > 4:
-            self.error("E107", node.span, f"swizzle `.{name}` selects more than 4 components",
-                       help="select at most 4 components, or use a constructor")
-            return ERROR_TYPE
-        indices = tuple(letters.index(ch) for ch in name)
-        size = base.components
-        if max(indices) >= size:
-            bad = name[[i >= size for i in indices].index(True)]
-            help, fix = self.swizzle_help(node, base, name, letters)
-            self.error("E107", node.span, f"component `{bad}` is outside a {base}", help=help, fix=fix)
-            return ERROR_TYPE
+        known = _SWIZZLES.get(name)
+        if known is not None and known[1] < base.components:
+            indices = known[0]
+        else:
+            indices = self.swizzle_indices(node, base, name)
+            if indices is None:
+                return ERROR_TYPE
         result = vector_of(base.base, len(indices))
         if node.base in self.constant_nodes:
             value = self.value_of(node.base)
@@ -689,6 +703,31 @@ class ExpressionChecks:
             else:
                 self.constant_nodes.add(node)
         return result
+
+    def swizzle_indices(self, node: ast.FieldAccess, base: Type, name: str) -> Optional[tuple[int, ...]]:
+        """The component indices of swizzle ``name`` on ``base``, or ``None``
+        after reporting why it is none (E107)."""
+        letters = next((s for s in _SWIZZLE_SETS if name and all(ch in s for ch in name)), None)
+        if letters is None:
+            mixed = all(any(ch in s for s in _SWIZZLE_SETS) for ch in name)
+            self.error("E107", node.span,
+                       f"`.{name}` mixes component sets" if mixed else f"`.{name}` is not a swizzle of a {base}",
+                       help="use components from one set: xyzw, rgba or stpq")
+            return None
+        if len(name) > 4:
+            self.error("E107", node.span, f"swizzle `.{name}` selects more than 4 components",
+                       help="select at most 4 components, or use a constructor")
+            return None
+        indices = tuple(letters.index(ch) for ch in name)
+        if len(_SWIZZLES) < _MAX_REMEMBERED:
+            _SWIZZLES[name] = (indices, max(indices))
+        size = base.components
+        if max(indices) >= size:
+            bad = name[[i >= size for i in indices].index(True)]
+            help, fix = self.swizzle_help(node, base, name, letters)
+            self.error("E107", node.span, f"component `{bad}` is outside a {base}", help=help, fix=fix)
+            return None
+        return indices
 
     def expr_Index(self, node: ast.Index) -> Type:
         """1.10 §5.7: arrays, vectors and matrices are indexed with "an

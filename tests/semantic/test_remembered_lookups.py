@@ -69,3 +69,16 @@ def test_a_type_from_an_extension_under_warn_is_warned_at_every_use():
     for _ in range(2):
         warnings = [d.code for d in analyze_text(text).diagnostics if not d.is_error]
         assert warnings.count("E400") == 2, warnings
+
+
+def test_an_operator_result_of_120_does_not_decide_110():
+    text = "void main() { float x = 1 + 2.0; gl_FragColor = vec4(x); }\n"
+    assert error_codes("#version 120\n" + text) == []
+    assert error_codes(text) == ["E101"]
+    assert error_codes(text) == ["E101"]
+
+
+def test_a_swizzle_remembered_on_a_vec4_is_still_refused_on_a_vec2():
+    assert error_codes("void main() { vec4 v = vec4(1.0); gl_FragColor = vec4(v.z); }\n") == []
+    assert error_codes("void main() { vec2 v = vec2(1.0); gl_FragColor = vec4(v.z); }\n") == ["E107"]
+    assert error_codes("void main() { vec4 v = vec4(1.0); gl_FragColor = vec4(v.zx, v.z, 1.0); }\n") == []

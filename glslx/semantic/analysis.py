@@ -152,8 +152,26 @@ class Analysis:
         """User-declared global variables, optionally only those of one
         storage qualifier (``"uniform"``, ``"attribute"``, ``"varying"``,
         ``"const"``, ``"in"``, ``"out"``)."""
-        return [s for s in self.symbols
-                if s.kind == VARIABLE and s.is_global and (storage is None or s.storage == storage)]
+        index = self._globals_index()
+        return list(index.get(storage, ()))
+
+    def _globals_index(self) -> dict[Optional[str], list[Symbol]]:
+        """The user globals in symbol order, all (key ``None``) and by
+        storage qualifier; made again whenever ``symbols`` has grown or been
+        replaced (the linker and several rules ask for each storage)."""
+        symbols = self.symbols
+        cached = self.__dict__.get("_globals_by_storage")
+        if cached is not None and cached[0] is symbols and cached[1] == len(symbols):
+            return cached[2]
+        index: dict[Optional[str], list[Symbol]] = {None: []}
+        for symbol in symbols:
+            if symbol.kind == VARIABLE and symbol.is_global:
+                index[None].append(symbol)
+                storage = symbol.storage
+                if storage is not None:
+                    index.setdefault(storage, []).append(symbol)
+        self.__dict__["_globals_by_storage"] = (symbols, len(symbols), index)
+        return index
 
     @property
     def attributes(self) -> list[Symbol]:

@@ -82,3 +82,18 @@ def test_a_swizzle_remembered_on_a_vec4_is_still_refused_on_a_vec2():
     assert error_codes("void main() { vec4 v = vec4(1.0); gl_FragColor = vec4(v.z); }\n") == []
     assert error_codes("void main() { vec2 v = vec2(1.0); gl_FragColor = vec4(v.z); }\n") == ["E107"]
     assert error_codes("void main() { vec4 v = vec4(1.0); gl_FragColor = vec4(v.zx, v.z, 1.0); }\n") == []
+
+
+def test_user_globals_follow_symbols_added_after_a_first_question():
+    text = "uniform float u;\nvarying vec3 v;\nfloat g;\nvoid main() { gl_FragColor = vec4(u); }\n"
+    analysis = analyze_text(text)
+    assert [s.name for s in analysis.user_globals("uniform")] == ["u"]
+    assert [s.name for s in analysis.user_globals()] == ["u", "v", "g"]
+    assert [s.name for s in analysis.user_globals("uniform")] == ["u"]
+    extra = analyze_text("uniform vec2 w;\nvoid main() { gl_FragColor = vec4(w, 0.0, 1.0); }\n").user_globals()[0]
+    analysis.symbols.append(extra)
+    assert [s.name for s in analysis.uniforms] == ["u", "w"]
+    analysis.symbols = analysis.symbols[:1]
+    assert [s.name for s in analysis.user_globals()] == ["u"] and analysis.varyings == []
+    analysis.user_globals("uniform").clear()  # a caller's list is its own
+    assert [s.name for s in analysis.uniforms] == ["u"]

@@ -91,8 +91,9 @@ class CallChecks:
             return ERROR_TYPE
         if kind is None:
             return self.unknown_function(node)
-        if any(t.is_error for t in arg_types):
-            return ERROR_TYPE
+        for t in arg_types:
+            if t.is_error:
+                return ERROR_TYPE
         for arg, t in zip(node.arguments, arg_types):
             if t.is_void:
                 self.error("E114", arg.span, "a void value cannot be an argument",

@@ -329,11 +329,16 @@ class DeclarationChecks:
     def variable_declaration(self, decl: ast.VariableDeclaration) -> None:
         is_global = self.scope.is_global
         full = decl.type
-        words = self.check_qualifier_words(full, where="global" if is_global else "local")
-        words = self.varying_out_words(full, words, is_global)
-        base = self.resolve_type(full.specifier)
-        self.check_precision_target(full, base)
-        storage = next((w for w in words if w in STORAGE_WORDS), None) if words else None
+        qualified = bool(full.qualifiers)
+        if qualified:
+            words = self.check_qualifier_words(full, where="global" if is_global else "local")
+            words = self.varying_out_words(full, words, is_global)
+            base = self.resolve_type(full.specifier)
+            self.check_precision_target(full, base)
+            storage = next((w for w in words if w in STORAGE_WORDS), None) if words else None
+        else:  # no qualifier: none of the qualifier, precision or storage rules applies
+            words, storage = (), None
+            base = self.resolve_type(full.specifier)
         if not decl.declarators:
             if full.specifier.array is not None and not base.is_error:
                 # `varying vec4[3];`: the grammar's single_declaration takes a bare
@@ -346,8 +351,9 @@ class DeclarationChecks:
                 self.warning("E020", full.span, "this declaration declares nothing",
                              help="add a variable name, or remove the declaration")
             return
-        self.check_storage(full, words, storage, is_global, base)
-        self.check_plain_geometry_varying(full, words)
+        if qualified:
+            self.check_storage(full, words, storage, is_global, base)
+            self.check_plain_geometry_varying(full, words)
         for declarator in decl.declarators:
             self.variable_declarator(decl, declarator, words, storage, base, is_global)
 

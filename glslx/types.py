@@ -82,37 +82,17 @@ class Type:
     __slots__ = ()
 
     # -- classification ------------------------------------------------
-    @property
-    def is_void(self) -> bool:
-        return False
-
-    @property
-    def is_error(self) -> bool:
-        return False
-
-    @property
-    def is_scalar(self) -> bool:
-        return False
-
-    @property
-    def is_vector(self) -> bool:
-        return False
-
-    @property
-    def is_matrix(self) -> bool:
-        return False
-
-    @property
-    def is_array(self) -> bool:
-        return False
-
-    @property
-    def is_struct(self) -> bool:
-        return False
-
-    @property
-    def is_sampler(self) -> bool:
-        return False
+    # Constant per class: plain class attributes (each subclass sets its
+    # own), read on every expression the checker types, where a property
+    # would be a call.
+    is_void = False
+    is_error = False
+    is_scalar = False
+    is_vector = False
+    is_matrix = False
+    is_array = False
+    is_struct = False
+    is_sampler = False
 
     @property
     def is_opaque(self) -> bool:
@@ -185,9 +165,7 @@ class Type:
 class VoidType(Type):
     """``void``: the type of a function that returns nothing."""
 
-    @property
-    def is_void(self) -> bool:
-        return True
+    is_void = True
 
     def __str__(self) -> str:
         return "void"
@@ -197,9 +175,7 @@ class VoidType(Type):
 class ErrorType(Type):
     """The type of an expression that already produced a diagnostic."""
 
-    @property
-    def is_error(self) -> bool:
-        return True
+    is_error = True
 
     def __str__(self) -> str:
         return "<error>"
@@ -211,9 +187,7 @@ class ScalarType(Type):
 
     kind: ScalarKind
 
-    @property
-    def is_scalar(self) -> bool:
-        return True
+    is_scalar = True
 
     @property
     def base(self) -> ScalarKind:
@@ -246,9 +220,7 @@ class VectorType(Type):
         if not 2 <= self.size <= 4:
             raise ValueError(f"vector size must be 2..4, not {self.size}")
 
-    @property
-    def is_vector(self) -> bool:
-        return True
+    is_vector = True
 
     @property
     def base(self) -> ScalarKind:
@@ -284,9 +256,7 @@ class MatrixType(Type):
         if not self.kind.is_float_based:
             raise ValueError("matrices are float or double")
 
-    @property
-    def is_matrix(self) -> bool:
-        return True
+    is_matrix = True
 
     @property
     def is_square(self) -> bool:
@@ -340,9 +310,7 @@ class SamplerType(Type):
     shadow: bool = False
     arrayed: bool = False
 
-    @property
-    def is_sampler(self) -> bool:
-        return True
+    is_sampler = True
 
     @property
     def name(self) -> str:
@@ -383,9 +351,7 @@ class StructType(Type):
     fields: tuple[StructField, ...] = field(compare=False)
     id: object = None
 
-    @property
-    def is_struct(self) -> bool:
-        return True
+    is_struct = True
 
     def field_type(self, name: str) -> Optional[Type]:
         for f in self.fields:
@@ -416,9 +382,7 @@ class ArrayType(Type):
     element: Type
     size: Optional[int] = None
 
-    @property
-    def is_array(self) -> bool:
-        return True
+    is_array = True
 
     @property
     def is_sized(self) -> bool:

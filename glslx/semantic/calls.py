@@ -15,6 +15,7 @@ from functools import lru_cache
 from ..ast import nodes as ast
 from ..builtins.signatures import as_stage
 from ..types import ERROR_TYPE, ArrayType, ScalarKind, StructType, Type
+from .analysis import FunctionInfo, Use
 from .exprs import _describe
 from .scope import builtin_signatures
 
@@ -147,7 +148,7 @@ class CallChecks:
                                help=help if code == "E105" else f"pass a variable: `{qualifier}` parameters are written")
                     return ERROR_TYPE
                 self.mark_write(arg, read=qualifier == "inout")
-        is_user = hasattr(target, "symbol")
+        is_user = isinstance(target, FunctionInfo)  # else a built-in FunctionSignature
         if is_user:
             target.symbol.uses.append(self._call_use(node))
             self.analysis.symbol_of[node.callee] = target.symbol
@@ -197,7 +198,6 @@ class CallChecks:
         return []
 
     def _call_use(self, node: ast.Call):
-        from .analysis import Use
         return Use(node.callee, node.callee.span)
 
     def builtin_constant_call(self, node: ast.Call, sig, return_type: Type) -> None:

@@ -447,7 +447,7 @@ class DeclarationChecks:
             # 1.10 §4.3.2: "A const variable must be initialized in its declaration."
             self.error("E025", declarator.name_span, f"const variable `{name}` has no initializer",
                        help="give it a value: `const float x = 1.0;`")
-        if self.redeclare_unsized_array(declarator, vtype):
+        if name in self.scope.names and self.redeclare_unsized_array(declarator, vtype):
             return
         qualifiers = tuple(words)
         symbol = Symbol(name, VARIABLE, vtype, qualifiers, declarator, declarator.name_span,

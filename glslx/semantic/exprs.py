@@ -123,7 +123,8 @@ class ExpressionChecks:
         return all(n in self.constant_nodes for n in nodes)
 
     def convertible(self, src: Type, dst: Type) -> bool:
-        return can_implicitly_convert(src, dst, self.version)
+        # The common case first: the very same (interned) type.
+        return src is dst or can_implicitly_convert(src, dst, self.version)
 
     # ------------------------------------------------------------------
     # Literals and names

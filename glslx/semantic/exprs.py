@@ -50,6 +50,8 @@ _ARITHMETIC = ("+", "-", "*", "/")
 _SWIZZLES: dict[str, tuple[tuple[int, ...], int]] = {}
 #: The most entries a remembered table takes.
 _MAX_REMEMBERED = 4096
+#: (literal's class, value, id(its scalar type)) -> its constant value.
+_LITERALS: dict[tuple, object] = {}
 #: Version -> {(operator, id(left type), id(right type)): (left, right, result)}.
 _BINARY_RESULTS: dict = {}
 
@@ -149,10 +151,20 @@ class ExpressionChecks:
     def fold_literal(self, node: ast.Expr, value, t: Type) -> None:
         self.constant_nodes.add(node)
         if _constant is not None:
+            # ``t`` is one of the scalar constants (BOOL, INT, UINT, FLOAT),
+            # which live as long as the module; values are immutable.
+            key = (value.__class__, value, id(t))
+            known = _LITERALS.get(key)
+            if known is not None:
+                self.constants[node] = known
+                return
             try:
-                self.analysis.constants[node] = _constant.from_literal(value, t)
+                known = _constant.from_literal(value, t)
             except Exception:  # noqa: BLE001
-                pass
+                return
+            self.constants[node] = known
+            if len(_LITERALS) < _MAX_REMEMBERED:
+                _LITERALS[key] = known
 
     def expr_Identifier(self, node: ast.Identifier) -> Type:
         symbol = self.lookup(node.name)

@@ -97,3 +97,14 @@ def test_user_globals_follow_symbols_added_after_a_first_question():
     assert [s.name for s in analysis.user_globals()] == ["u"] and analysis.varyings == []
     analysis.user_globals("uniform").clear()  # a caller's list is its own
     assert [s.name for s in analysis.uniforms] == ["u"]
+
+
+def test_literals_equal_as_python_values_keep_their_own_constants():
+    text = ("#version 120\nconst bool b = true;\nconst int i = 1;\nconst float f = 1.0;\n"
+            "void main() { gl_FragColor = vec4(float(b), float(i), f, 1.0); }\n")
+    for _ in range(2):
+        analysis = analyze_text(text)
+        values = {s.name: analysis.constants[s.declaration.initializer] for s in analysis.user_globals("const")}
+        assert [(str(v.type), v.data) for v in values.values()] == [("bool", (True,)), ("int", (1,)),
+                                                                    ("float", (1.0,))]
+        assert type(values["b"].data[0]) is bool and type(values["i"].data[0]) is int

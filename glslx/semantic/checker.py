@@ -8,9 +8,10 @@ operators, calls and declarations that see ``ERROR_TYPE`` report nothing
 more, so one mistake gives one diagnostic.
 
 The work is split by concern: :mod:`.decls` (declarations, types,
-qualifiers, functions), :mod:`.exprs` (operators, l-values, swizzles,
-indexing), :mod:`.calls` (overload resolution and constructors) and
-:mod:`.stmts` (statements and whole-shader rules).
+qualifiers, functions), :mod:`.exprs` (operators, names, l-values),
+:mod:`.access` (fields, swizzles, indexing), :mod:`.calls` (overload
+resolution and constructors) and :mod:`.stmts` (statements and
+whole-shader rules).
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ from ..syntax.pp_extensions import (
 )
 from ..types import Type
 from ..version import Version
+from .access import AccessChecks
 from .analysis import Analysis, FunctionInfo, Symbol, Use
 from .calls import CallChecks, resolved_calls
 from .decls import DeclarationChecks, core_types
@@ -43,8 +45,8 @@ from .stmts import StatementChecks
 GPU_SHADER4 = "GL_EXT_gpu_shader4"
 
 
-class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, ExpressionChecks, CallChecks,
-              StatementChecks, HelpFixes, GeometryChecks):
+class Checker(DeclarationChecks, FunctionDeclarationChecks, GpuShader4Checks, ExpressionChecks, AccessChecks,
+              CallChecks, StatementChecks, HelpFixes, GeometryChecks):
     """State of one analysis; the check methods live in the mixins."""
 
     def __init__(self, stage: str, version: Version, source: Optional[SourceFile],

@@ -33,7 +33,12 @@ _CORE_TYPES: dict = {}
 def core_types(version) -> dict[str, Type]:
     """The built-in types known to be in ``version``'s core language, by
     keyword (shared by every analysis of that version)."""
-    return _CORE_TYPES.setdefault(version, {})
+    table = _CORE_TYPES.get(version)
+    if table is None:
+        table = {}
+        if len(_CORE_TYPES) < 64:  # bounded: a fresh, unshared table beyond
+            _CORE_TYPES[version] = table
+    return table
 
 
 class DeclarationChecks:

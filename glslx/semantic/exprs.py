@@ -54,7 +54,12 @@ _BINARY_RESULTS: dict = {}
 def binary_results(version) -> dict:
     """The binary operator results remembered for ``version`` (see
     :meth:`ExpressionChecks.binary`)."""
-    return _BINARY_RESULTS.setdefault(version, {})
+    table = _BINARY_RESULTS.get(version)
+    if table is None:
+        table = {}
+        if len(_BINARY_RESULTS) < 64:  # bounded: a fresh, unshared table beyond
+            _BINARY_RESULTS[version] = table
+    return table
 
 
 #: (checker class, prefix) -> {node class: method or None}

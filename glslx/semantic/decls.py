@@ -27,8 +27,27 @@ def _is_float_vec_or_mat(t: Type) -> bool:
     return t.is_float_based and (t.is_scalar or t.is_vector or t.is_matrix)
 
 
+#: Version -> {keyword: the built-in type it names in that version's core
+#: language} (filled as the checker meets them; the keyword set is finite).
+_CORE_TYPES: dict = {}
+
+
+def core_types(version) -> dict[str, Type]:
+    """The built-in types known to be in ``version``'s core language, by
+    keyword (shared by every analysis of that version)."""
+    table = _CORE_TYPES.get(version)
+    if table is None:
+        table = {}
+        if len(_CORE_TYPES) < 64:  # bounded: a fresh, unshared table beyond
+            _CORE_TYPES[version] = table
+    return table
+
+
 class DeclarationChecks:
     """Mixin of :class:`~glslx.semantic.checker.Checker`."""
+
+    #: :func:`core_types` of the checker's version.
+    core_types: dict[str, Type]
 
     # ------------------------------------------------------------------
     # Types
@@ -54,6 +73,9 @@ class DeclarationChecks:
         return base
 
     def type_from_name(self, name: str, span: Span) -> Type:
+        builtin = self.core_types.get(name)
+        if builtin is not None:  # a built-in type of the core language here
+            return builtin
         builtin = type_by_name(name)
         if builtin is not None:
             if not type_available(name, self.version, self.extensions):
@@ -69,6 +91,8 @@ class DeclarationChecks:
             core = type_available(name, self.version)
             if not core:
                 self.extension_used(type_extension(name, self.version), span, f"type `{name}`")
+            else:
+                self.core_types[name] = builtin
             return builtin
         symbol = self.lookup(name)
         if symbol is not None and symbol.kind == STRUCT:
@@ -288,12 +312,14 @@ class DeclarationChecks:
             self.error("E040", span, f"`{storage[0]}` and `{storage[1]}` cannot be combined",
                        help="keep one storage qualifier")
         for i, word in enumerate(words):
-            span = [q for q in full.qualifiers if isinstance(q, ast.Qualifier)][i].span
             if word in PRECISION_WORDS and self.es is False and self.number < 130:
                 # Precision qualifiers are GLSL 1.30 / ES keywords; Mesa accepts
                 # them in 1.10 and 1.20 through ARB_ES2_compatibility.
-                pass
-            elif word in INTERPOLATION_WORDS and not self.at_least(130, 300):
+                continue
+            if word not in INTERPOLATION_WORDS and word not in ("buffer", "shared"):
+                continue
+            span = [q for q in full.qualifiers if isinstance(q, ast.Qualifier)][i].span
+            if word in INTERPOLATION_WORDS and not self.at_least(130, 300):
                 if self.gpu_shader4 and word in ("flat", "noperspective"):
                     self.extension_used("GL_EXT_gpu_shader4", span, f"`{word}`")
                 else:
@@ -310,11 +336,16 @@ class DeclarationChecks:
     def variable_declaration(self, decl: ast.VariableDeclaration) -> None:
         is_global = self.scope.is_global
         full = decl.type
-        words = self.check_qualifier_words(full, where="global" if is_global else "local")
-        words = self.varying_out_words(full, words, is_global)
-        base = self.resolve_type(full.specifier)
-        self.check_precision_target(full, base)
-        storage = next((w for w in words if w in STORAGE_WORDS), None) if words else None
+        qualified = bool(full.qualifiers)
+        if qualified:
+            words = self.check_qualifier_words(full, where="global" if is_global else "local")
+            words = self.varying_out_words(full, words, is_global)
+            base = self.resolve_type(full.specifier)
+            self.check_precision_target(full, base)
+            storage = next((w for w in words if w in STORAGE_WORDS), None) if words else None
+        else:  # no qualifier: none of the qualifier, precision or storage rules applies
+            words, storage = (), None
+            base = self.resolve_type(full.specifier)
         if not decl.declarators:
             if full.specifier.array is not None and not base.is_error:
                 # `varying vec4[3];`: the grammar's single_declaration takes a bare
@@ -327,8 +358,9 @@ class DeclarationChecks:
                 self.warning("E020", full.span, "this declaration declares nothing",
                              help="add a variable name, or remove the declaration")
             return
-        self.check_storage(full, words, storage, is_global, base)
-        self.check_plain_geometry_varying(full, words)
+        if qualified:
+            self.check_storage(full, words, storage, is_global, base)
+            self.check_plain_geometry_varying(full, words)
         for declarator in decl.declarators:
             self.variable_declarator(decl, declarator, words, storage, base, is_global)
 
@@ -388,7 +420,8 @@ class DeclarationChecks:
         full = decl.type
         name = declarator.name
         vtype = base
-        per_vertex = self.geometry_input_type(declarator, words, base)
+        # Only geometry shaders have per-vertex inputs.
+        per_vertex = self.geometry_input_type(declarator, words, base) if self.stage == "geometry" else None
         if per_vertex is not None:
             vtype = per_vertex
         elif declarator.array is not None and not base.is_error:
@@ -421,7 +454,7 @@ class DeclarationChecks:
             # 1.10 §4.3.2: "A const variable must be initialized in its declaration."
             self.error("E025", declarator.name_span, f"const variable `{name}` has no initializer",
                        help="give it a value: `const float x = 1.0;`")
-        if self.redeclare_unsized_array(declarator, vtype):
+        if name in self.scope.names and self.redeclare_unsized_array(declarator, vtype):
             return
         qualifiers = tuple(words)
         symbol = Symbol(name, VARIABLE, vtype, qualifiers, declarator, declarator.name_span,

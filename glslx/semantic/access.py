@@ -9,12 +9,14 @@ A mixin of :class:`~glslx.semantic.checker.Checker`, beside
 
 from __future__ import annotations
 
-from typing import Optional
-
 from ..ast import nodes as ast
 from ..source import Span
 from ..types import ERROR_TYPE, INT, ArrayType, StructType, Type, vector_of
 from .exprs import _MAX_REMEMBERED, _describe
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
+if TYPE_CHECKING:
+    from typing import Optional
 
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
 #: Swizzle name -> (component indices, the largest index), for names of one

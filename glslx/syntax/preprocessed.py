@@ -66,8 +66,9 @@ class Preprocessed:
     #: ``(start, end)`` source offsets of the groups a conditional excluded
     skipped: list[tuple[int, int]] = field(default_factory=list)
     _starts: list[int] | None = field(default=None, repr=False)
-    #: (out_start, out_end, orig_start - out_start) of the verbatim piece ``span`` last used
-    _verbatim: tuple[int, int, int] = field(default=(0, 0, 0), repr=False)
+    #: (out_start, out_end, orig_start - out_start) of the verbatim piece ``span`` last used:
+    #: a range ``low <= start < end <= high`` inside it maps to ``Span(start + delta, end + delta)``
+    verbatim_window: tuple[int, int, int] = field(default=(0, 0, 0), repr=False)
 
     def _piece_at(self, out_offset: int) -> Piece | None:
         if self._starts is None:
@@ -96,7 +97,7 @@ class Preprocessed:
         range lies inside one piece, as almost every token's does, and none
         when that is the verbatim piece of the previous call.)
         """
-        low, high, delta = self._verbatim
+        low, high, delta = self.verbatim_window
         if low <= out_start < out_end <= high:
             return Span(out_start + delta, out_end + delta)
         starts = self._starts
@@ -128,5 +129,5 @@ class Preprocessed:
             if (expansion is None and piece.out_start <= out_start
                     and piece.out_end - piece.out_start == piece.orig_end - piece.orig_start):
                 high = piece.out_end if index + 1 == len(starts) else min(piece.out_end, starts[index + 1])
-                self._verbatim = (piece.out_start, high, piece.orig_start - piece.out_start)
+                self.verbatim_window = (piece.out_start, high, piece.orig_start - piece.out_start)
         return Span(start, max(start, end), expansion or last_expansion)

@@ -170,10 +170,41 @@ class AstBuilder:
         return self._span(token.start_pos, token.end_pos)
 
     def _mapped_from(self, first, last) -> Span:
-        """Span from the first to the last child (tokens or nodes); set as ``_from``."""
-        a = first.span if isinstance(first, Node) else self._span(first.start_pos, first.end_pos)
-        b = last.span if isinstance(last, Node) else self._span(last.start_pos, last.end_pos)
-        return _join(a, b)
+        """Span from the first to the last child (tokens or nodes); set as ``_from``.
+
+        ``_join`` of the children's spans, without making a span of a token
+        that lies in the verbatim piece of :attr:`Preprocessed.verbatim_window`
+        (its offsets map by adding the window's delta, as ``pp.span`` maps them).
+        """
+        low, high, delta = self.pp.verbatim_window
+        if isinstance(first, Node):
+            span = first.span
+            start = span.start
+            expansion = span.expansion
+        else:
+            token_start = first.start_pos
+            token_end = first.end_pos
+            if low <= token_start < token_end <= high:
+                start = token_start + delta
+                expansion = None
+            else:
+                span = self._span(token_start, token_end)
+                start = span.start
+                expansion = span.expansion
+        if isinstance(last, Node):
+            span = last.span
+            end = span.end
+            expansion = expansion or span.expansion
+        else:
+            token_start = last.start_pos
+            token_end = last.end_pos
+            if low <= token_start < token_end <= high:
+                end = token_end + delta
+            else:
+                span = self._span(token_start, token_end)
+                end = span.end
+                expansion = expansion or span.expansion
+        return Span(start, end if end >= start else start, expansion)
 
     # -- lists
     @staticmethod

@@ -196,8 +196,9 @@ def test_one_feed_loop_parses_token_by_token():
         for m in tables.lexer.scan(pp.text):
             if m.lastgroup in tables.ignore:
                 continue
-            kind = session.table.get(m.group(), m.lastgroup) if m.lastgroup == "IDENTIFIER" else m.lastgroup
-            results.append(state.feed(lalr_runtime.Token(kind, m.group(), *m.span())))
+            word = m.group(m.lastgroup)  # the match starts with the spaces before the token
+            kind = session.table.get(word, m.lastgroup) if m.lastgroup == "IDENTIFIER" else m.lastgroup
+            results.append(state.feed(lalr_runtime.Token(kind, word, *m.span(m.lastgroup))))
         assert set(results) == {lalr_runtime.SHIFTED}
         assert state.feed(lalr_runtime.Token(lalr_runtime.END, "", 0, 0), is_end=True) == lalr_runtime.ACCEPTED
         unit = state.values[-1]

@@ -155,13 +155,13 @@ class _Joined:
     def __init__(self, kind: str, text: str, span: tuple[int, int]):
         self.lastgroup, self._text, self._span = kind, text, span
 
-    def group(self) -> str:
+    def group(self, name: str = "") -> str:
         return self._text
 
-    def span(self) -> tuple[int, int]:
+    def span(self, name: str = "") -> tuple[int, int]:
         return self._span
 
-    def start(self) -> int:
+    def start(self, name: str = "") -> int:
         return self._span[0]
 
 
@@ -178,14 +178,14 @@ def join_unsigned(matches, ignore, identifier: str = "IDENTIFIER"):
             if m.lastgroup in ignore:
                 skipped.append(m)
                 continue
-            if m.lastgroup == identifier and m.group() == "int":
-                yield _Joined(identifier, "unsigned int", (pending.span()[0], m.span()[1]))
+            if m.lastgroup == identifier and m.group(identifier) == "int":
+                yield _Joined(identifier, "unsigned int", (pending.start(identifier), m.end(identifier)))
                 pending, skipped = None, []
                 continue
             yield pending
             yield from skipped
             pending, skipped = None, []
-        if m.lastgroup == identifier and m.group() == "unsigned":
+        if m.lastgroup == identifier and m.group(identifier) == "unsigned":
             pending = m
             continue
         yield m

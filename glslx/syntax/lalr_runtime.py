@@ -64,6 +64,10 @@ class GiveUp(Exception):
 BAD_CHARACTER = "bad_character"
 
 
+#: The ignored terminal that :class:`Lexer` folds into the match of the token after it.
+SPACE = "WHITESPACE"
+
+
 class Lexer:
     """One compiled alternation of terminals, first alternative wins (as lark's scanner).
 
@@ -71,7 +75,14 @@ class Lexer:
     catch-all alternative (group :data:`BAD_CHARACTER`, one character): the
     matches then tile the text, each where the previous one ended, exactly as
     repeated ``match`` calls would find them (no terminal matches the empty
-    string).
+    string).  A run of :data:`SPACE` (when it is an ignored terminal) is no
+    match of its own: it is an optional prefix of the next match, so a
+    match's token is its group, ``m.group(m.lastgroup)`` at
+    ``m.span(m.lastgroup)`` (half the matches of a source are spaces).  The
+    tokens are the same: no terminal starts with a space character (only
+    :data:`SPACE` matches there, and it takes the whole run), and after the
+    run the alternation matches what it would match there alone; trailing
+    spaces, with nothing after them, still match as :data:`SPACE`.
     """
 
     __slots__ = ("scan", "allowed", "unless")
@@ -79,7 +90,10 @@ class Lexer:
     def __init__(self, names: tuple[str, ...], patterns: dict[str, str], flags: int, ignore: frozenset[str],
                  unless: dict[str, dict[str, str]]):
         alternation = "|".join(f"(?P<{name}>{patterns[name]})" for name in names)
-        self.scan = re.compile(f"{alternation}|(?P<{BAD_CHARACTER}>(?s:.))", flags).finditer
+        alternation = f"{alternation}|(?P<{BAD_CHARACTER}>(?s:.))"
+        if SPACE in ignore and SPACE in names:
+            alternation = f"(?:{patterns[SPACE]})?(?:{alternation})"
+        self.scan = re.compile(alternation, flags).finditer
         self.allowed = frozenset(names) - ignore
         self.unless = unless
 
@@ -110,11 +124,13 @@ class Tables:
         self._lexer: Lexer | None = None
         self._chains: tuple = (None, {})
 
-    def chains(self, callbacks: tuple) -> dict[tuple[int, int, str], int]:
-        """Memo of pass-through chains for ``callbacks``: (state below, state,
-        token type) -> the state after every pass-through reduction the token
-        causes there (they replace the top state and leave the rest alone, so
-        the result depends on these three only)."""
+    def chains(self, callbacks: tuple) -> dict[tuple[int, int, str], tuple[int, tuple]]:
+        """Memo of one-child reduction chains for ``callbacks``: (state
+        below, state, token type) -> (the state after every reduction of a
+        one-child rule the token causes there, the callbacks of those rules
+        in order, pass-through rules left out).  Such reductions replace the
+        top value and the top state and leave the rest of the stacks alone,
+        so the chain depends on these three only."""
         owner, memo = self._chains
         if owner is not callbacks:
             memo = {}
@@ -140,8 +156,10 @@ class Tables:
     def bind(self, builder) -> tuple:
         """Per rule: the builder's bound method, or None for a pass-through rule."""
         callbacks: list[Callable[[list], object] | None] = []
-        for name in self.callback_names:
+        for name, size in zip(self.callback_names, self.sizes):
             if name is None:
+                if size != 1:  # the driver keeps the one child's value as the rule's value
+                    raise ValueError("a pass-through grammar rule has more than one child")
                 callbacks.append(None)
                 continue
             method = getattr(builder, name, None)
@@ -223,7 +241,20 @@ def _feeder(tables: Tables, callbacks: tuple, stack: list[int], values: list) ->
     origins = tables.origins
     sizes = tables.sizes
     final_state = tables.end_state
-    chains: dict[tuple[int, int, str], int] = tables.chains(callbacks)
+    chains: dict[tuple[int, int, str], tuple[int, tuple]] = tables.chains(callbacks)
+
+    def chain(below: int, state: int, kind: str) -> tuple[int, tuple]:
+        # The one-child reductions ``kind`` causes from ``state`` above ``below``.
+        below_actions = actions[below]
+        steps = []
+        while True:
+            act = actions[state].get(kind)
+            if act is None or act >= 0 or sizes[~act] != 1:
+                return state, tuple(steps)
+            callback = callbacks[~act]
+            if callback is not None:
+                steps.append(callback)
+            state = below_actions[origins[~act]]
 
     def feed(token: Token, is_end: bool = False) -> int:
         """Reduce as the table says for ``token`` (of type ``token.type``),
@@ -246,41 +277,35 @@ def _feeder(tables: Tables, callbacks: tuple, stack: list[int], values: list) ->
                 values.append(token)
                 return SHIFTED
             rule = ~act
+            size = sizes[rule]
+            if size == 1 and not is_end:  # a memoised chain: the top value and state are replaced
+                key = (stack[-2], state, kind)
+                known = chains.get(key)
+                if known is None:
+                    known = chains[key] = chain(stack[-2], state, kind)
+                state, steps = known
+                if steps:
+                    value = values[-1]
+                    for callback in steps:
+                        value = callback([value])
+                    values[-1] = value
+                stack[-1] = state
+                continue
             callback = callbacks[rule]
-            if callback is None:  # pass-through ?rules: the value stays, the top state changes
-                below = stack[-2]
-                if is_end:
-                    target = actions[below][origins[rule]]
-                else:
-                    key = (below, state, kind)
-                    known = chains.get(key)
-                    if known is None:
-                        below_actions = actions[below]
-                        target = below_actions[origins[rule]]
-                        while True:
-                            follow = actions[target].get(kind)
-                            if follow is None or follow >= 0 or callbacks[~follow] is not None:
-                                break
-                            target = below_actions[origins[~follow]]
-                        chains[key] = target
-                    else:
-                        target = known
-                state = stack[-1] = target
-            else:
-                size = sizes[rule]
-                if size == 1:  # the value and the top state are replaced in place
+            if size == 1:  # at the end: one reduction at a time, the start symbol may be reached
+                if callback is not None:
                     values[-1] = callback([values[-1]])
-                    state = stack[-1] = actions[stack[-2]][origins[rule]]
+                state = stack[-1] = actions[stack[-2]][origins[rule]]
+            else:
+                if size:
+                    children = values[-size:]
+                    del values[-size:]
+                    del stack[-size:]
                 else:
-                    if size:
-                        children = values[-size:]
-                        del values[-size:]
-                        del stack[-size:]
-                    else:
-                        children = []
-                    values.append(callback(children))
-                    state = actions[stack[-1]][origins[rule]]
-                    stack.append(state)
+                    children = []
+                values.append(callback(children))
+                state = actions[stack[-1]][origins[rule]]
+                stack.append(state)
             if state == end_state:
                 return ACCEPTED
 
@@ -326,12 +351,12 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
         if kind in ignore:
             continue
         if kind == bad:
-            start = m.start()
+            start = m.start(kind)
             session.bad_character(start, text[start])
             last = last_lexed
             continue
-        value = m.group()
-        start, pos = m.span()
+        value = m.group(kind)
+        start, pos = m.span(kind)
         if unless and kind in unless:
             kind = unless[kind].get(value, kind)
         if kind == identifier:

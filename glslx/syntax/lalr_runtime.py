@@ -27,7 +27,7 @@ same (``tests/test_parser_runtime.py`` compares the two):
 from __future__ import annotations
 
 import re
-from typing import Any, Callable, cast
+from typing import Any, Callable
 
 from .keywords import RESERVED, UNSIGNED, join_unsigned
 
@@ -347,7 +347,8 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
     if words.get("unsigned") == UNSIGNED:
         matches = join_unsigned(matches, ignore)
     for m in matches:
-        kind = cast(str, m.lastgroup)  # every alternative is a named group
+        # Every alternative is a named group (an annotation, not typing.cast: no call per token).
+        kind: str = m.lastgroup  # type: ignore[assignment]
         if kind in ignore:
             continue
         if kind == bad:

@@ -166,8 +166,14 @@ class AstBuilder:
         return Span(start, end)
 
     def _mapped_tok(self, token) -> Span:
-        """The span of a token (set as ``_tok`` for each parse)."""
-        return self._span(token.start_pos, token.end_pos)
+        """The span of a token (set as ``_tok`` for each parse): ``pp.span``'s,
+        its verbatim-window case without the call."""
+        start = token.start_pos
+        end = token.end_pos
+        low, high, delta = self.pp.verbatim_window
+        if low <= start < end <= high:
+            return Span(start + delta, end + delta)
+        return self._span(start, end)
 
     def _mapped_from(self, first, last) -> Span:
         """Span from the first to the last child (tokens or nodes); set as ``_from``.

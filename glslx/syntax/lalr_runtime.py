@@ -246,7 +246,7 @@ def _feeder(tables: Tables, callbacks: tuple, stack: list[int], values: list) ->
     def chain(below: int, state: int, kind: str) -> tuple[int, tuple]:
         # The one-child reductions ``kind`` causes from ``state`` above ``below``.
         below_actions = actions[below]
-        steps = []
+        steps: list[Callable[[list], object]] = []
         while True:
             act = actions[state].get(kind)
             if act is None or act >= 0 or sizes[~act] != 1:

@@ -170,7 +170,9 @@ class AstBuilder:
         its verbatim-window case without the call."""
         start = token.start_pos
         end = token.end_pos
-        low, high, delta = self.pp.verbatim_window
+        pp = self.pp
+        assert pp is not None  # set by begin()
+        low, high, delta = pp.verbatim_window
         if low <= start < end <= high:
             return Span(start + delta, end + delta)
         return self._span(start, end)
@@ -182,7 +184,9 @@ class AstBuilder:
         that lies in the verbatim piece of :attr:`Preprocessed.verbatim_window`
         (its offsets map by adding the window's delta, as ``pp.span`` maps them).
         """
-        low, high, delta = self.pp.verbatim_window
+        pp = self.pp
+        assert pp is not None  # set by begin()
+        low, high, delta = pp.verbatim_window
         if isinstance(first, Node):
             span = first.span
             start = span.start

@@ -193,12 +193,11 @@ def test_one_feed_loop_parses_token_by_token():
     try:
         state = lalr_runtime.ParserState(tables, tables.bind(builder))
         results = []
-        for m in tables.lexer.scan(pp.text):
-            if m.lastgroup in tables.ignore:
+        for kind, word, start, end in tables.lexer.tokens(pp.text):
+            if kind in tables.ignore:
                 continue
-            word = m.group(m.lastgroup)  # the match starts with the spaces before the token
-            kind = session.table.get(word, m.lastgroup) if m.lastgroup == "IDENTIFIER" else m.lastgroup
-            results.append(state.feed(lalr_runtime.Token(kind, word, *m.span(m.lastgroup))))
+            kind = session.table.get(word, kind) if kind == "IDENTIFIER" else kind
+            results.append(state.feed(lalr_runtime.Token(kind, word, start, end)))
         assert set(results) == {lalr_runtime.SHIFTED}
         assert state.feed(lalr_runtime.Token(lalr_runtime.END, "", 0, 0), is_end=True) == lalr_runtime.ACCEPTED
         unit = state.values[-1]

@@ -147,22 +147,18 @@ _MODERN_RESERVED = (
 _ES_AS_DESKTOP = {300: 330, 310: 430, 320: 450}
 
 
-class _Joined:
-    """A match-like record of ``unsigned int`` joined into one word."""
+class Joined:
+    """A match-like record of ``unsigned int`` joined into one word: the
+    token ``text`` from ``end(1)`` to ``end()`` (as the lexer's matches,
+    whose first group is the spaces before the token)."""
 
-    __slots__ = ("lastgroup", "_text", "_span")
+    __slots__ = ("lastgroup", "text", "_start", "_end")
 
-    def __init__(self, kind: str, text: str, span: tuple[int, int]):
-        self.lastgroup, self._text, self._span = kind, text, span
+    def __init__(self, kind: str, text: str, start: int, end: int):
+        self.lastgroup, self.text, self._start, self._end = kind, text, start, end
 
-    def group(self, name: str = "") -> str:
-        return self._text
-
-    def span(self, name: str = "") -> tuple[int, int]:
-        return self._span
-
-    def start(self, name: str = "") -> int:
-        return self._span[0]
+    def end(self, group: int = 0) -> int:
+        return self._start if group == 1 else self._end
 
 
 def join_unsigned(matches, ignore, identifier: str = "IDENTIFIER"):
@@ -174,18 +170,19 @@ def join_unsigned(matches, ignore, identifier: str = "IDENTIFIER"):
     pending = None
     skipped = []
     for m in matches:
+        word = m.string[m.end(1):m.end()] if m.lastgroup == identifier else None
         if pending is not None:
             if m.lastgroup in ignore:
                 skipped.append(m)
                 continue
-            if m.lastgroup == identifier and m.group(identifier) == "int":
-                yield _Joined(identifier, "unsigned int", (pending.start(identifier), m.end(identifier)))
+            if word == "int":
+                yield Joined(identifier, "unsigned int", pending.end(1), m.end())
                 pending, skipped = None, []
                 continue
             yield pending
             yield from skipped
             pending, skipped = None, []
-        if m.lastgroup == identifier and m.group(identifier) == "unsigned":
+        if word == "unsigned":
             pending = m
             continue
         yield m

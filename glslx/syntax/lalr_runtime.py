@@ -29,7 +29,7 @@ from __future__ import annotations
 import re
 from typing import Any, Callable
 
-from .keywords import RESERVED, UNSIGNED, join_unsigned
+from .keywords import RESERVED, UNSIGNED, Joined, join_unsigned
 
 END = "$END"
 
@@ -68,34 +68,84 @@ BAD_CHARACTER = "bad_character"
 SPACE = "WHITESPACE"
 
 
+def _literal_character(pattern: str) -> str | None:
+    """The character a terminal's pattern matches when it is one literal character."""
+    if len(pattern) == 1 and re.escape(pattern) == pattern:
+        return pattern
+    if len(pattern) == 2 and pattern[0] == "\\" and not pattern[1].isalnum():
+        return pattern[1]
+    return None
+
+
 class Lexer:
     """One compiled alternation of terminals, first alternative wins (as lark's scanner).
 
     ``scan`` iterates over the matches of the alternation plus a last,
-    catch-all alternative (group :data:`BAD_CHARACTER`, one character): the
+    catch-all alternative (:data:`BAD_CHARACTER`, one character): the
     matches then tile the text, each where the previous one ended, exactly as
     repeated ``match`` calls would find them (no terminal matches the empty
-    string).  A run of :data:`SPACE` (when it is an ignored terminal) is no
-    match of its own: it is an optional prefix of the next match, so a
-    match's token is its group, ``m.group(m.lastgroup)`` at
-    ``m.span(m.lastgroup)`` (half the matches of a source are spaces).  The
-    tokens are the same: no terminal starts with a space character (only
-    :data:`SPACE` matches there, and it takes the whole run), and after the
-    run the alternation matches what it would match there alone; trailing
-    spaces, with nothing after them, still match as :data:`SPACE`.
+    string).  Three things make the one pass cheaper, none changes a token:
+
+    * a run of :data:`SPACE` (when it is an ignored terminal) is no match of
+      its own but the match's first group, which may be empty: the token is
+      ``text[m.end(1):m.end()]`` (half the matches were spaces).  No
+      terminal starts with a space character (only :data:`SPACE` matches
+      there, taking the whole run), and after the run the alternation
+      matches what it would match there alone; trailing spaces, with
+      nothing after them, still match as :data:`SPACE`;
+    * each alternative names its terminal with an empty group *after* its
+      pattern (``m.lastgroup``: the last group closed): an alternative that
+      starts with a literal or a character set is then skipped by the
+      regular expression engine at a character it cannot start with;
+    * consecutive terminals that are one literal character each (``;``,
+      ``{``, ...) are one character set, retyped by the character as lark's
+      ``unless`` strings are (:attr:`unless`): the first of the run that
+      matches a character is the one listed for it.
     """
 
     __slots__ = ("scan", "allowed", "unless")
 
     def __init__(self, names: tuple[str, ...], patterns: dict[str, str], flags: int, ignore: frozenset[str],
                  unless: dict[str, dict[str, str]]):
-        alternation = "|".join(f"(?P<{name}>{patterns[name]})" for name in names)
-        alternation = f"{alternation}|(?P<{BAD_CHARACTER}>(?s:.))"
-        if SPACE in ignore and SPACE in names:
-            alternation = f"(?:{patterns[SPACE]})?(?:{alternation})"
-        self.scan = re.compile(alternation, flags).finditer
+        retype = {kind: dict(strings) for kind, strings in unless.items()}
+        alternatives: list[str] = []
+        characters: dict[str, str] = {}  # a run of one-character terminals: character -> terminal
+
+        def close_run() -> None:
+            if len(characters) == 1:
+                (name,) = characters.values()
+                alternatives.append(f"(?:{patterns[name]})(?P<{name}>)")
+            elif characters:
+                group = f"characters_{len(alternatives)}"
+                alternatives.append(f"[{''.join(re.escape(c) for c in characters)}](?P<{group}>)")
+                retype[group] = dict(characters)
+            characters.clear()
+
+        for name in names:
+            character = _literal_character(patterns[name]) if name not in retype else None
+            if character is not None:
+                characters.setdefault(character, name)
+                continue
+            close_run()
+            alternatives.append(f"(?:{patterns[name]})(?P<{name}>)")
+        close_run()
+        alternatives.append(f"(?s:.)(?P<{BAD_CHARACTER}>)")
+        space = f"(?:{patterns[SPACE]})?" if SPACE in ignore and SPACE in names else ""
+        self.scan = re.compile(f"({space})(?:{'|'.join(alternatives)})", flags).finditer
         self.allowed = frozenset(names) - ignore
-        self.unless = unless
+        #: group -> {matched text: terminal} for the groups that stand for several terminals
+        self.unless = retype
+
+    def tokens(self, text: str):
+        """``(terminal, text, start, end)`` of each match of ``text`` (as :func:`run` reads them)."""
+        unless = self.unless
+        for m in self.scan(text):
+            start, end = m.end(1), m.end()
+            value = text[start:end]
+            kind = m.lastgroup
+            if kind in unless:
+                kind = unless[kind].get(value, kind)
+            yield kind, value, start, end
 
 
 class Tables:
@@ -344,21 +394,22 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
     last_lexed: Token | None = None
 
     matches = lexer.scan(text)
-    if words.get("unsigned") == UNSIGNED:
+    joining = words.get("unsigned") == UNSIGNED
+    if joining:
         matches = join_unsigned(matches, ignore)
     for m in matches:
         # Every alternative is a named group (an annotation, not typing.cast: no call per token).
         kind: str = m.lastgroup  # type: ignore[assignment]
         if kind in ignore:
             continue
+        start = m.end(1)  # after the spaces (Lexer)
         if kind == bad:
-            start = m.start(kind)
             session.bad_character(start, text[start])
             last = last_lexed
             continue
-        value = m.group(kind)
-        start, pos = m.span(kind)
-        if unless and kind in unless:
+        pos = m.end()
+        value = m.text if joining and isinstance(m, Joined) else text[start:pos]
+        if kind in unless:
             kind = unless[kind].get(value, kind)
         if kind == identifier:
             word = words.get(value)

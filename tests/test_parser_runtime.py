@@ -197,14 +197,14 @@ def test_one_feed_loop_parses_token_by_token():
             if kind in tables.ignore:
                 continue
             kind = session.table.get(word, kind) if kind == "IDENTIFIER" else kind
-            results.append(state.feed(lalr_runtime.Token(kind, word, start, end)))
+            results.append(state.feed((kind, word, start, end)))
         assert set(results) == {lalr_runtime.SHIFTED}
-        assert state.feed(lalr_runtime.Token(lalr_runtime.END, "", 0, 0), is_end=True) == lalr_runtime.ACCEPTED
+        assert state.feed((lalr_runtime.END, "", 0, 0), is_end=True) == lalr_runtime.ACCEPTED
         unit = state.values[-1]
     finally:
         builder.end()
     assert _same_tree(unit, parse(pp).unit)
-    assert state.feed(lalr_runtime.Token("SEMICOLON", ";", 0, 1)) == lalr_runtime.NO_ACTION
+    assert state.feed(("SEMICOLON", ";", 0, 1)) == lalr_runtime.NO_ACTION
 
 
 def test_unsigned_int_joins_alike_in_the_runtime_and_lark():

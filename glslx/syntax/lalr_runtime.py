@@ -34,22 +34,10 @@ from .keywords import RESERVED, UNSIGNED, Joined, join_unsigned
 END = "$END"
 
 
-class Token:
-    """A token for the AST builder: what lark's token offers the callbacks."""
-
-    __slots__ = ("type", "value", "start_pos", "end_pos")
-
-    def __init__(self, type: str, value: str, start_pos: int, end_pos: int):
-        self.type = type
-        self.value = value
-        self.start_pos = start_pos
-        self.end_pos = end_pos
-
-    def __str__(self) -> str:
-        return self.value
-
-    def __repr__(self) -> str:
-        return f"Token({self.type!r}, {self.value!r}, {self.start_pos}, {self.end_pos})"
+#: A token for the AST builder and the recovery: ``(type, value, start, end)``,
+#: offsets into the lexed text.  A plain tuple: CPython builds one about ten
+#: times faster than an instance of a class (one per token).
+Token = tuple[str, str, int, int]
 
 
 class GiveUp(Exception):
@@ -307,13 +295,13 @@ def _feeder(tables: Tables, callbacks: tuple, stack: list[int], values: list) ->
             state = below_actions[origins[~act]]
 
     def feed(token: Token, is_end: bool = False) -> int:
-        """Reduce as the table says for ``token`` (of type ``token.type``),
+        """Reduce as the table says for ``token`` (of type ``token[0]``),
         then shift it: :data:`SHIFTED`; at the end of input (``is_end``)
         reduce until the start symbol is accepted: :data:`ACCEPTED`, its
         value on top of ``values``.  :data:`NO_ACTION` when the table has
         no action for it in the state reached (the stacks keep the
         reductions made so far, for the recovery)."""
-        kind = token.type
+        kind = token[0]
         end_state = final_state if is_end else -1
         state = stack[-1]
         while True:
@@ -428,7 +416,7 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
         count += 1
         if count > max_tokens:
             session.too_many_tokens(start, pos)
-        token = Token(kind, value, start, pos)
+        token: Token = (kind, value, start, pos)
         last_lexed = token
         if skipping:
             if not session.skip_ends_before(kind, actions[stack[-1]]):
@@ -445,7 +433,7 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
 
     # -- the end of input: lark stops at a second error there
     for attempt in range(2):
-        end_token = Token(END, "", last.start_pos, last.end_pos) if last is not None else Token(END, "", 0, 0)
+        end_token: Token = (END, "", last[2], last[3]) if last is not None else (END, "", 0, 0)
         if feed(end_token, is_end=True):
             return values[-1]
         if attempt:

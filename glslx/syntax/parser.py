@@ -116,12 +116,12 @@ class _Abort(Exception):
 
 
 def _user_token(token) -> str:
-    if token.type == "$END":
+    kind, text = token[0], token[1]  # a lalr_runtime.Token
+    if kind == "$END":
         return "end of input"
-    text = str(token)
-    if token.type == "IDENTIFIER":
+    if kind == "IDENTIFIER":
         return f"identifier `{text}`"
-    if token.type in ("INTCONSTANT", "FLOATCONSTANT"):
+    if kind in ("INTCONSTANT", "FLOATCONSTANT"):
         return f"number `{text}`"
     return f"`{text}`"
 
@@ -243,7 +243,7 @@ class _Session:
         sink = self.sink
         self.syntax_errors += 1
         if self.syntax_errors > MAX_SYNTAX_ERRORS:
-            sink.error("S006", pp.span(token.start_pos, token.end_pos),
+            sink.error("S006", pp.span(token[2], token[3]),
                        f"too many syntax errors; stopped after {MAX_SYNTAX_ERRORS}")
             raise _Abort
         if kind == END:
@@ -252,10 +252,10 @@ class _Session:
                        f"unexpected end of input; expected {_expected_text(expected)}")
             _pop_to_end(states, stack, values)
             return False
-        help, fix = precision_statement_help(pp, token.start_pos)
+        help, fix = precision_statement_help(pp, token[2])
         if help is None:
-            help = _interpolation_word_help(pp, token.start_pos)
-        sink.error("S001", pp.span(token.start_pos, token.end_pos),
+            help = _interpolation_word_help(pp, token[2])
+        sink.error("S001", pp.span(token[2], token[3]),
                    f"unexpected {_user_token(token)}; expected {_expected_text(expected)}", help=help, fix=fix)
         _sync_states(states, stack, values)
         if kind == "SEMICOLON":

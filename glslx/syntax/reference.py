@@ -141,21 +141,33 @@ def _speed_up_callbacks(instance) -> None:
 
     from lark.parsers.lalr_analysis import Reduce
 
-    try:
-        inner = instance.parser.parser.parser
-        callbacks = inner.callbacks
-        rules = {arg for actions in inner.parse_table.states.values() for action, arg in actions.values()
-                 if action is Reduce}
-    except AttributeError:  # another lark layout: keep lark's own table
-        return
+    inner = instance.parser.parser.parser  # lark's layout (the builder needs the tokens as tuples)
+    callbacks = inner.callbacks
+    rules = {arg for actions in inner.parse_table.states.values() for action, arg in actions.values()
+             if action is Reduce}
     first_child = itemgetter(0)
     faster = {}
     for rule in rules:
         if rule.options.expand1 and len(rule.expansion) == 1 and not rule.alias:
             faster[rule] = first_child
         else:
-            faster[rule] = callbacks[rule]
+            faster[rule] = _with_plain_tokens(callbacks[rule])
     inner.callbacks = faster
+
+
+def _plain(token):
+    """A lark token as the AST builder reads tokens (:data:`~glslx.syntax.lalr_runtime.Token`)."""
+    return (token.type, token.value, token.start_pos, token.end_pos)
+
+
+def _with_plain_tokens(callback):
+    """``callback`` with the lark tokens among its children made plain tuples."""
+    from lark import Token
+
+    def call(children):
+        return callback([_plain(child) if isinstance(child, Token) else child for child in children])
+
+    return call
 
 
 _REFERENCE: _Parser | None = None
@@ -175,7 +187,7 @@ def _make_error_handler(session: _Session, postlexer: _PostLexer):
         state = interactive.parser_state
         if token.type != END:
             postlexer.parser_state = state
-        if session.unexpected(token, token.type, error.expected, state.parse_conf.states,
+        if session.unexpected(_plain(token), token.type, error.expected, state.parse_conf.states,
                               state.state_stack, state.value_stack):
             interactive.feed_token(token)
         return True

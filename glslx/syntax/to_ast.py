@@ -1,9 +1,10 @@
 """The AST builder: the LALR callbacks that turn a rule's children into a node.
 
 One method per grammar rule or alias of ``grammar/glsl.lark``: children in
-(tokens and already built nodes), node out.  Tokens need only ``value``,
-``start_pos`` and ``end_pos`` (lark's tokens and the light tokens of
-:mod:`glslx.syntax.lalr_runtime` both have them).
+(tokens and already built nodes), node out.  A token is the tuple
+:data:`glslx.syntax.lalr_runtime.Token`, ``(type, value, start, end)``:
+``token[1]`` is its text, ``token[2]`` and ``token[3]`` its offsets in the
+lexed text (the reference parser hands lark's tokens over in that form).
 """
 
 from __future__ import annotations
@@ -96,7 +97,7 @@ def _join(first: Span, last: Span) -> Span:
 
 def _identity_tok(token) -> Span:
     """The span of a token when output offsets are original offsets."""
-    return Span(token.start_pos, token.end_pos)
+    return Span(token[2], token[3])
 
 
 def _identity_from(first, last) -> Span:
@@ -107,14 +108,14 @@ def _identity_from(first, last) -> Span:
         start = span.start
         expansion = span.expansion
     else:
-        start = first.start_pos
+        start = first[2]
         expansion = None
     if isinstance(last, Node):
         span = last.span
         end = span.end
         expansion = expansion or span.expansion
     else:
-        end = last.end_pos
+        end = last[3]
     return Span(start, end if end >= start else start, expansion)
 
 
@@ -168,8 +169,8 @@ class AstBuilder:
     def _mapped_tok(self, token) -> Span:
         """The span of a token (set as ``_tok`` for each parse): ``pp.span``'s,
         its verbatim-window case without the call."""
-        start = token.start_pos
-        end = token.end_pos
+        start = token[2]
+        end = token[3]
         pp = self.pp
         assert pp is not None  # set by begin()
         low, high, delta = pp.verbatim_window
@@ -192,8 +193,8 @@ class AstBuilder:
             start = span.start
             expansion = span.expansion
         else:
-            token_start = first.start_pos
-            token_end = first.end_pos
+            token_start = first[2]
+            token_end = first[3]
             if low <= token_start < token_end <= high:
                 start = token_start + delta
                 expansion = None
@@ -206,8 +207,8 @@ class AstBuilder:
             end = span.end
             expansion = expansion or span.expansion
         else:
-            token_start = last.start_pos
-            token_end = last.end_pos
+            token_start = last[2]
+            token_end = last[3]
             if low <= token_start < token_end <= high:
                 end = token_end + delta
             else:
@@ -260,22 +261,22 @@ class AstBuilder:
         return declaration
 
     def precision_declaration(self, c):
-        return PrecisionDeclaration(c[1].value, c[2], self._from(c[0], c[3]))
+        return PrecisionDeclaration(c[1][1], c[2], self._from(c[0], c[3]))
 
     def interface_block(self, c):
-        instance = c[5].value if len(c) >= 7 else None
+        instance = c[5][1] if len(c) >= 7 else None
         array = c[6] if len(c) == 8 else None
-        return InterfaceBlock(c[0], c[1].value, c[3], instance, array, self._from(c[0][0], c[-1]))
+        return InterfaceBlock(c[0], c[1][1], c[3], instance, array, self._from(c[0][0], c[-1]))
 
     def qualifier_declaration(self, c):
         names = c[1] if len(c) == 3 else []
         return QualifierDeclaration(c[0], names, self._from(c[0][0], c[-1]))
 
     def identifier_list_first(self, c):
-        return [Identifier(c[0].value, self._tok(c[0]))]
+        return [Identifier(c[0][1], self._tok(c[0]))]
 
     def identifier_list_append(self, c):
-        c[0].append(Identifier(c[2].value, self._tok(c[2])))
+        c[0].append(Identifier(c[2][1], self._tok(c[2])))
         return c[0]
 
     def function_prototype(self, c):
@@ -287,10 +288,10 @@ class AstBuilder:
             if (only.name is None and not only.type.qualifiers and spec.name == "void"
                     and spec.array is None and spec.struct is None):
                 parameters, void = [], True
-        return FunctionPrototype(c[0], c[1].value, parameters, void, self._tok(c[1]), self._from(c[0], c[-1]))
+        return FunctionPrototype(c[0], c[1][1], parameters, void, self._tok(c[1]), self._from(c[0], c[-1]))
 
     def parameter(self, c):
-        name = c[1].value if len(c) >= 2 else None
+        name = c[1][1] if len(c) >= 2 else None
         array = c[2] if len(c) == 3 else None
         return Parameter(c[0], name, array, self._from(c[0], c[-1]))
 
@@ -299,7 +300,7 @@ class AstBuilder:
         n = len(c)
         array = c[1] if n in (2, 4) else None
         initializer = c[-1] if n >= 3 else None
-        return Declarator(c[0].value, array, initializer, name_span, _join(name_span, c[-1].span if n > 1 else name_span))
+        return Declarator(c[0][1], array, initializer, name_span, _join(name_span, c[-1].span if n > 1 else name_span))
 
     def initializer_list(self, c):
         return InitializerList(c[1], self._from(c[0], c[-1]))
@@ -314,26 +315,26 @@ class AstBuilder:
         return self.fully_specified_type(c)
 
     def qualifier(self, c):
-        return Qualifier(c[0].value, self._tok(c[0]))
+        return Qualifier(c[0][1], self._tok(c[0]))
 
     def layout_qualifier(self, c):
         return LayoutQualifier(c[2], self._from(c[0], c[3]))
 
     def layout_item(self, c):
         value = c[2] if len(c) == 3 else None
-        return LayoutItem(c[0].value, value, self._from(c[0], c[-1]))
+        return LayoutItem(c[0][1], value, self._from(c[0], c[-1]))
 
     def keyword_type(self, c):
         if len(c) == 1:  # the span of one token joined with itself is that token's span
-            return TypeSpecifier(c[0].value, None, None, self._tok(c[0]))
-        return TypeSpecifier(c[0].value, None, c[1], self._from(c[0], c[1]))
+            return TypeSpecifier(c[0][1], None, None, self._tok(c[0]))
+        return TypeSpecifier(c[0][1], None, c[1], self._from(c[0], c[1]))
 
     def struct_type(self, c):
         array = c[1] if len(c) == 2 else None
         return TypeSpecifier(c[0].name, c[0], array, _join(c[0].span, c[-1].span))
 
     def name_type(self, c):
-        return TypeSpecifier(c[0].value, None, None, self._tok(c[0]))
+        return TypeSpecifier(c[0][1], None, None, self._tok(c[0]))
 
     def name_array_type(self, c):
         first = c[0]
@@ -351,14 +352,14 @@ class AstBuilder:
             sizes.extend(c[3].sizes)
             array_span = _join(array_span, c[3].span)
         array = ArraySpecifier(sizes, array_span)
-        return TypeSpecifier(first.value, None, array, _join(self._tok(first), array_span))
+        return TypeSpecifier(first[1], None, array, _join(self._tok(first), array_span))
 
     def name_index(self, c):
         head = c[0]
         if isinstance(head, _NameIndex):
             head.sizes.append((c[2], self._tok(c[3])))
             return head
-        result = _NameIndex(head.value, self._tok(head), self._tok(c[1]))
+        result = _NameIndex(head[1], self._tok(head), self._tok(c[1]))
         result.sizes.append((c[2], self._tok(c[3])))
         return result
 
@@ -381,7 +382,7 @@ class AstBuilder:
 
     def struct_specifier(self, c):
         if len(c) == 5:
-            return StructSpecifier(c[1].value, c[3], self._from(c[0], c[4]))
+            return StructSpecifier(c[1][1], c[3], self._from(c[0], c[4]))
         return StructSpecifier(None, c[2], self._from(c[0], c[3]))
 
     def struct_member(self, c):
@@ -439,7 +440,7 @@ class AstBuilder:
         return ReturnStatement(value, self._from(c[0], c[-1]))
 
     def condition_declaration(self, c):
-        return ConditionDeclaration(c[0], c[1].value, c[3], self._tok(c[1]), _join(c[0].span, c[3].span))
+        return ConditionDeclaration(c[0], c[1][1], c[3], self._tok(c[1]), _join(c[0].span, c[3].span))
 
     # -- expressions
     def sequence(self, c):
@@ -451,7 +452,7 @@ class AstBuilder:
         return Sequence([left, right], _join(left.span, right.span))
 
     def assignment(self, c):
-        return Assignment(c[1].value, c[0], c[2], _join(c[0].span, c[2].span))
+        return Assignment(c[1][1], c[0], c[2], _join(c[0].span, c[2].span))
 
     def conditional(self, c):
         return Conditional(c[0], c[2], c[4], _join(c[0].span, c[4].span))
@@ -471,7 +472,7 @@ class AstBuilder:
         operators: list[str] = []
         strengths: list[int] = []
         for i in range(1, len(items), 2):
-            op = items[i].value
+            op = items[i][1]
             strength = _BINARY_PRECEDENCE[op]
             while strengths and strengths[-1] >= strength:
                 right = operands.pop()
@@ -488,26 +489,26 @@ class AstBuilder:
         return operands[0]
 
     def unary_op(self, c):
-        return UnaryOp(c[0].value, c[1], self._from(c[0], c[1]))
+        return UnaryOp(c[0][1], c[1], self._from(c[0], c[1]))
 
     def postfix_op(self, c):
-        return PostfixOp(c[1].value, c[0], self._from(c[0], c[1]))
+        return PostfixOp(c[1][1], c[0], self._from(c[0], c[1]))
 
     def identifier(self, c):
-        return Identifier(c[0].value, self._tok(c[0]))
+        return Identifier(c[0][1], self._tok(c[0]))
 
     def index(self, c):
         return Index(c[0], c[2], self._from(c[0], c[3]))
 
     def field_access(self, c):
-        return FieldAccess(c[0], c[2].value, self._from(c[0], c[2]))
+        return FieldAccess(c[0], c[2][1], self._from(c[0], c[2]))
 
     def method_call(self, c):
         arguments = c[4] if len(c) == 6 else []
-        return MethodCall(c[0], c[2].value, arguments, self._from(c[0], c[-1]))
+        return MethodCall(c[0], c[2][1], arguments, self._from(c[0], c[-1]))
 
     def call(self, c):
-        callee = Identifier(c[0].value, self._tok(c[0]))
+        callee = Identifier(c[0][1], self._tok(c[0]))
         arguments = c[2] if len(c) == 4 else []
         return Call(callee, arguments, self._from(callee, c[-1]))
 
@@ -523,11 +524,11 @@ class AstBuilder:
         return inner
 
     def bool_literal(self, c):
-        return BoolLiteral(c[0].value == "true", self._tok(c[0]))
+        return BoolLiteral(c[0][1] == "true", self._tok(c[0]))
 
     def int_literal(self, c):
         token = c[0]
-        text = token.value
+        text = token[1]
         span = self._tok(token)
         unsigned = text[-1] in "uU"
         digits = text[:-1] if unsigned else text
@@ -557,7 +558,7 @@ class AstBuilder:
 
     def float_literal(self, c):
         token = c[0]
-        text = token.value
+        text = token[1]
         span = self._tok(token)
         digits = text
         last = text[-1]

@@ -214,3 +214,16 @@ def test_unsigned_int_joins_alike_in_the_runtime_and_lark():
     for body in ("uniform unsigned int w;\nvoid main() { unsigned /* c */ int u = unsigned int(1.0) + w; }\n",
                  "void main() { unsigned x = 1u; }\n", "unsigned", "void main() { unsigned\n"):
         _check("gpu4.frag", head + body, None)
+
+
+def test_lexer_tokens_skip_spaces_and_name_one_character_terminals():
+    """The lexer folds spaces into the next match and reads one-character
+    terminals from one character set: the tokens are still lark's terminals,
+    at their own offsets, with trailing spaces and a bad character kept."""
+    lexer = lalr_runtime.load_tables().lexer
+    tokens = [token for token in lexer.tokens("x = a[.5]; b.y @ \n ") if token[0] != "WHITESPACE"]
+    assert tokens == [
+        ("IDENTIFIER", "x", 0, 1), ("EQUAL", "=", 2, 3), ("IDENTIFIER", "a", 4, 5), ("LSQB", "[", 5, 6),
+        ("FLOATCONSTANT", ".5", 6, 8), ("RSQB", "]", 8, 9), ("SEMICOLON", ";", 9, 10), ("IDENTIFIER", "b", 11, 12),
+        ("DOT", ".", 12, 13), ("IDENTIFIER", "y", 13, 14), (lalr_runtime.BAD_CHARACTER, "@", 15, 16),
+    ]

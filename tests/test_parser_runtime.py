@@ -193,18 +193,18 @@ def test_one_feed_loop_parses_token_by_token():
     try:
         state = lalr_runtime.ParserState(tables, tables.bind(builder))
         results = []
-        for m in tables.lexer.scan(pp.text):
-            if m.lastgroup in tables.ignore:
+        for kind, word, start, end in tables.lexer.tokens(pp.text):
+            if kind in tables.ignore:
                 continue
-            kind = session.table.get(m.group(), m.lastgroup) if m.lastgroup == "IDENTIFIER" else m.lastgroup
-            results.append(state.feed(lalr_runtime.Token(kind, m.group(), *m.span())))
+            kind = session.table.get(word, kind) if kind == "IDENTIFIER" else kind
+            results.append(state.feed((kind, word, start, end)))
         assert set(results) == {lalr_runtime.SHIFTED}
-        assert state.feed(lalr_runtime.Token(lalr_runtime.END, "", 0, 0), is_end=True) == lalr_runtime.ACCEPTED
+        assert state.feed((lalr_runtime.END, "", 0, 0), is_end=True) == lalr_runtime.ACCEPTED
         unit = state.values[-1]
     finally:
         builder.end()
     assert _same_tree(unit, parse(pp).unit)
-    assert state.feed(lalr_runtime.Token("SEMICOLON", ";", 0, 1)) == lalr_runtime.NO_ACTION
+    assert state.feed(("SEMICOLON", ";", 0, 1)) == lalr_runtime.NO_ACTION
 
 
 def test_unsigned_int_joins_alike_in_the_runtime_and_lark():
@@ -214,3 +214,16 @@ def test_unsigned_int_joins_alike_in_the_runtime_and_lark():
     for body in ("uniform unsigned int w;\nvoid main() { unsigned /* c */ int u = unsigned int(1.0) + w; }\n",
                  "void main() { unsigned x = 1u; }\n", "unsigned", "void main() { unsigned\n"):
         _check("gpu4.frag", head + body, None)
+
+
+def test_lexer_tokens_skip_spaces_and_name_one_character_terminals():
+    """The lexer folds spaces into the next match and reads one-character
+    terminals from one character set: the tokens are still lark's terminals,
+    at their own offsets, with trailing spaces and a bad character kept."""
+    lexer = lalr_runtime.load_tables().lexer
+    tokens = [token for token in lexer.tokens("x = a[.5]; b.y @ \n ") if token[0] != "WHITESPACE"]
+    assert tokens == [
+        ("IDENTIFIER", "x", 0, 1), ("EQUAL", "=", 2, 3), ("IDENTIFIER", "a", 4, 5), ("LSQB", "[", 5, 6),
+        ("FLOATCONSTANT", ".5", 6, 8), ("RSQB", "]", 8, 9), ("SEMICOLON", ";", 9, 10), ("IDENTIFIER", "b", 11, 12),
+        ("DOT", ".", 12, 13), ("IDENTIFIER", "y", 13, 14), (lalr_runtime.BAD_CHARACTER, "@", 15, 16),
+    ]

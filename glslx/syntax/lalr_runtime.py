@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import re
 
-from .keywords import RESERVED, UNSIGNED, join_unsigned
+from .keywords import RESERVED, UNSIGNED, Joined, join_unsigned
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:
@@ -37,22 +37,10 @@ if TYPE_CHECKING:
 END = "$END"
 
 
-class Token:
-    """A token for the AST builder: what lark's token offers the callbacks."""
-
-    __slots__ = ("type", "value", "start_pos", "end_pos")
-
-    def __init__(self, type: str, value: str, start_pos: int, end_pos: int):
-        self.type = type
-        self.value = value
-        self.start_pos = start_pos
-        self.end_pos = end_pos
-
-    def __str__(self) -> str:
-        return self.value
-
-    def __repr__(self) -> str:
-        return f"Token({self.type!r}, {self.value!r}, {self.start_pos}, {self.end_pos})"
+#: A token for the AST builder and the recovery: ``(type, value, start, end)``,
+#: offsets into the lexed text.  A plain tuple: CPython builds one about ten
+#: times faster than an instance of a class (one per token).
+Token = tuple[str, str, int, int]
 
 
 class GiveUp(Exception):
@@ -67,24 +55,88 @@ class GiveUp(Exception):
 BAD_CHARACTER = "bad_character"
 
 
+#: The ignored terminal that :class:`Lexer` folds into the match of the token after it.
+SPACE = "WHITESPACE"
+
+
+def _literal_character(pattern: str) -> str | None:
+    """The character a terminal's pattern matches when it is one literal character."""
+    if len(pattern) == 1 and re.escape(pattern) == pattern:
+        return pattern
+    if len(pattern) == 2 and pattern[0] == "\\" and not pattern[1].isalnum():
+        return pattern[1]
+    return None
+
+
 class Lexer:
     """One compiled alternation of terminals, first alternative wins (as lark's scanner).
 
     ``scan`` iterates over the matches of the alternation plus a last,
-    catch-all alternative (group :data:`BAD_CHARACTER`, one character): the
+    catch-all alternative (:data:`BAD_CHARACTER`, one character): the
     matches then tile the text, each where the previous one ended, exactly as
     repeated ``match`` calls would find them (no terminal matches the empty
-    string).
+    string).  Three things make the one pass cheaper, none changes a token:
+
+    * a run of :data:`SPACE` (when it is an ignored terminal) is no match of
+      its own but the match's first group, which may be empty: the token is
+      ``text[m.end(1):m.end()]`` (half the matches were spaces).  No
+      terminal starts with a space character (only :data:`SPACE` matches
+      there, taking the whole run), and after the run the alternation
+      matches what it would match there alone; trailing spaces, with
+      nothing after them, still match as :data:`SPACE`;
+    * each alternative names its terminal with an empty group *after* its
+      pattern (``m.lastgroup``: the last group closed): an alternative that
+      starts with a literal or a character set is then skipped by the
+      regular expression engine at a character it cannot start with;
+    * consecutive terminals that are one literal character each (``;``,
+      ``{``, ...) are one character set, retyped by the character as lark's
+      ``unless`` strings are (:attr:`unless`): the first of the run that
+      matches a character is the one listed for it.
     """
 
     __slots__ = ("scan", "allowed", "unless")
 
     def __init__(self, names: tuple[str, ...], patterns: dict[str, str], flags: int, ignore: frozenset[str],
                  unless: dict[str, dict[str, str]]):
-        alternation = "|".join(f"(?P<{name}>{patterns[name]})" for name in names)
-        self.scan = re.compile(f"{alternation}|(?P<{BAD_CHARACTER}>(?s:.))", flags).finditer
+        retype = {kind: dict(strings) for kind, strings in unless.items()}
+        alternatives: list[str] = []
+        characters: dict[str, str] = {}  # a run of one-character terminals: character -> terminal
+
+        def close_run() -> None:
+            if len(characters) == 1:
+                (name,) = characters.values()
+                alternatives.append(f"(?:{patterns[name]})(?P<{name}>)")
+            elif characters:
+                group = f"characters_{len(alternatives)}"
+                alternatives.append(f"[{''.join(re.escape(c) for c in characters)}](?P<{group}>)")
+                retype[group] = dict(characters)
+            characters.clear()
+
+        for name in names:
+            character = _literal_character(patterns[name]) if name not in retype else None
+            if character is not None:
+                characters.setdefault(character, name)
+                continue
+            close_run()
+            alternatives.append(f"(?:{patterns[name]})(?P<{name}>)")
+        close_run()
+        alternatives.append(f"(?s:.)(?P<{BAD_CHARACTER}>)")
+        space = f"(?:{patterns[SPACE]})?" if SPACE in ignore and SPACE in names else ""
+        self.scan = re.compile(f"({space})(?:{'|'.join(alternatives)})", flags).finditer
         self.allowed = frozenset(names) - ignore
-        self.unless = unless
+        #: group -> {matched text: terminal} for the groups that stand for several terminals
+        self.unless = retype
+
+    def tokens(self, text: str):
+        """``(terminal, text, start, end)`` of each match of ``text`` (as :func:`run` reads them)."""
+        unless = self.unless
+        for m in self.scan(text):
+            start, end = m.end(1), m.end()
+            value = text[start:end]
+            kind = m.lastgroup
+            if kind in unless:
+                kind = unless[kind].get(value, kind)
+            yield kind, value, start, end
 
 
 class Tables:
@@ -113,11 +165,13 @@ class Tables:
         self._lexer: Lexer | None = None
         self._chains: tuple = (None, {})
 
-    def chains(self, callbacks: tuple) -> dict[tuple[int, int, str], int]:
-        """Memo of pass-through chains for ``callbacks``: (state below, state,
-        token type) -> the state after every pass-through reduction the token
-        causes there (they replace the top state and leave the rest alone, so
-        the result depends on these three only)."""
+    def chains(self, callbacks: tuple) -> dict[tuple[int, int, str], tuple[int, tuple]]:
+        """Memo of one-child reduction chains for ``callbacks``: (state
+        below, state, token type) -> (the state after every reduction of a
+        one-child rule the token causes there, the callbacks of those rules
+        in order, pass-through rules left out).  Such reductions replace the
+        top value and the top state and leave the rest of the stacks alone,
+        so the chain depends on these three only."""
         owner, memo = self._chains
         if owner is not callbacks:
             memo = {}
@@ -143,8 +197,10 @@ class Tables:
     def bind(self, builder) -> tuple:
         """Per rule: the builder's bound method, or None for a pass-through rule."""
         callbacks: list[Callable[[list], object] | None] = []
-        for name in self.callback_names:
+        for name, size in zip(self.callback_names, self.sizes):
             if name is None:
+                if size != 1:  # the driver keeps the one child's value as the rule's value
+                    raise ValueError("a pass-through grammar rule has more than one child")
                 callbacks.append(None)
                 continue
             method = getattr(builder, name, None)
@@ -226,16 +282,29 @@ def _feeder(tables: Tables, callbacks: tuple, stack: list[int], values: list) ->
     origins = tables.origins
     sizes = tables.sizes
     final_state = tables.end_state
-    chains: dict[tuple[int, int, str], int] = tables.chains(callbacks)
+    chains: dict[tuple[int, int, str], tuple[int, tuple]] = tables.chains(callbacks)
+
+    def chain(below: int, state: int, kind: str) -> tuple[int, tuple]:
+        # The one-child reductions ``kind`` causes from ``state`` above ``below``.
+        below_actions = actions[below]
+        steps: list[Callable[[list], object]] = []
+        while True:
+            act = actions[state].get(kind)
+            if act is None or act >= 0 or sizes[~act] != 1:
+                return state, tuple(steps)
+            callback = callbacks[~act]
+            if callback is not None:
+                steps.append(callback)
+            state = below_actions[origins[~act]]
 
     def feed(token: Token, is_end: bool = False) -> int:
-        """Reduce as the table says for ``token`` (of type ``token.type``),
+        """Reduce as the table says for ``token`` (of type ``token[0]``),
         then shift it: :data:`SHIFTED`; at the end of input (``is_end``)
         reduce until the start symbol is accepted: :data:`ACCEPTED`, its
         value on top of ``values``.  :data:`NO_ACTION` when the table has
         no action for it in the state reached (the stacks keep the
         reductions made so far, for the recovery)."""
-        kind = token.type
+        kind = token[0]
         end_state = final_state if is_end else -1
         state = stack[-1]
         while True:
@@ -249,41 +318,35 @@ def _feeder(tables: Tables, callbacks: tuple, stack: list[int], values: list) ->
                 values.append(token)
                 return SHIFTED
             rule = ~act
+            size = sizes[rule]
+            if size == 1 and not is_end:  # a memoised chain: the top value and state are replaced
+                key = (stack[-2], state, kind)
+                known = chains.get(key)
+                if known is None:
+                    known = chains[key] = chain(stack[-2], state, kind)
+                state, steps = known
+                if steps:
+                    value = values[-1]
+                    for callback in steps:
+                        value = callback([value])
+                    values[-1] = value
+                stack[-1] = state
+                continue
             callback = callbacks[rule]
-            if callback is None:  # pass-through ?rules: the value stays, the top state changes
-                below = stack[-2]
-                if is_end:
-                    target = actions[below][origins[rule]]
-                else:
-                    key = (below, state, kind)
-                    known = chains.get(key)
-                    if known is None:
-                        below_actions = actions[below]
-                        target = below_actions[origins[rule]]
-                        while True:
-                            follow = actions[target].get(kind)
-                            if follow is None or follow >= 0 or callbacks[~follow] is not None:
-                                break
-                            target = below_actions[origins[~follow]]
-                        chains[key] = target
-                    else:
-                        target = known
-                state = stack[-1] = target
-            else:
-                size = sizes[rule]
-                if size == 1:  # the value and the top state are replaced in place
+            if size == 1:  # at the end: one reduction at a time, the start symbol may be reached
+                if callback is not None:
                     values[-1] = callback([values[-1]])
-                    state = stack[-1] = actions[stack[-2]][origins[rule]]
+                state = stack[-1] = actions[stack[-2]][origins[rule]]
+            else:
+                if size:
+                    children = values[-size:]
+                    del values[-size:]
+                    del stack[-size:]
                 else:
-                    if size:
-                        children = values[-size:]
-                        del values[-size:]
-                        del stack[-size:]
-                    else:
-                        children = []
-                    values.append(callback(children))
-                    state = actions[stack[-1]][origins[rule]]
-                    stack.append(state)
+                    children = []
+                values.append(callback(children))
+                state = actions[stack[-1]][origins[rule]]
+                stack.append(state)
             if state == end_state:
                 return ACCEPTED
 
@@ -322,20 +385,22 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
     last_lexed: Token | None = None
 
     matches = lexer.scan(text)
-    if words.get("unsigned") == UNSIGNED:
+    joining = words.get("unsigned") == UNSIGNED
+    if joining:
         matches = join_unsigned(matches, ignore)
     for m in matches:
-        kind: str = m.lastgroup  # type: ignore[assignment]  # every alternative is a named group
+        # Every alternative is a named group (an annotation, not typing.cast: no call per token).
+        kind: str = m.lastgroup  # type: ignore[assignment]
         if kind in ignore:
             continue
+        start = m.end(1)  # after the spaces (Lexer)
         if kind == bad:
-            start = m.start()
             session.bad_character(start, text[start])
             last = last_lexed
             continue
-        value = m.group()
-        start, pos = m.span()
-        if unless and kind in unless:
+        pos = m.end()
+        value = m.text if joining and isinstance(m, Joined) else text[start:pos]
+        if kind in unless:
             kind = unless[kind].get(value, kind)
         if kind == identifier:
             word = words.get(value)
@@ -354,7 +419,7 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
         count += 1
         if count > max_tokens:
             session.too_many_tokens(start, pos)
-        token = Token(kind, value, start, pos)
+        token: Token = (kind, value, start, pos)
         last_lexed = token
         if skipping:
             if not session.skip_ends_before(kind, actions[stack[-1]]):
@@ -371,7 +436,7 @@ def run(tables: Tables, callbacks: tuple, text: str, session):
 
     # -- the end of input: lark stops at a second error there
     for attempt in range(2):
-        end_token = Token(END, "", last.start_pos, last.end_pos) if last is not None else Token(END, "", 0, 0)
+        end_token: Token = (END, "", last[2], last[3]) if last is not None else (END, "", 0, 0)
         if feed(end_token, is_end=True):
             return values[-1]
         if attempt:

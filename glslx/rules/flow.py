@@ -17,12 +17,12 @@ from .flow_eval import Evaluator
 __all__ = ["flow_of"]
 
 
-#: The flows of the last shaders whose rules ran (a few, not every shader of a
-#: run: the rules of one shader run together, and a flow kept for every file
-#: of a large check only makes the garbage collector's work grow; a fragment
-#: shader's rules also read the flow of the vertex shader before it).
-_CACHE: list = []
-_CACHED = 3
+#: The flows computed for each analysis, by the key of their upstream facts,
+#: for as long as the analysis lives (weak keys: a flow refers to the
+#: shader's nodes and symbols, never to its analysis, so nothing here keeps
+#: a shader alive).  A fragment shader's rules read the flow of the vertex
+#: shader before it, which that shader's own rules read too, in either order.
+_FLOWS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def flow_of(analysis: Analysis, unit: ast.TranslationUnit, upstream: dict[Symbol, Facts] | None = None) -> Flow:
@@ -30,12 +30,13 @@ def flow_of(analysis: Analysis, unit: ast.TranslationUnit, upstream: dict[Symbol
     shared by every rule); ``upstream``: facts of its inputs written by the
     previous stage of its program (:mod:`glslx.rules.upstream`)."""
     key = frozenset(upstream.items()) if upstream else None
-    flow = next((f for a, k, f in _CACHE if a() is analysis and k == key), None)
+    flows = _FLOWS.get(analysis)
+    if flows is None:
+        flows = _FLOWS[analysis] = {}
+    flow = flows.get(key)
     if flow is None:
         with paused_collector():
-            flow = _evaluate(analysis, unit, dict(upstream or {}))
-        _CACHE.insert(0, (weakref.ref(analysis), key, flow))
-        del _CACHE[_CACHED:]
+            flow = flows[key] = _evaluate(analysis, unit, dict(upstream or {}))
     return flow
 
 

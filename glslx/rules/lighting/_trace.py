@@ -225,7 +225,8 @@ def _scalar_sign(trace: Trace, node: ast.Expr) -> int:
         return 1
 
 
-#: The traces of the last shaders whose rules ran (see :data:`glslx.rules.dataflow._CACHE`).
+#: The traces of the last shaders whose rules ran (a trace refers to its analysis, so it is not kept for
+#: as long as the analysis lives, as the flows of :data:`glslx.rules.flow._FLOWS` are).
 _TRACES: list = []
 _CACHED = 2
 

@@ -234,7 +234,7 @@ def render_full(diagnostic: Diagnostic) -> str:
                 + ([_line_width(source, diagnostic.span)] if source is not None else []), default=1)
     margin = " " * width  # the arrows and notes line up with the gutter's bar, as rustc's and ruff's do
     lines.append(f"{margin}--> {_position(source, diagnostic.span)}")
-    if source is not None:
+    if source is not None and source.text:  # an empty text (a file not read, or empty) has no line to show
         lines.extend(_snippet(source, diagnostic.span, "^", width=width))
     for label_source, label in shown:
         if label.source is not None and label.source is not source:

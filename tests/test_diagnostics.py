@@ -101,3 +101,14 @@ def test_snippets_of_one_diagnostic_share_the_widest_gutter_and_the_arrow_lines_
         "   |       -- here",
         "   = help: fewer",
     ]
+
+
+def test_a_diagnostic_on_a_file_with_no_text_shows_no_empty_snippet():
+    # X020: a file whose stage is unknown is not read, so there is no line to show.
+    diagnostic = Diagnostic("X020", Severity.ERROR, "cannot tell the stage of notes.txt", Span(0, 0),
+                            SourceFile("notes.txt", ""), help="pass --stage")
+    assert render_full(diagnostic).splitlines() == [
+        "error[X020]: cannot tell the stage of notes.txt",
+        " --> notes.txt:1:1",
+        "  = help: pass --stage",
+    ]

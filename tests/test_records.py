@@ -111,17 +111,6 @@ def test_replace_copies_with_changed_fields_and_refuses_unknown_ones():
         replace(derived, z=1)
 
 
-#: Modules still defining classes with dataclasses (to move onto glslx.records;
-#: their packages are being reworked by the program-model and interpreter work).
-DATACLASS_MODULES = {
-    "interp/compile.py", "interp/nonfinite.py", "interp/pipeline.py", "interp/raster.py", "interp/spans.py",
-    "render/state.py", "interp/texture.py", "verify/compare.py", "verify/meshes.py", "verify/run.py",
-    "verify/scene.py", "verify/uniform_sets.py", "shader_test/commands.py", "shader_test/runner.py",
-    "bench/methods.py", "bench/metrics.py", "bench/reference.py", "bench/run.py", "bench/shapes.py",
-    "bench/stability.py",
-}
-
-
 def test_record_classes_are_defined_one_way():
     from pathlib import Path
 
@@ -131,8 +120,7 @@ def test_record_classes_are_defined_one_way():
     using = {path.relative_to(root).as_posix() for path in root.rglob("*.py")
              if "from dataclasses import" in path.read_text(encoding="utf-8")
              or "import dataclasses" in path.read_text(encoding="utf-8")}
-    assert using <= DATACLASS_MODULES, sorted(using - DATACLASS_MODULES)
-    assert using == DATACLASS_MODULES, f"moved onto records, drop from the list: {sorted(DATACLASS_MODULES - using)}"
+    assert not using, f"define these classes with glslx.records: {sorted(using)}"
 
 
 def test_a_frozen_slotted_record_sets_its_fields_through_the_slots_and_stays_frozen():

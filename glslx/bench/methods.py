@@ -27,8 +27,9 @@ the same point).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
+
+from ..records import field, record
 
 #: The bench's shaders: ``glslx/corpus`` (in a wheel; a link to the
 #: checkout's ``corpus/`` in a checkout), so ``glslx bench`` runs installed.
@@ -39,7 +40,7 @@ SPECULAR_STRENGTH = 0.5
 DEFAULT_SHININESS = 32.0
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class LightingModel:
     """What a method approximates: ``ambient + diffuse * max(0, cos)`` times
     the colour, plus ``specular * pow(max(0, dot(N, H)), shininess)`` where
@@ -55,7 +56,7 @@ LAMBERT = LightingModel()
 BLINN_PHONG = LightingModel(specular=SPECULAR_STRENGTH)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Method:
     name: str
     label: str
@@ -63,7 +64,7 @@ class Method:
     fragment: Path
     model: LightingModel
     facet_normals: bool = False
-    uniforms: dict = field(default_factory=dict, hash=False, compare=False)
+    uniforms: dict = field(default_factory=dict, compare=False)  # compare=False: out of the hash too, as in dataclasses
 
     def sources(self) -> tuple[str, str]:
         return self.vertex.read_text(), self.fragment.read_text()

@@ -16,15 +16,16 @@ the numbers):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
+
+from ..records import record
 
 METRICS = ("mean_abs", "max_abs", "psnr", "share_over")
 STEP = 1 / 255
 
 
-@dataclass
+@record
 class ErrorMetrics:
     mean_abs: float
     max_abs: float

@@ -33,10 +33,9 @@ framebuffers store it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from ..records import record
 from .methods import LAMBERT, LightingModel
 from .shapes import BenchScene, Shape
 
@@ -44,7 +43,7 @@ TEAPOT_GRID = 24
 NEWTON_STEPS = 6
 
 
-@dataclass
+@record
 class Reference:
     rgb: np.ndarray  # (h, w, 3) float64 in [0, 1]
     mask: np.ndarray  # (h, w) bool: some surface covers the pixel

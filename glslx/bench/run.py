@@ -22,9 +22,9 @@ import json
 import platform
 import statistics
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..records import field, record
 from .methods import METHODS
 from .metrics import METRICS, cheapest_under, error_metrics, pareto_front
 from .reference import render_reference
@@ -36,7 +36,7 @@ INTERP_BUDGET_S = 1.0
 GL_FRAMES = 7
 
 
-@dataclass
+@record
 class BenchOptions:
     methods: tuple = tuple(METHODS)
     levels: tuple = DEFAULT_LEVELS
@@ -46,7 +46,7 @@ class BenchOptions:
     error_map_level: int | None = None  # default: the second level
 
 
-@dataclass
+@record
 class BenchResult:
     rows: list
     front: list  # indices into rows

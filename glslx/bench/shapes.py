@@ -19,10 +19,9 @@ square            an (N/8) x (N/8) grid of cells
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
-
 import numpy as np
 
+from ..records import field, record, replace
 from ..verify import meshes
 from ..verify.scene import Camera, Light, Scene, SceneError, SceneObject, default_scene
 
@@ -30,7 +29,7 @@ DEFAULT_LEVELS = (16, 32, 64, 128)
 QUICK_LEVELS = (16, 64)
 
 
-@dataclass
+@record
 class Shape:
     kind: str  # square, sphere, torus, teapot
     params: dict
@@ -76,7 +75,7 @@ def grid_square(size: float = 2.0, cells: int = 1) -> meshes.Mesh:
                        np.array(tris, np.int64))
 
 
-@dataclass
+@record
 class BenchScene:
     """Camera, light, size and background of ``base``; the objects are ``shapes``."""
 

@@ -33,10 +33,10 @@ where the two differ (both are allowed).
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..records import field, record, replace
 from ..verify.scene import Camera, Light, rotation, scaling, translation
 from . import methods as M
 from .metrics import error_metrics, image_rgb
@@ -47,7 +47,7 @@ from .shapes import Shape, single_shape_scene
 SIDE_LIGHT = Light(position=(3.0, 0.0, -3.4, 1.0))  # beside the sphere at (0, 0, -3.4): the terminator in view
 
 
-@dataclass
+@record
 class CaseResult:
     name: str
     rule: str | None
@@ -58,7 +58,7 @@ class CaseResult:
     notes: list = field(default_factory=list)
 
 
-@dataclass
+@record
 class Case:
     name: str
     title: str

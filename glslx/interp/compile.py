@@ -17,11 +17,10 @@ here under a narrowed mask.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
 from ..ast import nodes as ast
+from ..records import field, record
 from ..types import ArrayType, MatrixType, StructType
 from . import nonfinite
 from . import values as V
@@ -40,7 +39,7 @@ def swizzle_indices(name: str) -> list[int]:
     raise ValueError(f"not a swizzle: {name}")
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Context:
     """The state of N invocations while a stage runs."""
 

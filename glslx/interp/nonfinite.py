@@ -20,12 +20,12 @@ undefined behaviour is what the verdict must not blame on the translation.
 from __future__ import annotations
 
 from contextlib import contextmanager
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..ast import nodes as ast
 from ..ast.visit import walk
+from ..records import field, record
 
 #: The watch compiled expressions report to (None: no checks compiled in).
 ACTIVE: "Watch | None" = None
@@ -45,7 +45,7 @@ def watching(watch: "Watch | None"):
         ACTIVE = outer
 
 
-@dataclass
+@record
 class Event:
     """One operation that produced a non-finite value."""
 
@@ -57,7 +57,7 @@ class Event:
     inf: bool = False
 
 
-@dataclass
+@record
 class Watch:
     events: dict = field(default_factory=dict)  # id(node) -> Event
 

@@ -20,10 +20,9 @@ fragment stage and the framebuffer writes, after OpenGL 2.1 chapters 2-4.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
+from ..records import field, record
 from ..render.assembly import assemble, assemble_arrays  # noqa: F401 (re-exported)
 from ..render.state import FixedFunctionState
 from ..types import ScalarKind, vector_of
@@ -65,7 +64,7 @@ def check_draw_count(count: int) -> None:
                                f"{MAX_DRAW_VERTICES:,} vertices per draw")
 
 
-@dataclass
+@record
 class Framebuffer:
     """An RGBA8 colour buffer and a depth buffer, (height, width) with row 0
     at the bottom.  ``color`` holds what the RGBA8 buffer stores, as floats
@@ -104,7 +103,7 @@ def _to_dtype(value, dtype):
     return value.astype(dtype) if value.dtype.kind == "f" else value
 
 
-@dataclass
+@record
 class LinkedProgram:
     """Both stages of a program with its uniform storage (one value per name)."""
 

@@ -24,9 +24,9 @@ is emitted whole, with ``covered`` false for its helper pixels.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
+
+from ..records import record
 
 #: The six view-volume planes as (coefficients on (x, y, z, w)).
 VIEW_VOLUME = np.array([[1, 0, 0, 1], [-1, 0, 0, 1], [0, 1, 0, 1],
@@ -56,7 +56,7 @@ def clip_polygon(vertices: np.ndarray, distances: np.ndarray) -> np.ndarray:
     return np.array([v for v, _ in polygon])
 
 
-@dataclass
+@record
 class Viewport:
     x: int
     y: int
@@ -90,7 +90,7 @@ def signed_area(window: np.ndarray) -> float:
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
-@dataclass
+@record
 class Fragments:
     """The fragments of one triangle, in quad order."""
 
@@ -189,7 +189,7 @@ def signed_areas(window: np.ndarray) -> np.ndarray:
     return total
 
 
-@dataclass
+@record
 class Triangles:
     """Window-space triangles set up for rasterization: counter-clockwise
     corner order ``p`` and what maps it back to the caller's order."""

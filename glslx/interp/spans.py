@@ -22,10 +22,9 @@ route produced it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from ..records import record
 from .raster import Triangles
 
 
@@ -39,7 +38,7 @@ def _ranges(starts: np.ndarray, counts: np.ndarray):
     return owner, value
 
 
-@dataclass
+@record
 class Spans:
     """The covered pixel runs of a draw's triangles, one per (triangle, row),
     triangle-major and bottom-up, only the non-empty ones."""
@@ -160,7 +159,7 @@ def _chunk_spans(tris: Triangles, idx, xmin, xmax, first_row, rows_of):
     return row_tri[keep], row_y[keep], x0[keep].astype(np.int64), count[keep].astype(np.int64)
 
 
-@dataclass
+@record
 class Planes:
     """Affine functions of the pixel position per triangle, component-major:
     ``value = (at_origin + per_row * dy) + per_column * dx`` at the pixel

@@ -26,14 +26,14 @@ faces of those for a cube map.  Sampling follows:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
+
+from ..records import field, record
 
 NEAREST, LINEAR = "nearest", "linear"
 
 
-@dataclass
+@record
 class Texture:
     """One texture object with its sampling state."""
 

@@ -21,9 +21,9 @@ gl_LightSource[i].ambient`` (and diffuse, specular); the scene colour is
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
+
+from ..records import field, record
 
 MAX_LIGHTS = 8
 MAX_TEXTURE_COORDS = 8
@@ -67,7 +67,7 @@ def frustum_matrix(l, r, b, t, n, f) -> np.ndarray:
     return m
 
 
-@dataclass
+@record
 class FixedFunctionState:
     modelview: np.ndarray = field(default_factory=lambda: np.eye(4))
     projection: np.ndarray = field(default_factory=lambda: np.eye(4))

@@ -11,10 +11,10 @@ parentheses and commas (``probe rect rgb (0, 0, 10, 10) (1, 0, 0)``).
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..records import field, record
 from ..render.uniforms import uniform_path  # noqa: F401 (re-exported: the `uniform` command names)
 
 # hexadecimal first: else "0x12" reads as the numbers 0 and 12
@@ -48,7 +48,7 @@ RUNS_EXTENSIONS = frozenset({"GL_ARB_texture_rectangle", "GL_ARB_shader_texture_
 ES_100 = 100
 
 
-@dataclass
+@record
 class Requirements:
     skip_reason: str | None = None
     glsl_version: int = 110
@@ -112,7 +112,7 @@ def parse_requirements(lines: list[str]) -> Requirements:
     return req
 
 
-@dataclass
+@record
 class VertexData:
     """A ``[vertex data]`` table: attribute name -> (rows, components) array."""
 

@@ -21,12 +21,12 @@ test without a fragment shader the fixed-function colour pass-through.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..piglit import ShaderTest, read_shader_test
+from ..records import record
 from . import commands as C
 
 PASS, FAIL, SKIP = "pass", "fail", "skip"
@@ -54,7 +54,7 @@ void main()
 FIXED_FUNCTION_FRAGMENT = "void main() { gl_FragColor = gl_Color; }\n"
 
 
-@dataclass
+@record
 class Outcome:
     result: str
     reason: str = ""
@@ -139,7 +139,7 @@ def run_shader_test(path: Path, float_dtype=np.float32, options=None) -> Outcome
     return outcome
 
 
-@dataclass
+@record
 class LoadedTest:
     """A ``.shader_test`` read for running: its sections, its ``[require]``
     and the command lines of ``[test]`` (comments and blank lines dropped)."""

@@ -27,17 +27,21 @@ Numbers are in 0..255 units (one step of an 8-bit channel):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
+
+from ..records import record
 
 CHANNELS = ("R", "G", "B", "A")
 
 
-@dataclass(frozen=True)
+#: The share of pixels allowed over the threshold when ``--tolerance`` names none.
+DEFAULT_SHARE = 0.005
+
+
+@record(frozen=True)
 class Tolerance:
     threshold: int = 3
-    max_share: float = 0.005
+    max_share: float = DEFAULT_SHARE
 
     @staticmethod
     def parse(text: str) -> "Tolerance":
@@ -46,7 +50,7 @@ class Tolerance:
         head, _, tail = text.partition(",")
         try:
             threshold = int(head)
-            share = Tolerance.max_share
+            share = DEFAULT_SHARE
             if tail:
                 share = float(tail.rstrip("%")) / (100 if tail.endswith("%") else 1)
         except ValueError:
@@ -59,7 +63,7 @@ class Tolerance:
         return f"{self.threshold}/255 per channel on all but {self.max_share:.2%} of the pixels"
 
 
-@dataclass
+@record
 class Comparison:
     max_abs: tuple
     mean_abs: tuple

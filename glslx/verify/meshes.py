@@ -20,13 +20,14 @@ the side the normals point to (OpenGL's default front face, §2.14.1).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from ..records import record
 
-@dataclass
+
+@record
 class Mesh:
     name: str
     positions: np.ndarray  # (n, 3)

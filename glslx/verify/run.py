@@ -15,11 +15,11 @@ from __future__ import annotations
 
 import sys
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ..records import field, record
 from .compare import Comparison, Tolerance, compare
 from .engine import bind
 from .scene import Scene
@@ -27,7 +27,7 @@ from .scene import Scene
 PASS, FAIL, INCONCLUSIVE = "pass", "fail", "inconclusive"
 
 
-@dataclass
+@record
 class VerifyResult:
     passed: bool
     comparison: Comparison | None

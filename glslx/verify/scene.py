@@ -61,11 +61,11 @@ from __future__ import annotations
 
 import math
 import sys
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ..records import field, record
 from . import meshes
 from .engine import KINDS, STREAMS
 from .errors import SceneError
@@ -73,7 +73,7 @@ from .errors import SceneError
 LECTURE_LIGHT = (-1.0, 2.0, 3.0)
 
 
-@dataclass
+@record
 class Camera:
     eye: tuple = (0.0, 0.0, 6.0)
     center: tuple = (0.0, 0.0, 0.0)
@@ -106,7 +106,7 @@ class Camera:
         return m
 
 
-@dataclass
+@record
 class Light:
     position: tuple = LECTURE_LIGHT + (1.0,)
     ambient: tuple = (0.0, 0.0, 0.0, 1.0)
@@ -114,7 +114,7 @@ class Light:
     specular: tuple = (1.0, 1.0, 1.0, 1.0)
 
 
-@dataclass
+@record
 class Material:
     color: tuple = (1.0, 1.0, 1.0, 1.0)
     ambient: tuple = (0.2, 0.2, 0.2, 1.0)
@@ -123,21 +123,21 @@ class Material:
     shininess: float = 0.0
 
 
-@dataclass
+@record
 class SceneObject:
     mesh: meshes.Mesh
     model: np.ndarray = field(default_factory=lambda: np.eye(4))
     color: tuple | None = None
 
 
-@dataclass
+@record
 class TextureSpec:
     unit: int
     image: np.ndarray  # (h, w, 4) floats, row 0 at the bottom
     filter: str = "linear"
 
 
-@dataclass
+@record
 class Scene:
     objects: list
     width: int = 512

@@ -22,10 +22,9 @@ and each set is printed.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
+from ..records import field, record
 from ..types import ArrayType, MatrixType, SamplerType, ScalarKind, StructType, VectorType
 from .scene import Scene, TextureSpec
 
@@ -33,7 +32,7 @@ from .scene import Scene, TextureSpec
 DEFAULT_SETS = 3
 
 
-@dataclass
+@record
 class UniformSet:
     """One set of generated values: ``uniforms`` (name -> numbers, the
     scene's ``[uniforms]`` form) and ``textures`` to add to the scene."""
@@ -57,7 +56,7 @@ class UniformSet:
 
     def apply(self, scene: Scene) -> Scene:
         """A copy of ``scene`` with these values added (the scene's own win)."""
-        from dataclasses import replace
+        from ..records import replace
 
         return replace(scene, uniforms={**self.uniforms, **scene.uniforms}, textures=list(scene.textures) + self.textures)
 

@@ -158,7 +158,7 @@ class Cache:
                                ("CACHEDIR.TAG", _TAG)):
                 path = os.path.join(self.root, name)
                 if not os.path.exists(path):
-                    _write_atomically(path, text.encode())
+                    write_bytes_atomically(path, text.encode())
         except OSError:
             return False
         self._ready = True
@@ -193,14 +193,16 @@ class Cache:
         try:
             data = _MAGIC + pickle.dumps({"key": key, "value": value, "depends": sorted(set(depends), key=str)},
                                          protocol=pickle.HIGHEST_PROTOCOL)
-            _write_atomically(self._path(key), data)
+            write_bytes_atomically(self._path(key), data)
         except (OSError, pickle.PicklingError, RecursionError, TypeError):
             pass  # a cache that cannot be written costs time, never results
 
 
-def _write_atomically(path: str, data: bytes) -> None:
+def write_bytes_atomically(path: str, data: bytes) -> None:
     """Write ``data`` to a new file beside ``path`` and rename it over
-    ``path``: a reader sees the old entry or the new one, never a part."""
+    ``path``: a reader sees the old content or the new one, never a part
+    (the results cache, the generated methods' byte code and the start-up
+    bundle are written so).  Raises :class:`OSError` when it cannot."""
     temporary = f"{path}.tmp-{os.getpid()}-{os.urandom(4).hex()}"
     descriptor = os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)  # the umask applies
     try:

@@ -80,16 +80,12 @@ def _read(path: str, text: str):
 
 
 def _write(path: str, text: str, code) -> None:
-    temporary = f"{path}.{os.getpid()}.tmp"
+    from .cache import write_bytes_atomically  # only the first run after an install writes
+
+    data = marshal.dumps((text, code))
     try:
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        data = marshal.dumps((text, code))
-        with open(temporary, "wb") as handle:
-            handle.write(data)
-        os.replace(temporary, path)
-        SEEN[path] = data
+        write_bytes_atomically(path, data)
     except OSError:
-        try:
-            os.unlink(temporary)
-        except OSError:
-            pass
+        return
+    SEEN[path] = data

@@ -40,6 +40,7 @@ import sys
 # would import contextlib, which the check path otherwise never needs).
 from importlib._bootstrap_external import MAGIC_NUMBER, cache_from_source, spec_from_file_location
 from importlib.machinery import SourceFileLoader
+from stat import S_ISREG
 
 _PACKAGE = os.path.dirname(os.path.abspath(__file__))
 #: Bumped when the layout of the file changes: the length of the index
@@ -64,20 +65,17 @@ class _Loader(SourceFileLoader):
     """Python's loader of a source module, whose byte code comes from the
     bundle while the source is the one it was compiled from."""
 
-    def __init__(self, fullname: str, path: str, entry: tuple, finder: BundleFinder):
+    def __init__(self, fullname: str, path: str, entry: tuple, finder: BundleFinder, fresh: bool):
         super().__init__(fullname, path)
         self._entry = entry
         self._finder = finder
+        #: whether the source has the size and modification time the entry was compiled from
+        self._fresh = fresh
 
     def get_code(self, fullname):
-        _, _, mtime_ns, size, data = self._entry
-        try:
-            stat = os.stat(self.path)
-        except OSError:
-            stat = None
-        if stat is not None and (stat.st_mtime_ns, stat.st_size) == (mtime_ns, size):
+        if self._fresh:
             try:
-                code = marshal.loads(data)
+                code = marshal.loads(self._entry[4])
             except (EOFError, ValueError, TypeError):
                 code = None
             if code is not None:
@@ -102,10 +100,15 @@ class BundleFinder:
         entry = self.entries.get(fullname)
         if entry is None:
             return None
-        origin, package = entry[0], entry[1]
-        if not os.path.isfile(origin):
+        origin, package, mtime_ns, size = entry[:4]
+        try:  # one stat a module: whether the source is there, and whether it changed
+            stat = os.stat(origin)
+        except OSError:
             return None
-        return spec_from_file_location(fullname, origin, loader=_Loader(fullname, origin, entry, self),
+        if not S_ISREG(stat.st_mode):
+            return None
+        fresh = (stat.st_mtime_ns, stat.st_size) == (mtime_ns, size)
+        return spec_from_file_location(fullname, origin, loader=_Loader(fullname, origin, entry, self, fresh),
                                        submodule_search_locations=[os.path.dirname(origin)] if package else None)
 
 
@@ -213,33 +216,26 @@ def save(finder: BundleFinder | None) -> bool:
                 entries.pop(name, None)
             else:
                 entries[name] = entry
-    temporary = f"{path}.{os.getpid()}.tmp"
+    # The generated methods' entries used now, and those of other runs that
+    # are still on disk (each is checked against its text when used).
+    generated = {entry_path: data for entry_path, data in finder.generated.items() if os.path.exists(entry_path)}
+    generated.update(codecache.SEEN)
+    index, generated_index, parts, offset = {}, {}, [], 0
+    for name, (origin, package, mtime_ns, size, data) in entries.items():
+        index[name] = (origin, package, mtime_ns, size, offset, len(data))
+        parts.append(data)
+        offset += len(data)
+    for entry_path, data in generated.items():
+        generated_index[entry_path] = (offset, len(data))
+        parts.append(data)
+        offset += len(data)
+    header = marshal.dumps((MAGIC_NUMBER, _FORMAT, index, generated_index))
+    from .cache import write_bytes_atomically
+
     try:
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        # The generated methods' entries used now, and those of other runs
-        # that are still on disk (each is checked against its text when used).
-        generated = {path: data for path, data in finder.generated.items() if os.path.exists(path)}
-        generated.update(codecache.SEEN)
-        index, generated_index, parts, offset = {}, {}, [], 0
-        for name, (origin, package, mtime_ns, size, data) in entries.items():
-            index[name] = (origin, package, mtime_ns, size, offset, len(data))
-            parts.append(data)
-            offset += len(data)
-        for entry_path, data in generated.items():
-            generated_index[entry_path] = (offset, len(data))
-            parts.append(data)
-            offset += len(data)
-        header = marshal.dumps((MAGIC_NUMBER, _FORMAT, index, generated_index))
-        with open(temporary, "wb") as handle:
-            handle.write(len(header).to_bytes(8, "little") + header)
-            for data in parts:
-                handle.write(data)
-        os.replace(temporary, path)
+        write_bytes_atomically(path, b"".join([len(header).to_bytes(8, "little"), header, *parts]))
     except OSError:
-        try:
-            os.unlink(temporary)
-        except OSError:
-            pass
         return False
     return True
 

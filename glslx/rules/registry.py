@@ -57,7 +57,6 @@ RESERVED: dict[str, str] = {
     "W006": "unused-uniform",
 }
 
-
 # Codes that belong to other parts of glslx; a rule must not take them.
 _FOREIGN_RANGES = (("W090", "W099"),)
 
@@ -104,7 +103,6 @@ class Rule:
         for heading, body in self.sections.items():
             lines += [f"## {heading}", body, ""]
         return "\n".join(lines).rstrip() + "\n"
-
 
     def selection_note(self) -> str:
         """Whether the rule is in the default selection, and how to turn an opt-in rule on."""

@@ -94,6 +94,14 @@ POSITION_W_UNKNOWN = "position-w-unknown"
 #: The product was with a matrix that is not the model-view (projection,
 #: texture matrix, a user matrix): a clip-space or projective coordinate.
 PROJECTIVE = "projective"
+#: The product was with a built-in projection (``gl_ProjectionMatrix``,
+#: ``gl_ModelViewProjectionMatrix``, a texture matrix, their variants), or the
+#: value is ``gl_Position`` or ``ftransform()``: a clip-space (or projective)
+#: coordinate for certain.  A user ``uniform mat4`` may be a projection too,
+#: but glslx cannot tell: a product with one is :data:`PROJECTIVE` only.
+CLIP_SPACE = "clip-space"
+#: A built-in matrix of :data:`CLIP_SPACE` products (a fact of the matrix, not carried).
+CLIP_MATRIX = "clip-matrix"
 #: ``p.xyz`` (or ``vec3(p)``) of a homogeneous point, not yet divided by ``p.w``.
 POSITION_XYZ = "position-xyz"
 #: ``p.w`` of a homogeneous point.
@@ -154,7 +162,9 @@ MEMBER = "member"  # (MEMBER, symbol, path): a key of the facts written to one s
 FIELDS = "fields"
 
 _CARRIED_TAGS = (INPUT, XYZ, LAMBERT)
-_NOT_A_POINT = _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
+#: The facts of a product with a matrix that need not be affine.
+_PROJECTIVE_FACTS = frozenset({PROJECTIVE, CLIP_SPACE})
+_NOT_A_POINT = _POSITIONS | {POSITION_W_UNKNOWN} | _PROJECTIVE_FACTS
 
 #: The built-in model-view family as (inverted, transposed); the normal
 #: matrix is the inverse transpose of its upper-left 3x3.
@@ -189,11 +199,13 @@ def _builtin_facts(name: str, stage: str) -> Facts:
     if name == "gl_Normal":
         return frozenset({NORMAL})
     if name == "gl_Position" and stage == "vertex":
-        return frozenset({POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, PROJECTIVE})
+        return frozenset({POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, PROJECTIVE, CLIP_SPACE})
     if name == "gl_LightSource":
         return frozenset({LIGHT_SOURCE})
     if name in _MATRIX_STATE:
         return frozenset({(MATRIX, *_MATRIX_STATE[name])})
+    if name in _PROJECTIVE_MATRICES:
+        return frozenset({CLIP_MATRIX})
     return frozenset()
 
 

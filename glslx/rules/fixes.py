@@ -27,9 +27,24 @@ def _parents(ctx: RuleContext) -> dict:
     return cached[1]
 
 
-def _operand(ctx: RuleContext, node) -> str:
+def operand_text(ctx: RuleContext, node) -> str:
+    """The text of ``node`` as an operand of ``*``, ``/`` or ``.``: bracketed
+    unless it is a primary expression or its text is bracketed already (the
+    span of ``(a * b)`` holds its brackets)."""
     text = ctx.source.slice(node.span)
-    return text if isinstance(node, _PRIMARY) else f"({text})"
+    return text if isinstance(node, _PRIMARY) or is_bracketed(text) else f"({text})"
+
+
+def is_bracketed(text: str) -> bool:
+    """Whether ``text`` is one bracketed expression: ``(a * b)``, not ``(a) * (b)``."""
+    if not (text.startswith("(") and text.endswith(")")):
+        return False
+    depth = 0
+    for position, char in enumerate(text):
+        depth += (char == "(") - (char == ")")
+        if depth == 0:
+            return position == len(text) - 1
+    return False
 
 
 def _in_lambert_only(ctx: RuleContext, operand) -> bool:
@@ -71,7 +86,7 @@ def divide_by_w(ctx: RuleContext, node, base) -> Fix | None:
         return None
     if isinstance(parent, (ast.UnaryOp, ast.PostfixOp)) and parent.op in ("++", "--"):
         return None
-    text = f"{ctx.source.slice(node.span)} / {_operand(ctx, base)}.w"
+    text = f"{ctx.source.slice(node.span)} / {operand_text(ctx, base)}.w"
     if needs_brackets(node, _parents(ctx)):
         text = f"({text})"
     make = safe if isinstance(base, ast.Identifier) else unsafe
@@ -94,11 +109,11 @@ def normal_matrix(ctx: RuleContext, product, states) -> Fix | None:
     types = ctx.analysis.types if ctx.analysis is not None else {}
     operand_type = str(types.get(operand, ""))
     if operand_type == "vec3":
-        text = f"gl_NormalMatrix * {_operand(ctx, operand)}"
+        text = f"gl_NormalMatrix * {operand_text(ctx, operand)}"
     elif (operand_type == "vec4" and isinstance(operand, ast.Constructor) and len(operand.arguments) == 2
           and str(types.get(operand.arguments[0], "")) == "vec3" and _is_zero(ctx, operand.arguments[1])):
         inner, w = operand.arguments
-        text = f"vec4(gl_NormalMatrix * {_operand(ctx, inner)}, {ctx.source.slice(w.span)})"
+        text = f"vec4(gl_NormalMatrix * {operand_text(ctx, inner)}, {ctx.source.slice(w.span)})"
     else:
         return None
     if needs_brackets(node, _parents(ctx)) and text.startswith("gl_NormalMatrix"):

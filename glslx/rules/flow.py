@@ -11,7 +11,7 @@ import weakref
 from ..ast import nodes as ast
 from ..collector import paused_collector
 from ..semantic.analysis import Analysis, Symbol
-from .dataflow import NORMAL, POSITION_DIVIDED, POSITION_HOMOGENEOUS, PROJECTIVE, Facts, Flow
+from .dataflow import CLIP_SPACE, NORMAL, POSITION_DIVIDED, POSITION_HOMOGENEOUS, PROJECTIVE, Facts, Flow
 from .flow_eval import Evaluator
 
 __all__ = ["flow_of"]
@@ -67,5 +67,5 @@ def _seeds_from(flow: Flow, analysis: Analysis) -> dict[Symbol, Facts]:
             seeds[symbol] = frozenset(role)
     for symbol in flow.clip_space_inputs:
         # Sent in clip coordinates (normally with w = 1): not a point in space to pass on.
-        seeds[symbol] = seeds.get(symbol, frozenset()) | {PROJECTIVE}
+        seeds[symbol] = seeds.get(symbol, frozenset()) | {PROJECTIVE, CLIP_SPACE}
     return seeds

@@ -16,7 +16,10 @@ from .dataflow import (
     _EMPTY,
     _LENGTHS,
     _POSITIONS,
+    _PROJECTIVE_FACTS,
     _ROLE_FACTS,
+    CLIP_MATRIX,
+    CLIP_SPACE,
     DIRECT,
     FIELDS,
     INTERPOLATED,
@@ -86,7 +89,7 @@ class OperatorFacts:
             facts |= base
         if POSITION_HOMOGENEOUS in base and size == 4:
             if count >= 2 and not set(components) & set("wqa"):
-                facts |= {POSITION_XYZ, (XYZ, node)} | (base & {PROJECTIVE})
+                facts |= {POSITION_XYZ, (XYZ, node)} | (base & _PROJECTIVE_FACTS)
                 if POSITION_W_UNKNOWN in base:
                     record.position_swizzles[node] = record.position_swizzles.get(node, frozenset()) | base
             elif components in ("w", "a", "q"):
@@ -117,6 +120,8 @@ class OperatorFacts:
             if left_type.is_vector and right_type.is_matrix:
                 return self.product(node, right, left, right_type, vector_first=True, record=record)
             if left_type.is_matrix or right_type.is_matrix:
+                if CLIP_MATRIX in left or CLIP_MATRIX in right:  # a product with a projection projects
+                    return tags | {CLIP_MATRIX}
                 return tags
             if POSITION_W_RECIPROCAL in left | right and POSITION_XYZ in left | right:
                 return self.divide_position(left | right, tags, record)
@@ -193,11 +198,13 @@ class OperatorFacts:
         if LIGHT_DIRECTION in vector:
             facts.add(LIGHT_DIRECTION)
         if POSITION_HOMOGENEOUS in vector and matrix_type.cols == 4 and NORMAL not in vector:
-            facts |= {POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN} | (vector & {PROJECTIVE})
+            facts |= {POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN} | (vector & _PROJECTIVE_FACTS)
             if states:
                 facts.add(TRANSFORMED_BY_MODELVIEW)
             else:
                 facts.add(PROJECTIVE)
+                if CLIP_MATRIX in matrix:
+                    facts.add(CLIP_SPACE)
         return frozenset(facts)
 
     def is_role_input(self, symbol: Symbol) -> bool:
@@ -236,7 +243,7 @@ class OperatorFacts:
                 # normalize(p.xyz) is the direction from the eye (the origin of
                 # eye space) to the point: dividing by w > 0 would not change it.
                 record.as_direction |= _xyz_of(args[0])
-            return (args[0] - _POSITIONS - {LENGTH, POSITION_W_UNKNOWN, PROJECTIVE}) | {NORMALIZED}
+            return (args[0] - _POSITIONS - _PROJECTIVE_FACTS - {LENGTH, POSITION_W_UNKNOWN}) | {NORMALIZED}
         if name == "faceforward" and args:
             return args[0]
         if name in ("dot", "length", "distance"):
@@ -252,7 +259,7 @@ class OperatorFacts:
         if name == "inversesqrt" and args and SQUARED_LENGTH in args[0]:
             return tags | {INVERSE_LENGTH}
         if name == "ftransform":
-            return frozenset({POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, PROJECTIVE, THROUGH_MATRIX})
+            return frozenset({POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, PROJECTIVE, CLIP_SPACE, THROUGH_MATRIX})
         if name in ("inverse", "transpose") and args:
             flip = (lambda inv, tr: (not inv, tr)) if name == "inverse" else (lambda inv, tr: (inv, not tr))
             return carried(args[0]) | {(MATRIX, *flip(inv, tr)) for inv, tr in matrix_states(args[0])}
@@ -322,7 +329,7 @@ class OperatorFacts:
 #: What a sum, difference or product no longer is: unit length, a ``.w`` or
 #: its reciprocal, a length.
 _NOT_KEPT_BY_ARITHMETIC = frozenset({NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL}) | _LENGTHS
-_NOT_KEPT_WITH_A_SCALAR = _NOT_KEPT_BY_ARITHMETIC | _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
+_NOT_KEPT_WITH_A_SCALAR = _NOT_KEPT_BY_ARITHMETIC | _POSITIONS | {POSITION_W_UNKNOWN} | _PROJECTIVE_FACTS
 
 
 def _arithmetic(left: Facts, right: Facts, left_type, right_type) -> Facts:
@@ -351,7 +358,7 @@ def _scalar_positions(left_type, right_type) -> frozenset:
     """Position facts lost in arithmetic with a scalar: ``(gl_Vertex + 1.0) / 2.0``
     is a texture coordinate or a colour made from a point, not a point."""
     if left_type.is_scalar or right_type.is_scalar:
-        return _POSITIONS | {POSITION_W_UNKNOWN, PROJECTIVE}
+        return _POSITIONS | {POSITION_W_UNKNOWN} | _PROJECTIVE_FACTS
     return frozenset()
 
 

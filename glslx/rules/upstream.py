@@ -32,6 +32,7 @@ from __future__ import annotations
 from ..diagnostics import Label
 from ..records import field, record
 from .dataflow import (
+    CLIP_SPACE,
     INPUT,
     LIGHT_DIRECTION,
     NORMAL,
@@ -57,7 +58,7 @@ if TYPE_CHECKING:
 #: stay there; unit length does not survive interpolation.
 PASSED = frozenset({
     NORMAL, LIGHT_DIRECTION, TRANSFORMED_BY_MODELVIEW, TRANSFORMED_BY_NORMAL_MATRIX, POSITION_HOMOGENEOUS,
-    POSITION_W_UNKNOWN, POSITION_XYZ, POSITION_DIVIDED, PROJECTIVE, THROUGH_MATRIX,
+    POSITION_W_UNKNOWN, POSITION_XYZ, POSITION_DIVIDED, PROJECTIVE, CLIP_SPACE, THROUGH_MATRIX,
 })
 
 _STAGE_BEFORE = {"fragment": ("geometry", "vertex"), "geometry": ("vertex",)}

@@ -11,6 +11,12 @@ Dropping `w` is only right while every matrix is affine; a projection (or an
 application that sends a model-view with a perspective part) makes `w != 1`
 and the point lands somewhere else.
 
+The message says *clip-space* where the matrix is a built-in projection
+(`gl_ProjectionMatrix`, `gl_ModelViewProjectionMatrix`, a texture matrix, or
+a product with one), or the value is `gl_Position` or `ftransform()`; a user
+`uniform mat4` gives *a homogeneous position*, since glslx cannot tell a
+model matrix (affine, w stays 1) from a projection.
+
 Only products with a matrix are flagged: `gl_Vertex.xyz` is left alone, since
 vertex positions are normally sent with `w = 1`.  A division anywhere counts,
 also through a local (`vec3 q = p.xyz; q /= p.w;`) or a reciprocal
@@ -50,7 +56,7 @@ from __future__ import annotations
 from ...ast.nodes import Identifier
 from .. import fixes
 from ..context import RuleContext
-from ..dataflow import POSITION_HOMOGENEOUS, POSITION_XYZ, PROJECTIVE, XYZ
+from ..dataflow import CLIP_SPACE, POSITION_HOMOGENEOUS, POSITION_XYZ, XYZ
 from ..upstream import upstream_of
 from ._common import once, shader_flow, text_of
 
@@ -68,8 +74,9 @@ def check(ctx: RuleContext) -> None:
         if node in flow.divided or (node in flow.as_direction and node not in as_point):
             continue
         base = node.base if hasattr(node, "base") else node.arguments[0]
-        w = f"{text_of(ctx, base)}.w" if isinstance(base, Identifier) else f"({text_of(ctx, base)}).w"
-        kind = "a clip-space position" if PROJECTIVE in flow.position_swizzles[node] else "a homogeneous position"
+        shown = text_of(ctx, base)
+        w = f"{shown}.w" if isinstance(base, Identifier) or fixes.is_bracketed(shown) else f"({shown}).w"
+        kind = "a clip-space position" if CLIP_SPACE in flow.position_swizzles[node] else "a homogeneous position"
         ctx.report(
             node.span,
             f"`{text_of(ctx, node)}` drops the w of {kind}: divide by `{w}`",

@@ -120,3 +120,36 @@ def test_a_version_line_the_source_lacked_goes_above_its_extension_lines(target,
     extension = next(i for i, line in enumerate(lines) if line.startswith("#extension"))
     declared = next(i for i, line in enumerate(lines) if "glx_FragColor;" in line)
     assert version < extension < declared
+
+
+@pytest.mark.parametrize("target", ["330 core", "300 es"])
+def test_tests_of_a_core_extension_macro_keep_the_branch_the_source_compiled(target, tmp_path):
+    """GLSL ES 1.00 §3.4: a supported extension's name "is defined as a
+    macro"; once the directive is dropped (the functionality is core in the
+    target) no compiler promises the macro, so ``#ifdef
+    GL_OES_standard_derivatives`` would switch to the fallback branch: the
+    tests are written as the source evaluated them."""
+    source = (ES + "#ifdef GL_OES_standard_derivatives\n#extension GL_OES_standard_derivatives : enable\n#endif\n"
+              "varying float d;\nvoid main() {\n#if defined(GL_OES_standard_derivatives) && GL_EXT_frag_depth\n"
+              "    float w = fwidth(d);\n#elif !defined GL_OES_standard_derivatives\n    float w = 0.5;\n#else\n"
+              "    float w = 0.01;\n#endif\n#ifndef GL_OES_standard_derivatives\n    w = 1.0;\n#endif\n"
+              "    gl_FragColor = vec4(w);\n}\n")
+    result = translate([("a.frag", source, "fragment")], target, synthesize=False)
+    assert result.ok, [f"{d.code} {d.message}" for d in result.diagnostics]
+    text = result.sources["a.frag"]
+    assert "GL_OES_standard_derivatives" not in text and "GL_EXT_frag_depth" not in text, text
+    assert "#if 1\n#endif" in text and "#if 1 && 1\n" in text and "#elif !1\n" in text and "#if 0\n    w = 1.0;" in text
+    validator = shutil.which("glslangValidator")
+    if validator:
+        path = tmp_path / "a.frag"
+        path.write_text(text)
+        done = subprocess.run([validator, str(path)], capture_output=True, text=True)
+        assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_a_desktop_source_saw_no_es_extension_macro():
+    source = ("#version 110\n#ifdef GL_OES_standard_derivatives\nthis is skipped on the desktop\n#endif\n"
+              "void main() { gl_FragColor = vec4(1.0); }\n")
+    result = translate([("a.frag", source, "fragment")], "300 es", synthesize=False)
+    assert result.ok, [f"{d.code} {d.message}" for d in result.diagnostics]
+    assert "#if 0\nthis is skipped" in result.sources["a.frag"]

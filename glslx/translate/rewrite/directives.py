@@ -11,6 +11,12 @@
   GLSL, so a translation between them would switch ``#ifdef GL_ES``
   branches; the test is written as the source evaluated it (``#ifdef
   GL_ES`` -> ``#if 0`` for a desktop source, ``defined(GL_ES)`` -> ``0``).
+  The same for the macro of an extension that is core in the target: "each
+  extension ... the extension name is defined as a macro" where it is
+  supported, but once the functionality is core a compiler need not define
+  it (ES 3.00 has ``fwidth`` without ``GL_OES_standard_derivatives``), so
+  ``#ifdef GL_OES_standard_derivatives`` in an ES 1.00 source becomes
+  ``#if 1`` and keeps the derivative branch.
 * A number glslang's scanner rejects in a directive or a skipped group:
   an integer literal beyond 32 bits ("numeric literal too big"), ``0x``
   without a digit, an octal literal with an 8 or 9, an exponent without a
@@ -51,8 +57,10 @@ from __future__ import annotations
 import re
 
 from ...source import Span, lone_carriage_returns_as_newlines
+from ...syntax.pp_extensions import KNOWN_EXTENSIONS, is_supported
 from ..context import ProgramContext, StageContext
 from ..edits import insertion
+from .extensions import is_core
 from .version import leading_comments_end
 
 # GLSL 1.10 §3.1: lines "are terminated by carriage-return or line-feed";
@@ -180,6 +188,22 @@ def _tokens(text: str, start: int, end: int, comments, continuations):
     return out
 
 
+def _macros_as_the_source_saw_them(stage: StageContext, program: ProgramContext) -> dict[str, str]:
+    """The predefined macros whose definition the target may not share, as
+    the value (``"1"`` defined, ``"0"`` not) each had in the source: ``GL_ES``
+    between desktop and ES, and the macro of each extension glslx knows that
+    is core in the target (its ``#extension`` line is dropped, and a compiler
+    of the target need not define it: ES 3.00 has derivatives without
+    GL_OES_standard_derivatives)."""
+    fixed = {}
+    if stage.language.DEFINES_GL_ES != program.target.DEFINES_GL_ES:
+        fixed["GL_ES"] = "1" if stage.language.DEFINES_GL_ES else "0"
+    for name in KNOWN_EXTENSIONS:
+        if is_core(name, program.target):
+            fixed[name] = "1" if is_supported(name, stage.source_version) else "0"
+    return fixed
+
+
 def directives(stage: StageContext, program: ProgramContext) -> None:
     text = stage.text
     # a lone carriage return ends a line (same length: the offsets hold)
@@ -189,8 +213,7 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
     for offset in odd_spaces:
         stage.replace(Span(offset, offset + 1), " ")
     source_number = str(stage.source_version.number)
-    source_es = "1" if stage.language.DEFINES_GL_ES else "0"
-    gl_es_changes = stage.language.DEFINES_GL_ES != program.target.DEFINES_GL_ES
+    fixed = _macros_as_the_source_saw_them(stage, program)
     _neutralise_numbers(stage, text, sorted(lines + list(stage.pp.skipped)), comments)
     for start, end in lines:
         toks = _tokens(text, start, end, comments, continuations)
@@ -202,19 +225,20 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
             for k, (offset, word) in enumerate(rest):
                 if word == "__VERSION__":
                     stage.replace(Span(offset, offset + len(word)), source_number)
-                elif word == "GL_ES" and gl_es_changes:
-                    # `defined(GL_ES)`, `defined GL_ES` or a bare GL_ES
+                elif word in fixed:
+                    # `defined(NAME)`, `defined NAME` or a bare NAME
                     start, end = offset, offset + len(word)
                     if k >= 1 and rest[k - 1][1] == "defined":
                         start = rest[k - 1][0]
                     elif k >= 2 and rest[k - 1][1] == "(" and rest[k - 2][1] == "defined" \
                             and k + 1 < len(rest) and rest[k + 1][1] == ")":
                         start, end = rest[k - 2][0], rest[k + 1][0] + 1
-                    stage.replace(Span(start, end), source_es)
-        elif keyword in ("ifdef", "ifndef") and gl_es_changes and len(toks) > 2 and toks[2][1] == "GL_ES":
-            defined = source_es == "1"
+                    stage.replace(Span(start, end), fixed[word])
+        elif keyword in ("ifdef", "ifndef") and len(toks) > 2 and toks[2][1] in fixed:
+            name = toks[2][1]
+            defined = fixed[name] == "1"
             active = defined if keyword == "ifdef" else not defined
-            stage.replace(Span(toks[1][0], toks[2][0] + len("GL_ES")), f"if {int(active)}")
+            stage.replace(Span(toks[1][0], toks[2][0] + len(name)), f"if {int(active)}")
         if keyword == "pragma" and len(toks) > 2 and toks[2][1] in ("optimize", "debug") and not (
                 len(toks) == 6 and toks[3][1] == "(" and toks[5][1] == ")" and (toks[4][1][0].isalpha() or toks[4][1][0] == "_")):
             stage.edits.append(insertion(toks[0][0], "// "))

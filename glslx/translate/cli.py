@@ -39,9 +39,17 @@ import sys
 
 from ..diagnostics import render_concise
 from ..fileio import FileChanged, write_files
-from .target import TARGET_NAMES
+from .target import TARGET_NAMES, canonical_target_name
 
 EXIT_CLEAN, EXIT_UNTRANSLATED, EXIT_USAGE = 0, 1, 2
+
+
+def target_name(text: str) -> str:
+    """``--target``'s value as a target's name (:func:`canonical_target_name`)."""
+    name = canonical_target_name(text)
+    if name is None:
+        raise argparse.ArgumentTypeError(f"unknown target {text!r}: use one of {', '.join(TARGET_NAMES)}")
+    return name
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -52,7 +60,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                         help="translate all the files given as one program (default: the grouping rule)")
     parser.add_argument("--stdin-filename", metavar="NAME",
                         help="file name (and so stage) of standard input (default: <stdin>.frag)")
-    parser.add_argument("--target", default="330 core", choices=TARGET_NAMES, help="target language (default: 330 core)")
+    parser.add_argument("--target", default="330 core", type=target_name, metavar="VER",
+                        help=f"target language: {', '.join(TARGET_NAMES)} (default: 330 core; "
+                             "also written 330, 330core, 300es)")
     where = parser.add_mutually_exclusive_group()
     where.add_argument("-o", "--output-dir", metavar="DIR", help="write the translation and interface.json to DIR")
     where.add_argument("--in-place", action="store_true", help="replace the input files (atomically)")

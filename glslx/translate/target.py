@@ -16,6 +16,7 @@ True
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 
 from ..builtins.functions import builtin_function_names
@@ -126,13 +127,11 @@ class Target:
 
     @staticmethod
     def named(name: str) -> "Target":
-        version = Version.parse(name)
-        if version.is_desktop and not version.profile:
-            version = Version(version.number, "core")
+        canonical = canonical_target_name(name)
         for cls in TARGETS:
-            if cls.VERSION == version:
+            if str(cls.VERSION) == canonical:
                 return cls()
-        raise ValueError(f"unknown target {name!r}; use one of {', '.join(c.VERSION.__str__() for c in TARGETS)}")
+        raise ValueError(f"unknown target {name!r}: use one of {', '.join(TARGET_NAMES)}")
 
 
 @lru_cache(maxsize=8)
@@ -227,3 +226,15 @@ def _source_language(version: Version) -> SourceLanguage:
 
 TARGETS = (Glsl330Core, Glsl410Core, Glsl450Core, Essl300)
 TARGET_NAMES = tuple(str(c.VERSION) for c in TARGETS)
+
+
+def canonical_target_name(text: str) -> str | None:
+    """A target's name as ``#version`` writes it, from the spellings users
+    type: ``330``, ``330core`` and ``330 core`` are 330 core, ``300es``,
+    ``300 ES`` and ``300 es`` are ES 3.00 (None: no target of glslx)."""
+    match = re.fullmatch(r"\s*([0-9]+)\s*(core|es)?\s*", text.lower())
+    if match is None:
+        return None
+    number, profile = match.groups()
+    name = f"{number} {profile or 'core'}"
+    return name if name in TARGET_NAMES else None

@@ -79,6 +79,24 @@ def test_bad_target_is_usage_error(program):
     assert exit_.value.code == 2
 
 
+@pytest.mark.parametrize("spelling, name", [("300es", "300 es"), ("300 ES", "300 es"), ("330", "330 core"),
+                                            ("410core", "410 core"), (" 450 core ", "450 core")])
+def test_target_is_read_as_version_lines_write_it_with_the_space_optional(program, tmp_path, spelling, name):
+    out_dir = tmp_path / "out"
+    code, _, _ = _run(str(program / "a.vert"), str(program / "a.frag"), "--target", spelling, "-o", str(out_dir))
+    assert code == 0
+    assert json.loads((out_dir / "interface.json").read_text())["target"] == name
+    assert f"#version {name}\n" in (out_dir / "a.frag").read_text()
+
+
+@pytest.mark.parametrize("spelling", ["300", "es300", "330 compatibility", "110"])
+def test_unknown_target_names_the_targets(program, spelling, capsys):
+    with pytest.raises(SystemExit) as exit_:
+        _run(str(program / "a.frag"), "--target", spelling)
+    assert exit_.value.code == 2
+    assert "use one of 330 core, 410 core, 450 core, 300 es" in capsys.readouterr().err
+
+
 SHADE = "vec4 shade() { return gl_Color * 0.5; }\n"
 MAIN = "vec4 shade();\nvoid main() { gl_FragColor = shade(); }\n"
 

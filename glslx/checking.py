@@ -152,10 +152,14 @@ def _check_single_file(path: str, data: bytes, stage: str, selection: FileSelect
     fronts = program.shaders
     per_build = []
     rules_ran = True
-    for front in fronts:
+    read_by: dict[str, set[str]] = {}
+    _note_uniforms_read([str(i) for i in range(len(fronts))], fronts, read_by,
+                        names=[str(i) for i in range(len(fronts))])
+    for index, front in enumerate(fronts):
         found, ran = _own_diagnostics(front, selection, (program,))
         rules_ran = rules_ran and ran
-        per_build.append(found)
+        # a uniform one stage declares and the other reads is active (the builds share the file's path)
+        per_build.append(_drop_uniforms_read_elsewhere(found, read_by.get(str(index), set())))
     linked = all(f.analysis is not None and not f.has_errors for f in fronts)
     link_found = list(program.link_diagnostics)
     per_build[0] = per_build[0] + link_found
@@ -313,13 +317,17 @@ def _same_finding(a: Diagnostic, b: Diagnostic) -> bool:
         b.code, b.message, b.span.start, b.span.end, id(b.source))
 
 
-def _note_uniforms_read(given: Sequence[str], shaders: Sequence, read_elsewhere: dict[str, set[str]]) -> None:
+def _note_uniforms_read(given: Sequence[str], shaders: Sequence, read_elsewhere: dict[str, set[str]],
+                        names: Sequence[str] | None = None) -> None:
     """For each given file of a program, the uniforms the program's other
     shaders read, in any of the programs it is linked in (a shared shader
-    declares what any of its partners needs)."""
+    declares what any of its partners needs).  ``names``: what ``given``
+    calls each shader, where not its path (the builds of a single-file
+    program share one)."""
     from .rules.lecture.unused_uniform import uniforms_read
 
-    reads = [(shader.source.path, uniforms_read(shader)) for shader in shaders]
+    keys = names if names is not None else [shader.source.path for shader in shaders]
+    reads = [(key, uniforms_read(shader)) for key, shader in zip(keys, shaders)]
     for path in given:
         here = set().union(*(names for other, names in reads if other != path))
         read_elsewhere.setdefault(path, set()).update(here)

@@ -430,6 +430,20 @@ def test_a_finding_of_one_build_names_it_and_shared_findings_are_reported_once(t
     assert "E009 `gl_FragCoord` is not available in vertex shaders [VERTEX]" in out
 
 
+def test_a_uniform_each_stage_declares_and_one_reads_is_used_in_a_single_file_program(tmp_path, capsys):
+    """GL 2.0 §2.15.3: a uniform is active when the program accesses it in
+    any stage; the libretro files declare the size uniforms in both
+    sections, and only the one neither section reads is flagged."""
+    text = ("#if defined(VERTEX)\nattribute vec4 VertexCoord;\nuniform vec2 TextureSize;\nuniform vec2 Unused;\n"
+            "void main() { gl_Position = VertexCoord; }\n#elif defined(FRAGMENT)\nuniform vec2 TextureSize;\n"
+            "uniform vec2 Unused;\nvoid main() { gl_FragColor = vec4(TextureSize, 0.0, 1.0); }\n#endif\n")
+    path = write(tmp_path, "sizes.glsl", text)
+    code, out, _ = run(["check", "--output-format", "concise", path], capsys)
+    assert code == 1
+    assert "TextureSize" not in out
+    assert out.count("W006 uniform `Unused` is never read") == 2, out
+
+
 def test_conventions_recognise_their_files_and_parameters():
     from glslx.conventions import convention_for, parameters
 

@@ -11,7 +11,10 @@ merged into one report for the file:
   the text it points at is active only in those builds anyway;
 * an unused-uniform finding (W006) in shared code is kept only when every
   build that has the declaration reports it (a uniform declared for both
-  stages and read by one is used).
+  stages and read by one is used), and one in a stage's own section is
+  dropped when another build reads a uniform of that name (the libretro
+  files declare ``TextureSize`` in both sections), as for a program of
+  several files (:mod:`glslx.checking`).
 """
 
 from __future__ import annotations

@@ -154,10 +154,11 @@ class AccessChecks:
             self.error("E031", node.span, f"`{self.root_name(node.base)}` has no size yet and is indexed with a variable",
                        help="declare the array with a size before indexing it with a non-constant expression")
             return ERROR_TYPE
-        if not constant and base.is_array and base.element.contains_sampler:
+        if not constant and base.is_array and base.element.contains_sampler and not (self.es and self.number == 100):
             # 1.30 §4.1.7: "Samplers aggregated into arrays within a shader ...
             # can only be indexed with integral constant expressions";
-            # earlier versions leave it undefined (Mesa warns).
+            # earlier versions leave it undefined (Mesa warns).  ES 1.00
+            # allows loop indices too (Appendix A §5: E439, glslx.semantic.limitations).
             report = self.error if self.at_least(130, 300) else self.warning
             report("E116", node.index.span, "sampler arrays should be indexed with constant expressions",
                          help="use a constant index; dynamic sampler indexing is not portable")

@@ -112,6 +112,11 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "E432": ("geometry-input-size", "a geometry input array's size is no vertex count of an input primitive, or differs from another input's"),
     "E433": ("geometry-varying-outside-geometry", "`varying in`/`varying out` in a vertex or fragment shader"),
     "E435": ("geometry-plain-varying", "`varying` without `in`/`out` in a geometry shader, read as `varying out` (warning)"),
+    # -- GLSL ES 1.00 Appendix A (glslx.semantic.limitations) -------------
+    "E436": ("es-while-loop", "a `while` or `do-while` loop, which GLSL ES 1.00 Appendix A does not require (warning)"),
+    "E437": ("es-loop-form", "a `for` loop outside the form GLSL ES 1.00 Appendix A requires (warning)"),
+    "E438": ("es-loop-index-written", "a `for` loop's index written in its body, which GLSL ES 1.00 Appendix A forbids (warning)"),
+    "E439": ("es-non-constant-index", "an index that is no constant-index-expression where GLSL ES 1.00 Appendix A requires one (warning)"),
     # -- constants -------------------------------------------------------
     "E200": ("constant-expression-error", "a constant expression cannot be evaluated (e.g. division by zero)"),
     # -- internal --------------------------------------------------------

@@ -12,6 +12,7 @@ from ..diagnostics import Label
 from ..types import BOOL, Type
 from . import returns
 from .analysis import FunctionInfo
+from .limitations import check_appendix_a
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:
@@ -299,6 +300,8 @@ class StatementChecks:
     def finish_unit(self, unit: ast.TranslationUnit) -> None:
         self.check_recursion()
         self.check_fragment_outputs()
+        if self.es and self.number == 100:
+            check_appendix_a(self, unit)
 
     def check_recursion(self) -> None:
         """1.10 §6.1: "Recursion is not allowed, not even statically.

@@ -47,6 +47,8 @@ class VerifyResult:
     nonfinite: dict = field(default_factory=dict)
     #: where a failing comparison differs (objects, pixel region, uniform set)
     where: str = ""
+    #: the pixels the original drew in the frame the images are of (0: background alone)
+    covered: int = 0
 
     def __post_init__(self):
         if not self.verdict:
@@ -57,7 +59,11 @@ class VerifyResult:
             return f"error: {self.error}"
         verdict = self.verdict.upper()
         text = f"{verdict}: {self.comparison.summary()} (tolerance {self.comparison.tolerance})"
-        if self.verdict == INCONCLUSIVE:
+        if self.verdict == INCONCLUSIVE and not self.covered:
+            text += ("\n  the original program drew no pixel (every fragment discarded, or every primitive "
+                     "outside the view): both images are the background alone, so nothing was compared; "
+                     "check the program's output and the scene's camera and objects")
+        elif self.verdict == INCONCLUSIVE:
             text += "\n  " + "\n  ".join(self.nonfinite.values())
             text += ("\n  the original program's result is undefined there, so the images say nothing about "
                      "the translation: set these uniforms in the scene ([uniforms]) or try another --seed")
@@ -113,6 +119,8 @@ class InterpreterRenderer:
         self.backend.build(self.source)
         self.program = self.backend.program
         self.owner = None
+        #: the pixels the last frame drew (a fragment stored its depth or changed the colour)
+        self.covered = 0
 
     def render(self, scene: Scene, progress=None) -> np.ndarray:
         """(h, w, 4) uint8, row 0 at the bottom."""
@@ -130,6 +138,10 @@ class InterpreterRenderer:
             backend.draw(state, attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES")
             if before is not None:
                 self.owner[np.any(backend.framebuffer.color != before, axis=2)] = i
+        drawn = backend.framebuffer.depth < 1.0  # a fragment passed the depth test (cleared to 1.0)
+        if self.owner is not None:
+            drawn |= self.owner >= 0
+        self.covered = int(np.count_nonzero(drawn))
         return backend.read()
 
     def nonfinite(self) -> str | None:
@@ -241,7 +253,11 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
     verdict: ``fail`` when a set whose original run stayed finite differs
     beyond the tolerance; else ``inconclusive`` when the original computed
     NaN or an infinity in some set (:mod:`glslx.interp.nonfinite`); else
-    ``pass``.  The images written are those of the set that decided it."""
+    ``pass`` -- unless the original drew no pixel in any set whose run
+    stayed finite (every fragment discarded, the objects outside the view):
+    two images of the background compare equal and test nothing, so that is
+    ``inconclusive`` too.  The images written are those of the set that
+    decided it."""
     from ..gl.context import renderer, shared_context
     from .uniform_sets import DEFAULT_SETS, uniform_sets
 
@@ -266,18 +282,20 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
                 translated = gl.render(current, progress)
                 seconds["gl"] += time.perf_counter() - start
                 outcomes.append((uset, original, translated, compare(original, translated, tolerance), nonfinite,
-                                 interp.owner.copy(), current))
+                                 interp.owner.copy(), current, interp.covered))
         finally:
             gl.release()
     except Exception as error:  # a program either back end cannot run
         return VerifyResult(False, None, error=f"{type(error).__name__}: {error}", seconds=seconds)
     failing = [o for o in outcomes if o[4] is None and not o[3].passed]
     undefined = [o for o in outcomes if o[4] is not None]
-    decided = failing[0] if failing else undefined[0] if undefined else outcomes[0]
-    verdict = FAIL if failing else INCONCLUSIVE if undefined else PASS
-    uset, original, translated, comparison, _, owner, current = decided
+    # a set whose original drew nothing compares two backgrounds: it tests nothing
+    drawn = [o for o in outcomes if o[4] is None and o[7]]
+    decided = failing[0] if failing else undefined[0] if undefined else drawn[0] if drawn else outcomes[0]
+    verdict = FAIL if failing else INCONCLUSIVE if undefined or not drawn else PASS
+    uset, original, translated, comparison, _, owner, current, covered = decided
     result = VerifyResult(verdict == PASS, comparison, original, translated, renderer(ctx), seconds=seconds,
-                          verdict=verdict, uniform_sets=chosen, decided_by=uset,
+                          verdict=verdict, uniform_sets=chosen, decided_by=uset, covered=covered,
                           nonfinite={(o[0].index if o[0] else 0): f"{_set_name(o[0])}: {o[4]}" for o in undefined})
     if verdict == FAIL:
         result.where = where_it_differs(original, translated, tolerance, owner, current, uset)

@@ -118,3 +118,29 @@ def test_a_fail_says_which_objects_which_pixels_and_which_uniform_set(program, c
     assert "px)" in differs and "pixels x " in differs and "(origin bottom left)" in differs
     assert "uniform set " in differs and "--seed 0" in differs
     assert any(name in differs for name in ("sphere", "square", "torus", "teapot"))
+
+
+@pytest.mark.parametrize("frag, vert", [
+    ("void main() { discard; }\n", VERT),
+    ("void main() { gl_FragColor = vec4(1.0); }\n",
+     "void main() { gl_Position = vec4(5.0, 5.0, 0.0, 1.0) + 0.0 * ftransform(); }\n"),
+])
+def test_an_original_that_draws_no_pixel_is_inconclusive_not_a_pass(program, capsys, frag, vert, tmp_path):
+    """Both images are the background alone: they compare equal and test
+    nothing about the translation."""
+    args = program(frag)
+    (tmp_path / "p.vert").write_text(vert)
+    assert main(["verify", *args]) == 3
+    out = capsys.readouterr().out
+    assert "INCONCLUSIVE" in out and "PASS" not in out and "drew no pixel" in out
+    assert main(["verify", *args, "--json"]) == 3
+    row = json.loads(capsys.readouterr().out)
+    assert row["verdict"] == "inconclusive" and row["covered_pixels"] == 0 and not row["passed"]
+
+
+def test_an_original_that_draws_only_where_it_keeps_fragments_still_passes(program, capsys):
+    frag = ("varying vec3 n;\nvoid main() { if (gl_FragCoord.x < 20.0) discard; "
+            "gl_FragColor = vec4(normalize(n) * 0.5 + 0.5, 1.0); }\n")
+    assert main(["verify", *program(frag), "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["verdict"] == "pass" and row["covered_pixels"] > 0

@@ -141,6 +141,18 @@ def test_an_empty_test_section_still_needs_the_program_to_link(tmp_path, capsys,
     assert main(["shader-test", "--backend", backend, str(path)]) == 1
 
 
+@pytest.mark.parametrize("backend", ["interp", "gl"])
+def test_a_pass_that_probed_nothing_says_so(tmp_path, capsys, backend):
+    # shader_runner passes it; the reason tells that no pixel was compared
+    path = tmp_path / "noprobe.shader_test"
+    path.write_text(PASSING.replace("probe all rgba 0.0 1.0 0.0 1.0\n", ""))
+    (tmp_path / "probe.shader_test").write_text(PASSING)
+    assert main(["shader-test", "--backend", backend, str(path), str(tmp_path / "probe.shader_test")]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert "PASS" in lines[0] and "nothing probed" in lines[0]
+    assert "PASS" in lines[1] and "nothing probed" not in lines[1]
+
+
 def test_a_shader_without_a_glsl_requirement_fails_as_in_shader_runner(tmp_path, capsys):
     path = tmp_path / "noglsl.shader_test"
     path.write_text(PASSING.replace("GLSL >= 1.10", "SIZE 32 32"))

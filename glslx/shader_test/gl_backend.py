@@ -123,15 +123,13 @@ def _run(path: Path, ctx, target: str = TARGET, options=None) -> Outcome:
     try:
         fb.clear((0.0, 0.0, 0.0, 0.0))
         session = GLSession(program, fb, test)
-        ok, failures = True, []
+        failures = []
         for line in lines:
-            if not session.execute(line):
-                ok = False
-                if len(failures) < 3:
-                    failures.append(session.last_failure)
+            if not session.execute(line) and len(failures) < 3:
+                failures.append(session.last_failure)
     finally:
         fb.release()
-    return Outcome(PASS) if ok else Outcome(FAIL, "; ".join(failures))
+    return loaded.outcome(failures)
 
 
 def outcome_row(job):

@@ -152,6 +152,16 @@ class LoadedTest:
     def link_error_expected(self) -> bool:
         return any(ln.startswith("link error") for ln in self.lines)
 
+    def outcome(self, failures: list[str]) -> "Outcome":
+        """The verdict of a run of the ``[test]`` commands: a pass of a test
+        that probes nothing says so (shader_runner passes it: the program
+        linked and every command ran, but no pixel or value was compared)."""
+        if failures:
+            return Outcome(FAIL, "; ".join(failures))
+        if not any(ln.split()[0] in ("probe", "relative") for ln in self.lines):
+            return Outcome(PASS, "nothing probed: the program links and every command runs")
+        return Outcome(PASS)
+
 
 def load_test(path: Path) -> LoadedTest:
     test = read_shader_test(path)
@@ -234,11 +244,8 @@ def _run(path: Path, float_dtype, options=None) -> Outcome:
     if loaded.link_error_expected:
         return Outcome(FAIL, "a link error was expected but the program links")
     session = Session(LinkedProgram.of(program, float_dtype), Framebuffer(req.width, req.height), test)
-    ok = True
     failures = []
     for line in lines:
-        if not session.execute(line):
-            ok = False
-            if len(failures) < 3:
-                failures.append(session.last_failure)
-    return Outcome(PASS) if ok else Outcome(FAIL, "; ".join(failures))
+        if not session.execute(line) and len(failures) < 3:
+            failures.append(session.last_failure)
+    return loaded.outcome(failures)

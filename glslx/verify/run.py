@@ -47,7 +47,7 @@ class VerifyResult:
     nonfinite: dict = field(default_factory=dict)
     #: where a failing comparison differs (objects, pixel region, uniform set)
     where: str = ""
-    #: the pixels the original drew in the frame the images are of (0: background alone)
+    #: the pixels the original drew in a colour of its own in the frame the images are of (0: background alone)
     covered: int = 0
 
     def __post_init__(self):
@@ -59,14 +59,16 @@ class VerifyResult:
             return f"error: {self.error}"
         verdict = self.verdict.upper()
         text = f"{verdict}: {self.comparison.summary()} (tolerance {self.comparison.tolerance})"
-        if self.verdict == INCONCLUSIVE and not self.covered:
-            text += ("\n  the original program drew no pixel (every fragment discarded, or every primitive "
-                     "outside the view): both images are the background alone, so nothing was compared; "
-                     "check the program's output and the scene's camera and objects")
-        elif self.verdict == INCONCLUSIVE:
+        if self.verdict == INCONCLUSIVE and self.nonfinite:
             text += "\n  " + "\n  ".join(self.nonfinite.values())
             text += ("\n  the original program's result is undefined there, so the images say nothing about "
                      "the translation: set these uniforms in the scene ([uniforms]) or try another --seed")
+        elif self.verdict == INCONCLUSIVE:
+            text += ("\n  the original program drew no pixel other than the background (every fragment "
+                     "discarded or of the background's colour, or every primitive outside the view): a "
+                     "translation that draws nothing would give the same image, so nothing was compared; "
+                     "check the program's output, the scene's camera, objects and fixed-function state "
+                     "(lights, fog), or give the scene another background")
         if self.verdict == FAIL and self.where:
             text += f"\n  differs: {self.where}"
         return text
@@ -119,7 +121,8 @@ class InterpreterRenderer:
         self.backend.build(self.source)
         self.program = self.backend.program
         self.owner = None
-        #: the pixels the last frame drew (a fragment stored its depth or changed the colour)
+        #: the pixels whose colour the last frame's draws changed (with ``diagnose``;
+        #: else the pixels a fragment stored its depth in)
         self.covered = 0
 
     def render(self, scene: Scene, progress=None) -> np.ndarray:
@@ -138,10 +141,10 @@ class InterpreterRenderer:
             backend.draw(state, attrs, len(attrs["gl_Vertex"]), "GL_TRIANGLES")
             if before is not None:
                 self.owner[np.any(backend.framebuffer.color != before, axis=2)] = i
-        drawn = backend.framebuffer.depth < 1.0  # a fragment passed the depth test (cleared to 1.0)
-        if self.owner is not None:
-            drawn |= self.owner >= 0
-        self.covered = int(np.count_nonzero(drawn))
+        if self.owner is not None:  # a draw changed the pixel's colour
+            self.covered = int(np.count_nonzero(self.owner >= 0))
+        else:  # a fragment passed the depth test (cleared to 1.0)
+            self.covered = int(np.count_nonzero(backend.framebuffer.depth < 1.0))
         return backend.read()
 
     def nonfinite(self) -> str | None:
@@ -253,10 +256,10 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
     verdict: ``fail`` when a set whose original run stayed finite differs
     beyond the tolerance; else ``inconclusive`` when the original computed
     NaN or an infinity in some set (:mod:`glslx.interp.nonfinite`); else
-    ``pass`` -- unless the original drew no pixel in any set whose run
-    stayed finite (every fragment discarded, the objects outside the view):
-    two images of the background compare equal and test nothing, so that is
-    ``inconclusive`` too.  The images written are those of the set that
+    ``pass`` -- unless the original changed no pixel from the background
+    in any set whose run stayed finite (every fragment discarded or of the
+    background's colour, the objects outside the view): a translation that
+    draws nothing would compare equal, so that is ``inconclusive`` too.  The images written are those of the set that
     decided it."""
     from ..gl.context import renderer, shared_context
     from .uniform_sets import DEFAULT_SETS, uniform_sets

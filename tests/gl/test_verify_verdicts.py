@@ -122,6 +122,7 @@ def test_a_fail_says_which_objects_which_pixels_and_which_uniform_set(program, c
 
 @pytest.mark.parametrize("frag, vert", [
     ("void main() { discard; }\n", VERT),
+    ("void main() { gl_FragColor = vec4(0.0, 0.0, 0.0, 1.0); }\n", VERT),  # the background's colour
     ("void main() { gl_FragColor = vec4(1.0); }\n",
      "void main() { gl_Position = vec4(5.0, 5.0, 0.0, 1.0) + 0.0 * ftransform(); }\n"),
 ])

@@ -30,7 +30,7 @@ from .program import Program, read_shader_bytes
 from .records import field, record
 from .rules.context import run_rules
 from .rules.registry import all_rules
-from .rules.selection import FileSelection, Selection, code_table
+from .rules.selection import SILENCED_ERROR, FileSelection, Selection, always_reported, code_table
 from .suppress import apply_suppressions
 
 
@@ -58,6 +58,7 @@ class FileReport:
 def _report(front, selection: FileSelection, diagnostics: list[Diagnostic], *, rules_ran: bool,
             linked: bool, table: dict) -> FileReport:
     rule_codes = {rule.code for rule in all_rules()}
+    errors = [d for d in diagnostics if always_reported(d)]
     diagnostics = selection.filter(diagnostics)
 
     def could_report(code: str) -> bool:
@@ -78,9 +79,35 @@ def _report(front, selection: FileSelection, diagnostics: list[Diagnostic], *, r
         diagnostics = [d for d in diagnostics if not (d.source is source and source.region_at(d.span.start))]
     kept, suppressed = apply_suppressions(
         source, diagnostics, table=table, is_enabled=selection.is_enabled, report_unused=could_report)
-    inside, silenced = _suppressed_in_own_file([relocate(d) for d in included], table)
+    relocated = [relocate(d) for d in included]
+    inside, silenced = _suppressed_in_own_file(relocated, table)
+    still = {id(d) for d in kept} | {id(original) for original, copy in zip(included, relocated)
+                                     if any(copy is k for k in inside)}
     kept = [relocate(d) for d in kept] + inside
+    hidden = [d for d in errors if id(d) not in still]
+    if hidden:
+        note = _silenced_error_note(hidden)
+        if selection.keeps(note):  # whatever select says; an ignore naming W094 hides it
+            kept.append(note)
     return FileReport(front.source.path, sorted(kept, key=sort_key), suppressed + silenced)
+
+
+def _silenced_error_note(hidden: list[Diagnostic]) -> Diagnostic:
+    """W094 at the first silenced error: an ignore or a suppression comment
+    hides that the shader does not compile (or the program does not link).
+    Reported whatever ``select`` says; only an ignore naming W094 hides it."""
+    from .diagnostics import Severity
+
+    first = min(hidden, key=sort_key)
+    first = relocate(first)
+    count = len(hidden)
+    errors = f"{count} error{'s' if count != 1 else ''} of compilation or linking {'are' if count != 1 else 'is'}"
+    return Diagnostic(SILENCED_ERROR, Severity.NOTE,
+                      f"{errors} silenced (the first here: {first.code} {first.message}): the shader does "
+                      f"not compile or link as written (and lint rules run only on shaders without errors)",
+                      first.span, first.source,
+                      help="the errors stay hidden while an --ignore, per-file-ignores or a suppression comment "
+                           "names them; ignore W094 as well to hide this note")
 
 
 def _suppressed_in_own_file(diagnostics: list[Diagnostic], table: dict) -> tuple[list[Diagnostic], int]:

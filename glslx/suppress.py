@@ -38,6 +38,7 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "W091": ("unknown-suppression-code", "a suppression comment names a code glslx does not have"),
     "W092": ("malformed-suppression", "a `glslx:` or `noqa` comment that cannot be parsed"),
     "W093": ("unmatched-enable", "`glslx: enable[...]` for a code that no `disable` turned off"),
+    "W094": ("silenced-error", "an error of compilation or linking is silenced by an ignore or a suppression comment (note)"),
 })
 
 KINDS = ("ignore", "ignore-next-line", "disable", "enable", "file-ignore")

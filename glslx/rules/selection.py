@@ -250,7 +250,15 @@ class FileSelection:
 COMPILE_AND_LINK_GROUPS = frozenset("XPSEL")
 
 
+#: The note that an error of compilation or linking is silenced
+#: (:mod:`glslx.suppress`, given by :mod:`glslx.checking`): ``select`` cannot
+#: hide it either, or ``--select W --ignore E001`` would pass a shader that
+#: does not compile in silence.
+SILENCED_ERROR = "W094"
+
+
 def always_reported(diagnostic) -> bool:
-    """Whether ``diagnostic`` is an error of compilation or linking, which
-    ``select`` cannot hide (only an ignore naming it, or a suppression)."""
-    return diagnostic.is_error and diagnostic.code[:1] in COMPILE_AND_LINK_GROUPS
+    """Whether ``diagnostic`` is an error of compilation or linking (or the
+    note that one is silenced), which ``select`` cannot hide (only an ignore
+    naming it, or a suppression)."""
+    return (diagnostic.is_error and diagnostic.code[:1] in COMPILE_AND_LINK_GROUPS) or diagnostic.code == SILENCED_ERROR

@@ -122,7 +122,11 @@ def test_link_diagnostics_obey_inline_suppressions(tmp_path, capsys):
     vert = write(tmp_path, "a.vert", VERT)
     frag = write(tmp_path, "a.frag", "varying vec3 vUv; // glslx: ignore[L002]\n" + FRAG_BAD.split("\n", 1)[1])
     status = run(vert, frag)
-    assert [line for line in concise(capsys) if " L002 " in line] == []
+    lines = concise(capsys)
+    assert [line for line in lines if ": error: L002 " in line] == []
+    # the silenced link error is still told of, as a note (exit 0)
+    assert len(lines) == 1 and ": note: W094 1 error of compilation or linking is silenced (the first here: L002 " \
+        "varying `vUv` is vec2 in the vertex shader, vec3 in the fragment shader)" in lines[0]
     assert status == 0
 
 

@@ -104,6 +104,12 @@ CLIP_SPACE = "clip-space"
 CLIP_MATRIX = "clip-matrix"
 #: ``p.xyz`` (or ``vec3(p)``) of a homogeneous point, not yet divided by ``p.w``.
 POSITION_XYZ = "position-xyz"
+#: A homogeneous point divided by its w in place or as a whole (``p /= p.w``,
+#: ``p = p / p.w``, ``p.xyz /= p.w``, ``p.xyz = p.xyz / p.w``): facts are
+#: per variable, so the ``.xyz`` of a variable that was divided so counts as
+#: divided wherever it is read, as a ``normalize`` anywhere makes a
+#: variable unit length.
+DIVIDED_IN_PLACE = "divided-in-place"
 #: ``p.w`` of a homogeneous point.
 POSITION_W = "position-w"
 #: ``1.0 / p.w``.

@@ -17,11 +17,13 @@ from .dataflow import (
     _EMPTY,
     _NOT_A_POINT,
     DIRECT,
+    DIVIDED_IN_PLACE,
     FIELDS,
     INPUT,
     INTERPOLATED,
     MEMBER,
     NORMALIZED,
+    POSITION_DIVIDED,
     POSITION_HOMOGENEOUS,
     POSITION_XYZ,
     SAME_AT_EVERY_VERTEX,
@@ -346,6 +348,9 @@ class Evaluator(OperatorFacts):
         if isinstance(root, ast.Identifier):
             symbol = self.analysis.symbol_of.get(root)
             prefix = self.member_key(target, symbol)[2] if symbol is not None and root is not target else ()
+            if POSITION_DIVIDED in value and _is_point_swizzle(target, self.type(target.base) if root is not target
+                                                                else None):
+                value = value | {DIVIDED_IN_PLACE}  # `p.xyz = p.xyz / p.w`: p's xyz are in ordinary form now
             self.assign_symbol(symbol, value, env, whole=root is target, prefix=prefix)
             if member is not None and symbol is not None:
                 self.assign_member(self.member_key(member, symbol), symbol, value - _fields(value), env)
@@ -598,6 +603,13 @@ _HANDLERS = {
     ast.MethodCall: Evaluator._carried_operands,
     ast.InitializerList: Evaluator._carried_operands,
 }
+
+
+def _is_point_swizzle(target, base_type) -> bool:
+    """``p.xyz`` (two or three components, no w) of a vec4, as an assignment's target."""
+    return (type(target) is ast.FieldAccess and base_type is not None and base_type.is_vector
+            and getattr(base_type, "size", 0) == 4 and 2 <= len(target.field) <= 3
+            and not set(target.field) & set("wqa"))
 
 
 def _as_binary(node: ast.Assignment) -> ast.BinaryOp:

@@ -21,6 +21,7 @@ from .dataflow import (
     CLIP_MATRIX,
     CLIP_SPACE,
     DIRECT,
+    DIVIDED_IN_PLACE,
     FIELDS,
     INTERPOLATED,
     INVERSE_LENGTH,
@@ -89,8 +90,11 @@ class OperatorFacts:
             facts |= base
         if POSITION_HOMOGENEOUS in base and size == 4:
             if count >= 2 and not set(components) & set("wqa"):
+                if DIVIDED_IN_PLACE in base:  # its xyz were divided by its w: a point in ordinary form
+                    facts = (facts - {POSITION_HOMOGENEOUS, POSITION_W_UNKNOWN, DIVIDED_IN_PLACE}) | {POSITION_DIVIDED}
+                    return frozenset(facts - _PROJECTIVE_FACTS)
                 facts |= {POSITION_XYZ, (XYZ, node)} | (base & _PROJECTIVE_FACTS)
-                if POSITION_W_UNKNOWN in base:
+                if POSITION_W_UNKNOWN in base and id(node) not in self.written_only:  # a read, not `p.xyz = ...`
                     record.position_swizzles[node] = record.position_swizzles.get(node, frozenset()) | base
             elif components in ("w", "a", "q"):
                 facts.add(POSITION_W)
@@ -134,7 +138,7 @@ class OperatorFacts:
                 if POSITION_XYZ in left or _xyz_of(left):
                     return self.divide_position(left, tags, record)
                 if POSITION_HOMOGENEOUS in left:
-                    return left - {POSITION_W_UNKNOWN}
+                    return (left - {POSITION_W_UNKNOWN}) | {DIVIDED_IN_PLACE}
                 return tags | {POSITION_W_RECIPROCAL}
             if LENGTH in right:
                 if not left_type.is_vector:
@@ -329,7 +333,7 @@ class OperatorFacts:
 #: What a sum, difference or product no longer is: unit length, a ``.w`` or
 #: its reciprocal, a length.
 _NOT_KEPT_BY_ARITHMETIC = frozenset({NORMALIZED, POSITION_W, POSITION_W_RECIPROCAL}) | _LENGTHS
-_NOT_KEPT_WITH_A_SCALAR = _NOT_KEPT_BY_ARITHMETIC | _POSITIONS | {POSITION_W_UNKNOWN} | _PROJECTIVE_FACTS
+_NOT_KEPT_WITH_A_SCALAR = _NOT_KEPT_BY_ARITHMETIC | _POSITIONS | {POSITION_W_UNKNOWN, DIVIDED_IN_PLACE} | _PROJECTIVE_FACTS
 
 
 def _arithmetic(left: Facts, right: Facts, left_type, right_type) -> Facts:

@@ -33,6 +33,7 @@ from ..diagnostics import Label
 from ..records import field, record
 from .dataflow import (
     CLIP_SPACE,
+    DIVIDED_IN_PLACE,
     INPUT,
     LIGHT_DIRECTION,
     NORMAL,
@@ -58,7 +59,7 @@ if TYPE_CHECKING:
 #: stay there; unit length does not survive interpolation.
 PASSED = frozenset({
     NORMAL, LIGHT_DIRECTION, TRANSFORMED_BY_MODELVIEW, TRANSFORMED_BY_NORMAL_MATRIX, POSITION_HOMOGENEOUS,
-    POSITION_W_UNKNOWN, POSITION_XYZ, POSITION_DIVIDED, PROJECTIVE, CLIP_SPACE, THROUGH_MATRIX,
+    POSITION_W_UNKNOWN, POSITION_XYZ, POSITION_DIVIDED, PROJECTIVE, CLIP_SPACE, THROUGH_MATRIX, DIVIDED_IN_PLACE,
 })
 
 _STAGE_BEFORE = {"fragment": ("geometry", "vertex"), "geometry": ("vertex",)}

@@ -12,6 +12,11 @@ poisons every colour computed from it).  `cross(n, axis)` is zero wherever
 `n` is parallel to the axis (the poles of a sphere for the usual "up"
 axis); two varying points coincide on degenerate geometry.
 
+A vector computed from a stage input (an attribute or varying, a built-in
+one such as `gl_Normal` included) is no fixed axis: in `cross(n, t)` with
+`t = normalize(cross(n, up))`, `t` is perpendicular to `n` and only the
+first cross product is noted.
+
 The note is not given when the shader guards the vector: a comparison of
 its `length()` (or `dot(v, v)`) with a bound anywhere in the shader.  A
 light vector (a fixed light position minus the surface point) is not
@@ -89,7 +94,8 @@ def _vanishing(flow, trace, vector):
     for leaf, _ in trace.leaves(vector):
         if isinstance(leaf, ast.Call) and leaf.callee.name == "cross" and len(leaf.arguments) == 2:
             for axis, other in (leaf.arguments, leaf.arguments[::-1]):
-                if is_fixed_point(flow, trace, axis) and not is_fixed_point(flow, trace, other):
+                if is_fixed_point(flow, trace, axis) and not is_fixed_point(flow, trace, other) \
+                        and not _made_of_stage_inputs(trace, axis):
                     yield leaf, ("`{cross}` is zero wherever `{other}` is parallel to the fixed axis "
                                  "`{axis}`", axis, other)
                     break
@@ -99,6 +105,30 @@ def _vanishing(flow, trace, vector):
                 t = trace.type(leaf)
                 if t is not None and t.is_vector:
                     yield leaf, ("`{cross}` is zero where the two points coincide", leaf.left, leaf.right)
+
+
+def _made_of_stage_inputs(trace, node) -> bool:
+    """Whether ``node`` is computed from a stage input (an attribute or a
+    varying, a built-in one such as ``gl_Normal`` included), through the
+    variables it reads: then it is no fixed axis.  ``t`` in ``cross(n, t)``
+    made as ``normalize(cross(n, up))`` is perpendicular to ``n`` by
+    construction, so that cross product vanishes only where the first did."""
+    stack, seen = [node], set()
+    while stack:
+        current = stack.pop()
+        if id(current) in seen:
+            continue
+        seen.add(id(current))
+        for sub in walk(current):
+            if type(sub) is not ast.Identifier:
+                continue
+            symbol = trace.analysis.symbol_of.get(sub)
+            if symbol is None:
+                continue
+            if symbol.storage in ("attribute", "varying", "in"):
+                return True
+            stack.extend(trace.definitions(sub) or ())
+    return False
 
 
 def _guarded(trace) -> set[int]:

@@ -116,6 +116,7 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "E436": ("es-while-loop", "a `while` or `do-while` loop, which GLSL ES 1.00 Appendix A does not require (warning)"),
     "E437": ("es-loop-form", "a `for` loop outside the form GLSL ES 1.00 Appendix A requires (warning)"),
     "E438": ("es-loop-index-written", "a `for` loop's index written in its body, which GLSL ES 1.00 Appendix A forbids (warning)"),
+    "E440": ("never-assigned-local", "a local variable declared without an initializer is read and never assigned a value (warning)"),
     "E439": ("es-non-constant-index", "an index that is no constant-index-expression where GLSL ES 1.00 Appendix A requires one (warning)"),
     # -- constants -------------------------------------------------------
     "E200": ("constant-expression-error", "a constant expression cannot be evaluated (e.g. division by zero)"),

@@ -7,11 +7,11 @@ GLSL 1.10 §6 (1.20 §6, ES 1.00 §6).
 from __future__ import annotations
 
 from ..ast import nodes as ast
-from ..ast.visit import method_for
+from ..ast.visit import method_for, walk
 from ..diagnostics import Label
 from ..types import BOOL, Type
 from . import returns
-from .analysis import FunctionInfo
+from .analysis import VARIABLE, FunctionInfo
 from .limitations import check_appendix_a
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
@@ -300,8 +300,39 @@ class StatementChecks:
     def finish_unit(self, unit: ast.TranslationUnit) -> None:
         self.check_recursion()
         self.check_fragment_outputs()
+        self.check_never_assigned_locals()
         if self.es and self.number == 100:
             check_appendix_a(self, unit)
+
+    def check_never_assigned_locals(self) -> None:
+        """E440: a local variable declared without an initializer that is read
+        and never assigned a value: its only writes (if any) are compound
+        assignments or ``++``/``--``, which read it first (the accumulator
+        declared as ``vec3 sum;`` and summed with ``+=``).  Its value is
+        undefined on every path: a local variable holds no value until one is
+        assigned (only uniforms, attributes and varyings get values from
+        outside the shader), and drivers differ (Mesa warns "used
+        uninitialized"; some GPUs read zero, others garbage).  A partial
+        write (``v.x = 1.0``), an ``out`` argument or any plain assignment
+        counts as an assignment, so the check never fires on a variable that
+        some path initialises."""
+        candidates = [symbol for symbol in self.analysis.symbols
+                      if symbol.kind == VARIABLE and not symbol.is_global and symbol.storage is None
+                      and isinstance(symbol.declaration, ast.Declarator) and symbol.declaration.initializer is None
+                      and not any(u.is_write and not u.is_read for u in symbol.uses)]
+        if not candidates:
+            return
+        # `a.length()` reads no element (1.20 §4.1.9: the array's size, a constant)
+        sizes_only = {id(_root(node.base)) for node in walk(self.unit) if type(node) is ast.MethodCall}
+        for symbol in candidates:
+            reads = [u for u in symbol.uses if u.is_read and id(u.node) not in sizes_only]
+            if not reads:
+                continue
+            first = min(reads, key=lambda u: u.span.start)
+            self.warning("E440", first.span,
+                         f"`{symbol.name}` is read but never assigned a value: it was declared without an "
+                         f"initializer, so its value is undefined",
+                         help=_initialise_help(symbol))
 
     def check_recursion(self) -> None:
         """1.10 §6.1: "Recursion is not allowed, not even statically.
@@ -355,3 +386,20 @@ class StatementChecks:
             self.error("E115", second.span, "a shader cannot write both gl_FragColor and gl_FragData",
                        help="write either gl_FragColor or the elements of gl_FragData, not both",
                        labels=[Label(first.span, "also written here")])
+
+
+def _initialise_help(symbol) -> str:
+    """How to initialise ``symbol`` (a sum's zero where the type has one)."""
+    t = symbol.type
+    if t.is_float_based and t.is_scalar:
+        return f"initialise it where it is declared, e.g. `float {symbol.name} = 0.0;` for a sum"
+    if t.is_float_based and (t.is_vector or t.is_matrix):
+        return f"initialise it where it is declared, e.g. `{t} {symbol.name} = {t}(0.0);` for a sum"
+    return "initialise it where it is declared"
+
+
+def _root(node):
+    """The variable ``a[0].x`` and ``a.b`` select from."""
+    while isinstance(node, (ast.FieldAccess, ast.Index)):
+        node = node.base
+    return node

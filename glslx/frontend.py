@@ -18,6 +18,7 @@ from .collector import paused_collector
 from .diagnostics import Diagnostic, DiagnosticSink, Severity
 from .records import field, record
 from .source import SourceFile, Span
+from .syntax.pp_extensions import is_es_only
 from .syntax.preprocess import preprocess
 from .syntax.preprocessed import Preprocessed
 from .version import ESSL_100
@@ -130,18 +131,47 @@ def preprocess_with(source: SourceFile, stage: str | None, options=None) -> Prep
         pp = preprocess(source, stage=stage, **kwargs)
     if pp.version_span is not None:
         return pp
-    match = _PRECISION.search(pp.text)
-    if match is None:
+    evidence = _es_evidence(pp)
+    if evidence is None:
         return pp
-    where = pp.span(match.start(), match.end())
+    where, message = evidence
     pp = preprocess(source, stage=stage, default_version=ESSL_100, **kwargs)
     pp.diagnostics.append(Diagnostic(
-        "P080", Severity.NOTE,
-        f"no #version, and `{match.group()}` is a GLSL ES precision qualifier: read as GLSL ES 1.00",
-        Span(where.start, where.end), source,
+        "P080", Severity.NOTE, message, where, source,
         help="write `#version 100` first (or pass --default-version 100, `default-version` in the "
              "configuration) to make it explicit; --default-version 110 reads it as desktop GLSL"))
     return pp
+
+
+def _es_evidence(pp: Preprocessed) -> "tuple[Span, str] | None":
+    """What in a file without ``#version``, preprocessed as desktop GLSL
+    1.10, shows it is written for GLSL ES 1.00 (GLSL ES 1.00 §3.4: "Shaders
+    that do not include a #version directive will be treated as targeting
+    version 1.00"): the span and the words of note P080, or None.
+
+    The evidence, first found first: a ``precision`` statement or precision
+    qualifier in the active text (desktop GLSL 1.10 has none); else an
+    ``#extension`` that enables (``require``, ``enable``, ``warn``) an
+    extension glslx knows only for GLSL ES, such as
+    GL_OES_standard_derivatives, whose specification is written against
+    "The OpenGL ES Shading Language": the WebGL header
+    ``#ifdef GL_ES / precision mediump float; / #endif`` hides its
+    precision line from a desktop reading, while its ``#extension`` line
+    is active in both."""
+    match = _PRECISION.search(pp.text)
+    if match is not None:
+        where = pp.span(match.start(), match.end())
+        return (Span(where.start, where.end),
+                f"no #version, and `{match.group()}` is a GLSL ES precision qualifier: read as GLSL ES 1.00")
+    for directive in pp.extensions:
+        if directive.behavior != "disable" and is_es_only(directive.name):
+            where = directive.span
+            at = pp.source.text.find(directive.name, where.start, where.end)
+            if at >= 0:
+                where = Span(at, at + len(directive.name))
+            return (Span(where.start, where.end),
+                    f"no #version, and `{directive.name}` is a GLSL ES extension: read as GLSL ES 1.00")
+    return None
 
 
 def front_end_bytes(path: str, data: bytes, stage: str | None = None, options=None) -> FrontEnd:

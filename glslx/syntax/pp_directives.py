@@ -12,7 +12,7 @@ from ..diagnostics import Label
 from ..source import LineDirective, Span
 from ..version import DESKTOP_VERSIONS, ES_VERSIONS, Version
 from .pp_expr import parse_int
-from .pp_extensions import BEHAVIORS, is_supported
+from .pp_extensions import BEHAVIORS, is_supported, other_dialect_reason
 from .pp_include import INCLUDE_EXTENSIONS
 from .pp_lexer import Tok
 from .pp_macros import Macro
@@ -198,10 +198,15 @@ def extension_directive(pp, tokens: list[Tok], span: Span, hash_pos: int, line_e
     if pp.seen_code:
         pp.warning("P044", span, "#extension after non-preprocessor tokens", help="move #extension directives before any declarations")
     if name != "all" and name not in INCLUDE_EXTENSIONS and not is_supported(name, pp.version):
+        # an extension of the other dialect says so (a WebGL header read as desktop GLSL)
+        why = other_dialect_reason(name, pp.version, pp.version_span is not None)
         if behavior == "require":
-            pp.error("P042", pp.tok_span(tokens[1]), f"required extension `{name}` is not supported", help="check the spelling, or use `enable` with an #ifdef fallback")
+            message, fix = why or (f"required extension `{name}` is not supported",
+                                   "check the spelling, or use `enable` with an #ifdef fallback")
+            pp.error("P042", pp.tok_span(tokens[1]), message, help=fix)
         elif behavior in ("enable", "warn"):
-            pp.warning("P045", pp.tok_span(tokens[1]), f"extension `{name}` is not supported", help="check the spelling of the extension name")
+            message, fix = why or (f"extension `{name}` is not supported", "check the spelling of the extension name")
+            pp.warning("P045", pp.tok_span(tokens[1]), message, help=fix)
     pp.extensions.append(ExtensionDirective(name, behavior, span))
 
 

@@ -68,6 +68,67 @@ def is_supported(name: str, version: Version) -> bool:
     return where[1] if version.is_es else where[0]
 
 
+def is_es_only(name: str) -> bool:
+    """Whether glslx knows ``name`` for GLSL ES only (its specification is
+    written against "The OpenGL ES Shading Language"): in a file without
+    ``#version`` such a directive is evidence of GLSL ES 1.00
+    (:func:`glslx.frontend.preprocess_with`, note P080).
+
+    >>> is_es_only("GL_OES_standard_derivatives"), is_es_only("GL_ARB_texture_rectangle"), is_es_only("GL_FOO")
+    (True, False, False)
+    """
+    return KNOWN_EXTENSIONS.get(name) == (False, True)
+
+
+#: What the other dialect has in place of an extension glslx knows for one
+#: dialect only, for P042/P045 (a WebGL header read as desktop GLSL, a
+#: desktop extension in an ES file).  GLSL 1.10 §8.8 has ``dFdx``,
+#: ``dFdy`` and ``fwidth`` in the fragment language; §7.2 ``gl_FragDepth``
+#: and ``gl_FragData``; §4.1 ``sampler3D``; §8.7 ``texture2DLod`` in the
+#: vertex language only.  GLSL ES 1.00 §7.2 has ``gl_FragData``.
+OTHER_DIALECT: dict[str, str] = {
+    "GL_OES_standard_derivatives": "dFdx, dFdy and fwidth are core",
+    "GL_OES_texture_3D": "sampler3D and texture3D are core",
+    "GL_EXT_frag_depth": "gl_FragDepth is core",
+    "GL_EXT_draw_buffers": "gl_FragData is core",
+    "GL_EXT_shader_texture_lod": "its desktop counterpart is GL_ARB_shader_texture_lod",
+    "GL_ARB_shader_texture_lod": "its GLSL ES counterpart is GL_EXT_shader_texture_lod",
+    "GL_ARB_draw_buffers": "gl_FragData is core",
+}
+
+
+def other_dialect_reason(name: str, version: Version, explicit: bool) -> tuple[str, str] | None:
+    """Why ``name`` is not supported for ``version`` when glslx knows it for
+    the other dialect: (message, help) for P042/P045, or None when the
+    name is unknown to both.  ``explicit``: the file has ``#version``
+    (else it is read as ``version`` without one: GLSL 1.10 §3.3 "Shaders
+    that do not include a #version directive will be treated as targeting
+    version 1.10"; GLSL ES 1.00 §3.4, "... version 1.00")."""
+    where = KNOWN_EXTENSIONS.get(name)
+    if where is None or (where[1] if version.is_es else where[0]):
+        return None
+    dialect = "desktop GLSL" if version.is_es else "GLSL ES"
+    shown = f"GLSL ES {version.number / 100:.2f}" if version.is_es else f"desktop GLSL {version.number / 100:.2f}"
+    written = "100" if version.number == 100 else str(version)
+    read = f"this file is {shown} (#version {written})" if explicit else \
+        f"this file is read as {shown} (no #version)"
+    extra = OTHER_DIALECT.get(name)
+    message = f"`{name}` is a {dialect} extension; {read}" + (f", where {extra}" if extra and "core" in extra else "")
+    if version.is_es:
+        fix = "remove the directive, or write a desktop #version (for example `#version 120`)"
+        if not explicit:
+            fix = "remove the directive, or write `#version 110` or pass --default-version 110 to read the file as desktop GLSL"
+    else:
+        fix = "write `#version 100` to read the file as GLSL ES 1.00"
+        if not explicit:
+            fix = "write `#version 100` first or pass --default-version 100 to read the file as GLSL ES 1.00"
+        if extra and "core" in extra:
+            fix += "; for desktop GLSL only, remove the directive"
+    if extra and "core" not in extra:
+        fix += f" ({extra})"
+    return message, fix
+
+
 def supported_extensions(version: Version) -> list[str]:
     return [name for name in KNOWN_EXTENSIONS if is_supported(name, version)]
 

@@ -105,6 +105,25 @@ class Includes:
                 state = directive.behavior != "disable" if directive.name != "all" else state and directive.behavior != "disable"
         return state
 
+    def not_enabled(self, span: Span) -> None:
+        """P083.  With include directories given (``-I``, ``include-dirs``)
+        the behaviour is the same, as glslangValidator's with ``-I``: the
+        directories say where to look, the extension makes ``#include`` a
+        directive; the message then says so and shows the line to add."""
+        pp = self.pp
+        line = "#extension GL_GOOGLE_include_directive : require"
+        if not self.dirs:
+            pp.error("P083", span, "#include needs `#extension GL_GOOGLE_include_directive : require`",
+                     help="enable GL_GOOGLE_include_directive (or GL_ARB_shading_language_include) before the first "
+                          "#include; drivers reject #include without it")
+            return
+        where = "after `#version`" if pp.version_span is not None else "at the top of the file"
+        pp.error("P083", span,
+                 f"#include needs `{line}`, also with include directories given (-I, include-dirs)",
+                 help=f"add the line `{line}` {where}, before the first #include: include directories only say "
+                      "where to look, and the directive is required, as glslangValidator requires it with -I; "
+                      "for an engine that resolves #include itself, check the text it expands")
+
     def directive(self, hash_pos: int, line_end: int, span: Span) -> None:
         pp = self.pp
         match = _INCLUDE.match(pp.text, hash_pos, line_end)
@@ -113,9 +132,7 @@ class Includes:
                      help='write `#include "file"` (next to this file, then -I directories) or `#include <file>`')
             return
         if not self.enabled():
-            pp.error("P083", span, "#include needs `#extension GL_GOOGLE_include_directive : require`",
-                     help="enable GL_GOOGLE_include_directive (or GL_ARB_shading_language_include) before the first "
-                          "#include; drivers reject #include without it")
+            self.not_enabled(span)
             return
         name = match.group(1) if match.group(1) is not None else match.group(2)
         angle = match.group(1) is None

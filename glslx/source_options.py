@@ -13,10 +13,14 @@ The dialect of a file without ``#version``:
 * otherwise GLSL 1.10 (GLSL 1.10 §3.3: "Shaders that do not include a
   #version directive will be treated as targeting version 1.10") — unless
   the active text uses a ``precision`` statement or a precision qualifier,
-  which 1.10 does not have: then the file is GLSL ES 1.00 (GLSL ES 1.00
-  §3.4: "Shaders that do not include a #version directive will be treated
-  as targeting version 1.00"; WebGL 1 shaders normally have none), with
-  note P080 so the choice can be made explicit.
+  which 1.10 does not have, or an active ``#extension`` line enables an
+  extension glslx knows only for GLSL ES (``GL_OES_standard_derivatives``
+  after the WebGL header ``#ifdef GL_ES / precision mediump float; /
+  #endif``, whose precision line a desktop reading skips): then the file is
+  GLSL ES 1.00 (GLSL ES 1.00 §3.4: "Shaders that do not include a #version
+  directive will be treated as targeting version 1.00"; WebGL 1 shaders
+  normally have none), with note P080, naming what it went by, so the
+  choice can be made explicit.
 
 >>> SourceOptions.build(defines=["USE_MAP", "LIGHTS=3"], undefines=["USE_MAP"]).defines
 (('LIGHTS', '3'),)
@@ -33,7 +37,7 @@ from .records import record
 from .version import DESKTOP_VERSIONS, ES_VERSIONS, Version
 
 CODES: dict[str, tuple[str, str]] = declare(__name__, {
-    "P080": ("es-dialect-detected", "a file without #version uses precision qualifiers: read as GLSL ES 1.00"),
+    "P080": ("es-dialect-detected", "a file without #version uses precision qualifiers or a GLSL ES extension: read as GLSL ES 1.00"),
 })
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")

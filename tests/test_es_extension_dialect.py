@@ -188,3 +188,12 @@ def test_p083_without_include_directories_keeps_its_message(tmp_path):
     error = next(d for d in api.check(text, str(tmp_path / "m.frag"), "fragment") if d.code == "P083")
     assert error.message == "#include needs `#extension GL_GOOGLE_include_directive : require`"
     assert "include directories" not in error.help
+
+
+def test_the_program_every_consumer_takes_reads_both_stages_as_es():
+    # verify, shader-test, translate and the API build their shaders through Program
+    from glslx.program import Program
+
+    program = Program.from_sources([("s.vert", PLAIN_VERT, "vertex"), ("s.frag", SANDBOX_FRAG, "fragment")])
+    assert [str(front.version) for front in program.shaders] == ["100 es", "100 es"]
+    assert not [d for front in program.shaders for d in front.diagnostics if d.code == "P045"]

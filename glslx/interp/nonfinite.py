@@ -9,9 +9,10 @@ active (:func:`watching`), every operator, built-in call and compound
 assignment the interpreter compiles checks its result on the active lanes;
 the first one that yields a non-finite value, in execution order, is where
 it started (its operands were still finite, or they would have been caught
-first).  With it, the watch names the uniforms that reach it through the
-expression and the local variables it reads (flow-insensitive: any
-assignment to a local counts).
+first).  With it, the watch names the uniforms and attributes that reach
+it through the expression, the variables it reads and, from the fragment
+stage, the varyings the vertex stage writes (flow-insensitive: any
+assignment to a variable counts).
 
 Only the interpreter is watched: it runs the original program, whose
 undefined behaviour is what the verdict must not blame on the translation.
@@ -109,37 +110,110 @@ def operation_text(node) -> str:
     return getattr(node, "op", type(node).__name__)
 
 
+@record
+class Involved:
+    """The program inputs that reach an operation (sorted names)."""
+
+    uniforms: list = field(default_factory=list)  # user uniforms
+    attributes: list = field(default_factory=list)  # user attributes (vertex inputs)
+
+
 def uniforms_involved(node, analysis, unit) -> list[str]:
     """The user uniforms that reach ``node``: read in it, or in any value
     assigned to a local variable it reads (transitively)."""
-    symbol_of = analysis.symbol_of
-    assigned: dict = {}
-    for n in walk(unit):
-        if isinstance(n, ast.Assignment):
-            target = _root_symbol(n.target, symbol_of)
-            if target is not None:
-                assigned.setdefault(target, []).append(n.value)
-        elif isinstance(n, ast.Declarator) and getattr(n, "initializer", None) is not None:
-            symbol = next((s for s in analysis.symbols if s.declaration is n), None)
-            if symbol is not None:
-                assigned.setdefault(symbol, []).append(n.initializer)
-    found: set[str] = set()
+    return inputs_involved(node, analysis, unit).uniforms
+
+
+def inputs_involved(node, analysis, unit, vertex=()) -> Involved:
+    """The user uniforms and attributes that reach ``node`` of the shader
+    ``analysis``/``unit``: read in it, or in any value assigned to a
+    variable it reads (a local, a global, a varying the vertex stage
+    writes), passed as an argument to a parameter it reads, or returned by
+    a user function it calls, transitively and flow-insensitively.
+
+    ``vertex``: the (analysis, unit) of each vertex shader, for a
+    fragment-stage ``node``: a varying it reads is followed into the
+    values the vertex shaders assign to the varying of that name
+    (GLSL 1.10 §4.3.6: "varying variables ... provide the interface
+    between the vertex shader, the fragment shader, and the fixed
+    functionality between them"), so an attribute that reaches the
+    fragment stage through a varying counts."""
+    uniforms, attributes, varyings = _reach([node], analysis, unit)
+    if analysis.stage == "fragment":
+        for vertex_analysis, vertex_unit in vertex:
+            graph = _Graph(vertex_analysis, vertex_unit)
+            roots = [value for symbol, values in graph.assigned.items()
+                     if symbol.is_global and symbol.name in varyings for value in values]
+            more = _reach(roots, vertex_analysis, vertex_unit, graph)
+            uniforms |= more[0]
+            attributes |= more[1]
+    return Involved(sorted(uniforms), sorted(attributes))
+
+
+class _Graph:
+    """Where the values of a shader's variables come from: symbol -> the
+    expressions assigned to it (assignments, initializers, the arguments
+    of calls to a function whose parameter it is), and call -> the values
+    the called user function returns."""
+
+    def __init__(self, analysis, unit):
+        self.symbol_of = symbol_of = analysis.symbol_of
+        by_declaration = {id(s.declaration): s for s in analysis.symbols if s.declaration is not None}
+        self.assigned: dict = {}
+        for n in walk(unit):
+            if isinstance(n, ast.Assignment):
+                target = _root_symbol(n.target, symbol_of)
+                if target is not None:
+                    self.assigned.setdefault(target, []).append(n.value)
+            elif isinstance(n, ast.Declarator) and getattr(n, "initializer", None) is not None:
+                symbol = by_declaration.get(id(n))
+                if symbol is not None:
+                    self.assigned.setdefault(symbol, []).append(n.initializer)
+        self.returned: dict = {}
+        for call, callee in analysis.callee_of.items():
+            definition = getattr(callee, "definition", None)
+            if definition is None:
+                continue
+            for parameter, argument in zip(definition.prototype.parameters, call.arguments):
+                symbol = by_declaration.get(id(parameter))
+                if symbol is not None:
+                    self.assigned.setdefault(symbol, []).append(argument)
+            self.returned[call] = [n.value for n in walk(definition.body)
+                                   if isinstance(n, ast.ReturnStatement) and n.value is not None]
+
+
+def _reach(roots, analysis, unit, graph=None) -> tuple[set, set, set]:
+    """(uniforms, attributes, varyings read as stage inputs) reaching ``roots``."""
+    graph = graph or _Graph(analysis, unit)
+    symbol_of = graph.symbol_of
+    inputs = ("attribute", "in") if analysis.stage == "vertex" else ("varying", "in")
+    uniforms, attributes, varyings = set(), set(), set()
     seen: set = set()
-    todo = [node]
+    todo = list(roots)
     while todo:
         current = todo.pop()
         for n in walk(current):
+            if isinstance(n, ast.Call) and n in graph.returned and id(n) not in seen:
+                seen.add(id(n))
+                todo.extend(graph.returned[n])
             if not isinstance(n, ast.Identifier):
                 continue
             symbol = symbol_of.get(n)
             if symbol is None or symbol in seen:
                 continue
             seen.add(symbol)
-            if symbol.is_global and symbol.storage == "uniform" and symbol.kind != "builtin":
-                found.add(symbol.name)
-            elif not symbol.is_global or symbol.storage not in ("uniform", "attribute", "varying", "in"):
-                todo.extend(assigned.get(symbol, []))
-    return sorted(found)
+            storage = symbol.storage if symbol.is_global else None
+            if storage == "uniform":
+                if symbol.kind != "builtin":
+                    uniforms.add(symbol.name)
+            elif storage in inputs:
+                if analysis.stage == "fragment":
+                    varyings.add(symbol.name)
+                elif symbol.kind != "builtin":
+                    attributes.add(symbol.name)
+            else:  # a local, a parameter, a plain global, a vertex output: what is assigned to it
+                todo.extend(graph.assigned.get(symbol, []))
+    return uniforms, attributes, varyings
 
 
 def _root_symbol(target, symbol_of):

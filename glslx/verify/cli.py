@@ -17,7 +17,8 @@ sets of values (default 3, from ``--seed``, default 0), each printed,
 rendered and compared (:mod:`glslx.verify.uniform_sets`).  The verdict is
 inconclusive when the interpreter's run of the original computes NaN or an
 infinity (the output names the operation, where it is, and the uniforms
-involved); a FAIL says where the images differ (objects, pixel region,
+and attributes involved; an attribute no scene stream feeds is named with
+the ``[attributes]`` entry that fixes it); a FAIL says where the images differ (objects, pixel region,
 uniform set).
 
 Exit status: 0 within tolerance, 1 outside it on any scene (or a program
@@ -202,10 +203,14 @@ def run(args, out=None) -> int:
 
 
 def engine_inputs(scene) -> str:
-    """The user attributes and engine uniforms bound (:mod:`.engine`), in words; "" when none."""
+    """The user attributes and engine uniforms bound (:mod:`.engine`), and
+    the attributes the program reads that no stream feeds, in words; ""
+    when none."""
     parts = [f"attribute {name} = {stream}" for name, stream in (scene.bound_attributes or {}).items()]
     parts += [f"uniform {name} = " + ("camera position" if kind == "camera" else f"{kind} matrix")
               for name, kind in (scene.bound_uniforms or {}).items()]
+    parts += [f"attribute {name} has no stream (reads (0, 0, 0, 1); map it under [attributes])"
+              for name in scene.unbound_attributes or ()]
     return "; ".join(parts)
 
 
@@ -221,7 +226,9 @@ def _write_result(out, args, scene, result) -> None:
                    "covered_pixels": result.covered,
                    "scene": scene.name, "size": [scene.width, scene.height],
                    "engine_inputs": {"attributes": scene.bound_attributes or {},
-                                     "uniforms": scene.bound_uniforms or {}},
+                                     "uniforms": scene.bound_uniforms or {},
+                                     "unbound_attributes": list(scene.unbound_attributes or [])},
+                   "nonfinite_unbound_attributes": result.unbound_involved,
                    "comparison": result.comparison.as_dict() if result.comparison else None,
                    "images": {k: str(v) for k, v in result.images.items()},
                    "seconds": {k: round(v, 3) for k, v in result.seconds.items()}}

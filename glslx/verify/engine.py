@@ -3,7 +3,8 @@ matrices (WebGL 1, three.js): which mesh stream each user attribute reads
 and which fixed-function matrix each engine uniform holds.
 
 A scene names them itself (``[attributes]``: attribute -> ``position``,
-``normal``, ``texcoord`` or ``color``; ``[engine_uniforms]``: uniform -> ``modelview``,
+``normal``, ``texcoord``, ``color``, ``tangent`` or ``bitangent``
+(:meth:`~.meshes.Mesh.tangents`); ``[engine_uniforms]``: uniform -> ``modelview``,
 ``projection``, ``normal``, ``model``, ``view`` or ``modelviewprojection``);
 the attributes and uniforms the program declares and the scene does not
 name follow the convention of the names engines use, found after an
@@ -12,7 +13,8 @@ name follow the convention of the names engines use, found after an
 
 * attributes: ``position``/``vertex``/``pos``/``vertexCoord`` -> position,
   ``normal`` -> normal, ``color``/``colour``/``vertexColor`` -> color (the
-  object's colour, its glColor, at every vertex), ``uv``/``texcoord``/``texcoord0``/``st`` -> texcoord
+  object's colour, its glColor, at every vertex), ``uv``/``texcoord``/``texcoord0``/``st`` -> texcoord,
+  ``tangent``/``vertexTangent`` -> tangent, ``bitangent``/``binormal`` -> bitangent
   (three.js: ``position``, ``normal``, ``uv``; tutorials: ``aPosition``,
   ``a_normal``, ``aTexCoord`` ...; libretro: ``VertexCoord``, ``TexCoord``);
 * uniforms: ``modelView`` (mat4), ``projection``, ``model``, ``view``,
@@ -25,7 +27,9 @@ name follow the convention of the names engines use, found after an
 
 Streams are the mesh's, padded as GL pads a vertex attribute (OpenGL 2.1
 §2.7: "the first component is x, the second y ... missing components
-from (0, 0, 0, 1)").  The matrices are the object's fixed-function ones
+from (0, 0, 0, 1)").  An attribute the program reads that no stream feeds
+takes GL's current attribute value, (0, 0, 0, 1) (§2.7); :func:`bind`
+lists them, and verify names them.  The matrices are the object's fixed-function ones
 (GLSL 1.10 §7.5: "gl_NormalMatrix ... the transpose of the inverse of the
 upper leftmost 3x3 of gl_ModelViewMatrix"), handed over column-major as
 ``glUniformMatrix*fv`` with ``transpose`` false takes them.
@@ -40,7 +44,7 @@ import numpy as np
 
 from .errors import SceneError
 
-STREAMS = ("position", "normal", "texcoord", "color")
+STREAMS = ("position", "normal", "texcoord", "color", "tangent", "bitangent")
 MATRICES = {"modelview": 4, "projection": 4, "model": 4, "view": 4, "modelviewprojection": 4, "normal": 3}
 #: the engine uniforms that are vectors: kind -> size
 VECTORS = {"camera": 3}
@@ -52,7 +56,10 @@ _ATTRIBUTE_NAMES = {"position": "position", "vertex": "position", "pos": "positi
                     "normal": "normal", "vertexnormal": "normal",
                     "color": "color", "colour": "color", "vertexcolor": "color",
                     "uv": "texcoord", "uv0": "texcoord", "texcoord": "texcoord", "texcoord0": "texcoord",
-                    "texcoords": "texcoord", "st": "texcoord"}
+                    "texcoords": "texcoord", "st": "texcoord",
+                    "tangent": "tangent", "vertextangent": "tangent",
+                    "bitangent": "bitangent", "binormal": "bitangent", "vertexbitangent": "bitangent",
+                    "vertexbinormal": "bitangent"}
 _UNIFORM_NAMES = {"modelview": "modelview", "projection": "projection", "proj": "projection",
                   "model": "model", "world": "model", "view": "view", "normal": "normal",
                   "modelviewprojection": "modelviewprojection", "mvp": "modelviewprojection",
@@ -105,9 +112,23 @@ def declared(program) -> tuple[dict, dict]:
     return attributes, uniforms
 
 
+def read_attributes(program) -> list[str]:
+    """The user attributes the vertex shaders of ``program`` read, in
+    declaration order."""
+    names: dict = {}
+    for fe in program.shaders:
+        if fe.stage == "vertex" and fe.analysis is not None:
+            for sym in fe.analysis.attributes:
+                if sym.is_read:
+                    names.setdefault(sym.name, None)
+    return list(names)
+
+
 def bind(scene, program):
     """``scene`` with ``bound_attributes`` (attribute -> stream) and
-    ``bound_uniforms`` (uniform -> matrix) for ``program``.
+    ``bound_uniforms`` (uniform -> matrix) for ``program``, and
+    ``unbound_attributes``: the attributes the program reads that no stream
+    feeds (each reads GL's current attribute value, (0, 0, 0, 1)).
     :class:`~glslx.verify.scene.SceneError` when the scene's own tables
     name what the program does not declare."""
     attributes, uniforms = declared(program)
@@ -142,19 +163,23 @@ def bind(scene, program):
             bound_uniforms[name] = kind
     bound = copy.copy(scene)  # the scene as given, with what it binds for this program
     bound.bound_attributes, bound.bound_uniforms = bound_attributes, bound_uniforms
+    bound.unbound_attributes = [name for name in read_attributes(program) if name not in bound_attributes]
     return bound
 
 
-def stream_data(mesh, index: np.ndarray, color) -> dict:
-    """Per-corner (n, 4) data of each stream, padded with (0, 0, 0, 1);
+def stream_data(mesh, index: np.ndarray, color, streams=STREAMS) -> dict:
+    """Per-corner (n, 4) data of each of ``streams``, padded with (0, 0, 0, 1);
     ``color``: the object's colour (its glColor), the same at every vertex."""
     def padded(a):
         full = np.tile(np.array([0, 0, 0, 1.0]), (index.size, 1))
         full[:, :a.shape[1]] = a[index]
         return full
 
-    return {"position": padded(mesh.positions), "normal": padded(mesh.normals), "texcoord": padded(mesh.texcoords),
-            "color": np.tile(np.asarray(color, float), (index.size, 1))}
+    data = {"position": lambda: padded(mesh.positions), "normal": lambda: padded(mesh.normals),
+            "texcoord": lambda: padded(mesh.texcoords), "tangent": lambda: padded(mesh.tangents()),
+            "bitangent": lambda: padded(mesh.bitangents()),
+            "color": lambda: np.tile(np.asarray(color, float), (index.size, 1))}
+    return {name: data[name]() for name in streams}
 
 
 def matrices(state, model: np.ndarray, view: np.ndarray) -> dict:

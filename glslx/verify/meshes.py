@@ -16,6 +16,11 @@ the side the normals point to (OpenGL's default front face, §2.14.1).
   by ``size / 2`` and centred as GLUT does;
 * :func:`load_obj`: ``v``/``vt``/``vn``/``f`` of a Wavefront OBJ file
   (polygons split into fans; missing normals averaged from the faces).
+
+Every mesh also gives a tangent frame for tangent-space (normal, parallax)
+mapping: :meth:`Mesh.tangents`, a unit vector perpendicular to the normal
+along the direction in which the texture's u coordinate grows, with the
+handedness of the frame as w, and :meth:`Mesh.bitangents`.
 """
 
 from __future__ import annotations
@@ -50,6 +55,51 @@ class Mesh:
         position = np.concatenate([self.positions[index], np.ones((index.size, 1))], axis=1)
         tex = np.concatenate([self.texcoords[index], np.zeros((index.size, 1)), np.ones((index.size, 1))], axis=1)
         return {"gl_Vertex": position, "gl_Normal": self.normals[index], "gl_MultiTexCoord0": tex}
+
+    def tangents(self) -> np.ndarray:
+        """(n, 4): per vertex, the unit tangent (x, y, z) and the handedness
+        w (+1 or -1) of the frame tangent, bitangent, normal.
+
+        Each triangle's dP/du and dP/dv (from its positions and texture
+        coordinates) are summed at its corners, weighted by the triangle's
+        area in texture space; the tangent is the sum of dP/du made
+        perpendicular to the vertex normal (Gram-Schmidt), and w says
+        whether cross(normal, tangent) points along the sum of dP/dv (+1)
+        or against it (-1), as glTF's TANGENT attribute stores it.  Where
+        the texture coordinates give no direction (degenerate, or none in
+        an OBJ file) the tangent is cross(a, normal) for the coordinate axis
+        ``a`` least aligned with the normal, w = +1."""
+        n = self.normals
+        tris = self.triangles
+        p, uv = self.positions[tris], self.texcoords[tris]
+        e1, e2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
+        d1, d2 = uv[:, 1] - uv[:, 0], uv[:, 2] - uv[:, 0]
+        # dP/du * det and dP/dv * det, det = the triangle's signed (twice) area in texture space
+        det = d1[:, 0] * d2[:, 1] - d2[:, 0] * d1[:, 1]
+        sign = np.where(det < 0, -1.0, 1.0)[:, None]
+        du = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * sign
+        dv = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) * sign
+        sum_u, sum_v = np.zeros_like(self.positions), np.zeros_like(self.positions)
+        for k in range(3):
+            np.add.at(sum_u, tris[:, k], du)
+            np.add.at(sum_v, tris[:, k], dv)
+        t = sum_u - n * np.einsum("ij,ij->i", n, sum_u)[:, None]
+        length = np.linalg.norm(t, axis=1)
+        scale = np.maximum(np.linalg.norm(sum_u, axis=1), 1e-30)
+        bad = length <= 1e-6 * scale
+        if bad.any():
+            axes = np.eye(3)[np.argmin(np.abs(n[bad]), axis=1)]
+            t[bad] = np.cross(axes, n[bad])
+        t = _unit(t)
+        w = np.where(np.einsum("ij,ij->i", np.cross(n, t), sum_v) < 0, -1.0, 1.0)
+        w[bad] = 1.0
+        return np.concatenate([t, w[:, None]], axis=1)
+
+    def bitangents(self) -> np.ndarray:
+        """(n, 3): cross(normal, tangent) * w, the unit vector perpendicular
+        to both on the side where the texture's v grows."""
+        frame = self.tangents()
+        return np.cross(self.normals, frame[:, :3]) * frame[:, 3:]
 
 
 def _unit(v: np.ndarray) -> np.ndarray:

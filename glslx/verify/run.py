@@ -49,6 +49,11 @@ class VerifyResult:
     where: str = ""
     #: the pixels the original drew in a colour of its own in the frame the images are of (0: background alone)
     covered: int = 0
+    #: the user attributes no scene stream feeds that reach where the original computed NaN or an
+    #: infinity (they read GL's (0, 0, 0, 1): no uniform or seed changes them)
+    unbound_involved: list = field(default_factory=list)
+    #: whether some set's non-finite value is reached by no unbound attribute (uniforms or a seed may help)
+    other_nonfinite: bool = False
 
     def __post_init__(self):
         if not self.verdict:
@@ -61,8 +66,13 @@ class VerifyResult:
         text = f"{verdict}: {self.comparison.summary()} (tolerance {self.comparison.tolerance})"
         if self.verdict == INCONCLUSIVE and self.nonfinite:
             text += "\n  " + "\n  ".join(self.nonfinite.values())
+            advice = []
+            if self.unbound_involved:
+                advice.append(unbound_advice(self.unbound_involved))
+            if self.other_nonfinite or not self.unbound_involved:
+                advice.append("set these uniforms in the scene ([uniforms]) or try another --seed")
             text += ("\n  the original program's result is undefined there, so the images say nothing about "
-                     "the translation: set these uniforms in the scene ([uniforms]) or try another --seed")
+                     "the translation: " + "; ".join(advice))
         elif self.verdict == INCONCLUSIVE:
             text += ("\n  the original program drew no pixel other than the background (every fragment "
                      "discarded or of the background's colour, or every primitive outside the view): a "
@@ -72,6 +82,17 @@ class VerifyResult:
         if self.verdict == FAIL and self.where:
             text += f"\n  differs: {self.where}"
         return text
+
+
+def unbound_advice(names) -> str:
+    """What to do about user attributes ``names`` that no stream feeds."""
+    from .engine import STREAMS
+
+    quoted = ", ".join(f"`{n}`" for n in names)
+    one = len(names) == 1
+    return (f"attribute{'' if one else 's'} {quoted} {'has' if one else 'have'} no stream in this scene and "
+            f"read{'s' if one else ''} (0, 0, 0, 1): map {'it' if one else 'them'} under [attributes] in the "
+            f"scene to a mesh stream ({', '.join(STREAMS)}), e.g. {names[0]} = \"normal\"")
 
 
 def _progress(callback, text):
@@ -147,9 +168,9 @@ class InterpreterRenderer:
             self.covered = int(np.count_nonzero(backend.framebuffer.depth < 1.0))
         return backend.read()
 
-    def nonfinite(self) -> str | None:
+    def nonfinite(self) -> "NonFinite | None":
         """Where the last frame first computed NaN or an infinity, or None."""
-        from ..interp.nonfinite import operation_text, uniforms_involved
+        from ..interp.nonfinite import inputs_involved, operation_text
 
         event = self.watch.first if self.watch is not None else None
         if event is None:
@@ -162,10 +183,31 @@ class InterpreterRenderer:
             loc = front.source.location(event.node.span.start)
             where = f" at {front.source.path}:{loc.line}:{loc.column}"
         kinds = " and ".join(k for k, on in (("NaN", event.nan), ("an infinity", event.inf)) if on)
-        uniforms = uniforms_involved(event.node, compiler.analysis, compiler.unit)
-        names = ", ".join(f"`{u}`" for u in uniforms) if uniforms else "none (from the inputs or constants)"
-        return (f"`{operation_text(event.node)}`{where} computes {kinds} in {event.lanes} invocations; "
+        vertex = [(fe.analysis, fe.unit) for fe in self.program.vertex_shaders]
+        involved = inputs_involved(event.node, compiler.analysis, compiler.unit, vertex)
+        uniforms = involved.uniforms
+        if uniforms:
+            names = ", ".join(f"`{u}`" for u in uniforms)
+        else:
+            names = "none" if involved.attributes else "none (from the inputs or constants)"
+        text = (f"`{operation_text(event.node)}`{where} computes {kinds} in {event.lanes} invocations; "
                 f"uniforms involved: {names}")
+        if involved.attributes:
+            text += "; attributes involved: " + ", ".join(f"`{a}`" for a in involved.attributes)
+        return NonFinite(text, uniforms, involved.attributes)
+
+
+@record
+class NonFinite:
+    """Where a frame of the original first computed NaN or an infinity
+    (``text``), and the user uniforms and attributes that reach it."""
+
+    text: str
+    uniforms: list = field(default_factory=list)
+    attributes: list = field(default_factory=list)
+
+    def __str__(self) -> str:
+        return self.text
 
 
 def prepare_interpreter(vertex_text: str, fragment_text: str,
@@ -300,6 +342,9 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
     result = VerifyResult(verdict == PASS, comparison, original, translated, renderer(ctx), seconds=seconds,
                           verdict=verdict, uniform_sets=chosen, decided_by=uset, covered=covered,
                           nonfinite={(o[0].index if o[0] else 0): f"{_set_name(o[0])}: {o[4]}" for o in undefined})
+    unbound = set(scene.unbound_attributes or ())
+    result.unbound_involved = sorted({a for o in undefined for a in o[4].attributes if a in unbound})
+    result.other_nonfinite = any(o[4].uniforms or not unbound.intersection(o[4].attributes) for o in undefined)
     if verdict == FAIL:
         result.where = where_it_differs(original, translated, tolerance, owner, current, uset)
     if out_dir is not None:

@@ -44,8 +44,9 @@ A scene file::
     image = "checkerboard"          # or a PNG path (relative to the scene file)
     filter = "linear"               # or "nearest"
     [attributes]                    # a user attribute -> a mesh stream
-    position = "position"           # position, normal, texcoord (missing components 0, 0, 0, 1)
-                                    # or color (the object's color at every vertex)
+    position = "position"           # position, normal, texcoord, tangent, bitangent (missing
+                                    # components 0, 0, 0, 1; the tangent's w: the frame's
+                                    # handedness) or color (the object's color at every vertex)
     [engine_uniforms]               # a user uniform -> an object's matrix
     modelViewMatrix = "modelview"   # modelview, projection, normal (mat3), model, view,
                                     # modelviewprojection, or camera (vec3: the
@@ -156,6 +157,8 @@ class Scene:
     #: what a program's attributes and engine uniforms read, once :func:`.engine.bind` bound them
     bound_attributes: dict | None = None
     bound_uniforms: dict | None = None
+    #: the attributes the program reads that no stream feeds (they read (0, 0, 0, 1)), once bound
+    unbound_attributes: list | None = None
 
     def object_attributes(self, obj: SceneObject) -> dict:
         """The vertex data drawing ``obj``: the legacy attributes of
@@ -165,7 +168,8 @@ class Scene:
             from .engine import stream_data
 
             color = obj.color if obj.color is not None else self.material.color
-            streams = stream_data(obj.mesh, obj.mesh.triangles.reshape(-1), color)
+            streams = stream_data(obj.mesh, obj.mesh.triangles.reshape(-1), color,
+                                  set(self.bound_attributes.values()))
             attrs.update({name: streams[stream] for name, stream in self.bound_attributes.items()})
         return attrs
 

@@ -213,3 +213,21 @@ def test_both_back_ends_draw_with_the_bound_camera_position(backend):
     image = render(ENGINE_VERT, CAMERA_FRAG, bind(_scene(), _program(ENGINE_VERT, CAMERA_FRAG)))
     drawn = image[np.any(image[..., :3] > 0, axis=-1)]
     assert len(drawn) and np.all(np.abs(drawn.astype(int) - [26, 20, 204, 255]) <= 1)
+
+
+def test_tangent_and_bitangent_attributes_bind_to_the_meshes_tangent_frame():
+    vert = ("attribute vec3 aTangent;\nattribute vec4 in_Tangent;\nattribute vec3 Bitangent;\nattribute vec3 a_binormal;\n"
+            "attribute vec3 axis;\nvarying vec3 v;\n"
+            "void main() { v = aTangent + in_Tangent.xyz * in_Tangent.w + Bitangent + a_binormal + axis;\n"
+            "  gl_Position = ftransform(); }\n")
+    frag = "varying vec3 v;\nvoid main() { gl_FragColor = vec4(v, 1.0); }\n"
+    bound = bind(_scene(), _program(vert, frag))
+    assert bound.bound_attributes == {"aTangent": "tangent", "in_Tangent": "tangent", "Bitangent": "bitangent",
+                                      "a_binormal": "bitangent"}
+    assert bound.unbound_attributes == ["axis"]
+    obj = bound.objects[0]
+    attrs = bound.object_attributes(obj)
+    index = obj.mesh.triangles.reshape(-1)
+    assert np.array_equal(attrs["in_Tangent"], obj.mesh.tangents()[index])  # w: the handedness
+    assert np.array_equal(attrs["Bitangent"][:, :3], obj.mesh.bitangents()[index])
+    assert np.all(attrs["Bitangent"][:, 3] == 1)

@@ -114,3 +114,37 @@ def test_tolerance_parses_steps_and_a_share():
     assert Tolerance.parse("2,1%") == Tolerance(2, 0.01)
     with pytest.raises(ValueError):
         Tolerance.parse("lots")
+
+
+@pytest.mark.parametrize("mesh", [meshes.square(), meshes.sphere(), meshes.torus(), meshes.teapot()],
+                         ids=lambda m: m.name)
+def test_the_tangent_frame_is_orthonormal_with_a_handedness_of_one(mesh):
+    frame = mesh.tangents()
+    t, w, b = frame[:, :3], frame[:, 3], mesh.bitangents()
+    assert np.all(np.isfinite(frame)) and set(np.unique(w)) <= {-1.0, 1.0}
+    assert np.allclose(np.linalg.norm(t, axis=1), 1) and np.allclose(np.linalg.norm(b, axis=1), 1)
+    assert np.allclose(np.einsum("ij,ij->i", t, mesh.normals), 0, atol=1e-9)
+    assert np.allclose(np.einsum("ij,ij->i", b, mesh.normals), 0, atol=1e-9)
+    assert np.allclose(np.einsum("ij,ij->i", b, t), 0, atol=1e-9)
+
+
+def test_the_tangent_points_where_u_grows_and_the_bitangent_where_v_grows():
+    sq = meshes.square()
+    assert np.allclose(sq.tangents(), [1, 0, 0, 1]) and np.allclose(sq.bitangents(), [0, 1, 0])
+    flipped = meshes.square()
+    flipped.texcoords = flipped.texcoords * [1, -1]  # v runs down: a left-handed frame
+    assert np.allclose(flipped.tangents(), [1, 0, 0, -1]) and np.allclose(flipped.bitangents(), [0, -1, 0])
+    s = meshes.sphere(16, 8)
+    equator = np.abs(s.positions[:, 2]) < 1e-9
+    # u = phi / 2pi around the z axis: the tangent is d/dphi, (-sin phi, cos phi, 0)
+    phi = np.arctan2(s.positions[equator, 1], s.positions[equator, 0])
+    expected = np.stack([-np.sin(phi), np.cos(phi), 0 * phi], axis=1)
+    assert np.allclose(s.tangents()[equator, :3], expected, atol=1e-6)
+
+
+def test_a_mesh_without_texture_coordinates_still_gets_a_perpendicular_tangent(tmp_path):
+    path = tmp_path / "quad.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")
+    frame = meshes.load_obj(path).tangents()
+    assert np.allclose(np.linalg.norm(frame[:, :3], axis=1), 1) and np.allclose(frame[:, 2], 0)
+    assert np.all(frame[:, 3] == 1)

@@ -134,9 +134,9 @@ def inputs_involved(node, analysis, unit, vertex=()) -> Involved:
     ``vertex``: the (analysis, unit) of each vertex shader, for a
     fragment-stage ``node``: a varying it reads is followed into the
     values the vertex shaders assign to the varying of that name
-    (GLSL 1.10 §4.3.6: "varying variables ... provide the interface
-    between the vertex shader, the fragment shader, and the fixed
-    functionality between them"), so an attribute that reaches the
+    (GLSL 1.10 §4.3.6: "Varying variables provide the interface between
+    the vertex shader, the fragment shader, and the fixed functionality
+    between them"), so an attribute that reaches the
     fragment stage through a varying counts."""
     uniforms, attributes, varyings = _reach([node], analysis, unit)
     if analysis.stage == "fragment":

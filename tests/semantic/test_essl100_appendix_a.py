@@ -132,11 +132,11 @@ def test_sampler_arrays_take_loop_indices():
 def test_variables_and_varyings_take_only_constant_index_expressions(expression, globals_):
     # "Varyings: Support for indexing with a constant-index-expression is mandated."
     # "Variables: Support for indexing with a constant-index-expression is mandated."
-    body = f"float a[4]; vec4 v = vec4(1.0); mat2 m = mat2(1.0); int k = 1; float x = {expression};"
+    body = f"float a[4]; a[0] = 0.0; vec4 v = vec4(1.0); mat2 m = mat2(1.0); int k = 1; float x = {expression};"
     assert warnings(body, globals_) == ["E439"]
 
 
 def test_desktop_glsl_has_no_appendix_a():
     header = "#version 120\n"
-    body = "float s = 0.0; for (int i = 0; i < n; i++) s += 1.0; while (s > 1.0) s *= 0.5; float a[2]; s += a[n];"
+    body = "float s = 0.0; for (int i = 0; i < n; i++) s += 1.0; while (s > 1.0) s *= 0.5; float a[2]; a[0] = 1.0; s += a[n];"
     assert warnings(body, "uniform int n;", header=header) == []

@@ -439,9 +439,12 @@ def check_variants(inputs, selection_for, variants, *, options_for=None, report_
                 lines = text.strip().count("\n") + 1
                 merged.append(Diagnostic(
                     "P088", Severity.NOTE,
-                    f"no configuration makes {'this line' if lines == 1 else f'these {lines} lines'} active",
+                    f"no derived configuration makes {'this line' if lines == 1 else f'these {lines} lines'} "
+                    "active (each macro the conditions test undefined, 1, or a value its #if comparisons turn on)",
                     Span(first, line_end), source,
-                    help="remove the dead code, or add a variant that selects it (--variant NAME=MACRO)"))
+                    help="if the engine defines a macro in a way glslx did not try, name it with "
+                    "--variant NAME=MACRO=VALUE; otherwise no build reaches these lines: correct the condition "
+                    "or remove the code"))
         out.append(FileReport(path, sorted(merged, key=sort_key), suppressed.get(path, 0)))
     return out
 

@@ -92,7 +92,7 @@ def _add_check_parser(commands) -> None:
                        help="also check under this macro set (repeatable); findings say which variants they occur in")
     check.add_argument("--all-configurations", action="store_true",
                        help="check every combination of the macros the #if conditions test but nothing defines "
-                            "(at most 64), and report lines no configuration makes active")
+                            "(at most 64), and report lines no derived configuration makes active")
 
 
 def add_speed_arguments(parser, cache: bool = True) -> None:

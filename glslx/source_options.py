@@ -148,18 +148,35 @@ def parse_version(text: str) -> Version:
     return version
 
 
-def parse_define(text: str) -> tuple[str, str]:
-    """``NAME`` (defined as 1, as C compilers do) or ``NAME=VALUE``."""
+def parse_define(text: str, what: str = "-D") -> tuple[str, str]:
+    """``NAME`` (defined as 1, as C compilers do) or ``NAME=VALUE``;
+    ``what`` names the option in the message of a bad name."""
     name, sep, value = text.partition("=")
-    _check_name(name, "-D")
+    _check_name(name, what)
     return name, value if sep else "1"
 
 
 def _check_name(name: str, what: str) -> None:
+    """A macro the application defines before the shader is compiled.
+
+    GLSL 1.10 §3.3: "All macro names prefixed with "GL_" ... are also
+    reserved" — for ``#define`` in the shader's text.  Engines define some
+    themselves (OpenSceneGraph's ``GL_LIGHTING``, tested with ``#ifdef``),
+    and glslangValidator's ``-DGL_LIGHTING`` defines one; only the
+    predefined macros (``__VERSION__``, ``GL_ES`` ..., the extension macros)
+    are refused, as glslangValidator refuses ``-DGL_ES`` ("Macro redefined")."""
+    from .syntax.pp_extensions import KNOWN_EXTENSIONS
+
     if not _NAME.match(name):
         raise OptionError(f"{what} {name!r}: a macro name is a letter or `_` followed by letters, digits and `_`")
-    if name.startswith("GL_"):
-        raise OptionError(f"{what} {name!r}: macro names starting with GL_ are reserved")
+    if name in _PREDEFINED:
+        raise OptionError(f"{what} {name!r}: {name} is predefined by the compiler and cannot be given")
+    if name in KNOWN_EXTENSIONS:
+        raise OptionError(f"{what} {name!r}: {name} is an extension's macro, which the compiler defines where "
+                          "the extension is supported; it cannot be given")
+
+
+_PREDEFINED = frozenset(("__LINE__", "__FILE__", "__VERSION__", "GL_ES", "GL_FRAGMENT_PRECISION_HIGH"))
 
 
 __all__ = ["CODES", "DEFAULT_OPTIONS", "for_driver", "OptionError", "SourceOptions", "parse_define", "parse_version"]

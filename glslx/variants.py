@@ -12,15 +12,23 @@ Variants come from ``--variant NAME=DEF,DEF...`` (``DEF`` is ``MACRO`` or
 ``MACRO=VALUE``), the configuration's ``variants`` table, or
 ``--all-configurations``: :func:`derive` collects the macros that the
 sources test in ``#if``/``#ifdef``/``#ifndef``/``#elif`` but never define
-(nor are predefined or given with ``-D``), and makes every combination of
-them defined as 1 or undefined — at most :data:`MAX_CONFIGURATIONS` (64);
-beyond six macros the rest stay undefined, with warning P087.  Lines that no
-configuration makes active are reported (note P088).
+(nor are predefined or given with ``-D``; ``GL_``-prefixed names an engine
+defines count, see :func:`tested_macros`), and makes every combination of
+their states: undefined, defined as 1, and for a macro an ``#if`` compares
+with an integer constant (``#if UNITS > 1``, ``#if MAX_BONES == 4``) the
+values that change the comparisons' outcome (:func:`macro_values`; the
+configuration is named ``UNITS=2``).  At most :data:`MAX_CONFIGURATIONS`
+(64) are made: macros are taken in order of first use while the product of
+their state counts stays within it (six macros of two states), and the rest
+stay undefined, with warning P087.  Lines that no derived configuration
+makes active are reported (note P088).
 
 >>> parse_variant("mapped=USE_MAP,NUM_LIGHTS=2")
 Variant(name='mapped', defines=(('USE_MAP', '1'), ('NUM_LIGHTS', '2')))
 >>> [v.name for v in derive(["#ifdef USE_MAP\\n#endif\\n#if defined(FOG) && !defined(LOCAL)\\n#define LOCAL\\n#endif\\n"])[0]]
 ['default', 'USE_MAP', 'FOG', 'USE_MAP+FOG']
+>>> [v.name for v in derive(["#if UNITS > 1\\n#endif\\n"])[0]]
+['default', 'UNITS', 'UNITS=2']
 """
 
 from __future__ import annotations
@@ -31,10 +39,11 @@ import re
 from .codes import declare
 from .records import record
 from .source_options import OptionError, parse_define
+from .syntax.pp_extensions import KNOWN_EXTENSIONS
 
 CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "P087": ("configurations-cut", "more macros select code than configurations are built for; the rest stay undefined"),
-    "P088": ("never-active-lines", "lines that no configuration makes active"),
+    "P088": ("never-active-lines", "lines that no derived configuration makes active"),
 })
 
 MAX_CONFIGURATIONS = 64
@@ -43,6 +52,7 @@ _CONDITIONAL = re.compile(r"^[ \t]*#[ \t]*(ifdef|ifndef|if|elif)\b([^\n]*)$", re
 _DEFINE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)", re.M)
 _IDENT = re.compile(r"\b[A-Za-z_]\w*\b")
 _PREDEFINED = frozenset(("defined", "__VERSION__", "__LINE__", "__FILE__", "GL_ES", "GL_FRAGMENT_PRECISION_HIGH"))
+_IMPORT_DEFINES = re.compile(r"^[ \t]*#[ \t]*pragma[ \t]+import_defines[ \t]*\(([^)\n]*)\)", re.M)
 
 
 @record(frozen=True)
@@ -56,7 +66,7 @@ def parse_variant(text: str) -> Variant:
     name, sep, body = text.partition("=")
     if not sep or not name.strip():
         raise OptionError(f"--variant wants NAME=MACRO[=VALUE],..., not {text!r}")
-    return Variant(name.strip(), tuple(parse_define(item.strip()) for item in body.split(",") if item.strip()))
+    return Variant(name.strip(), tuple(parse_define(item.strip(), "--variant") for item in body.split(",") if item.strip()))
 
 
 def from_table(table: dict, where: str) -> list[Variant]:
@@ -67,13 +77,52 @@ def from_table(table: dict, where: str) -> list[Variant]:
     for name, items in table.items():
         if not isinstance(items, list) or not all(isinstance(item, str) for item in items):
             raise OptionError(f"{where}: variants.{name} must be a list of \"MACRO[=VALUE]\"")
-        out.append(Variant(name, tuple(parse_define(item) for item in items)))
+        out.append(Variant(name, tuple(parse_define(item, f"{where}: variants.{name}") for item in items)))
     return out
 
 
+def _integer(text: str) -> int:
+    """A preprocessor integer constant (GLSL 1.10 §3.3: "integer constants
+    ... decimal, octal, or hexadecimal")."""
+    lowered = text.lower()
+    if lowered.startswith(("0x", "+0x", "-0x")):
+        return int(lowered, 16)
+    digits = lowered.lstrip("+-")
+    if len(digits) > 1 and digits.startswith("0"):
+        return int(lowered, 8)
+    return int(lowered)
+
+
+def _is_extension_name(name: str) -> bool:
+    """Whether ``name`` reads as an extension's macro (``GL_ARB_texture_rectangle``:
+    a driver defines it when it supports the extension), not an engine's
+    (``GL_LIGHTING``, all capitals)."""
+    return name.startswith("GL_") and any(c.islower() for c in name)
+
+
+def _skipped(name: str) -> bool:
+    return name in _PREDEFINED or name in KNOWN_EXTENSIONS or name[0].isdigit()
+
+
+def _imported(texts: list[str]) -> set[str]:
+    """The names of every ``#pragma import_defines(A, B)`` (OpenSceneGraph's
+    list of the macros the engine may define before compiling)."""
+    return {name for text in texts for match in _IMPORT_DEFINES.finditer(text)
+            for name in _IDENT.findall(match.group(1))}
+
+
 def tested_macros(texts: list[str], given: set[str] = frozenset()) -> list[str]:
-    """Macros the conditionals of ``texts`` test that nothing defines, in order of first use."""
+    """Macros the conditionals of ``texts`` test that nothing defines, in order of first use.
+
+    GLSL 1.10 §3.3 reserves ``GL_`` names for ``#define`` in a shader ("All
+    macro names prefixed with "GL_" ... are also reserved"), but testing one
+    is legal, and engines define some before compiling (OpenSceneGraph's
+    ``GL_LIGHTING``): those count as other macros.  The predefined macros
+    (``GL_ES``, ``__VERSION__`` ...), the extension macros glslx knows, and
+    other extension-like names (``GL_EXT_foo``, which the driver defines)
+    do not, unless ``#pragma import_defines`` names them."""
     defined = {m.group(1) for text in texts for m in _DEFINE.finditer(text)}
+    imported = _imported(texts)
     seen: list[str] = []
     for text in texts:
         for match in _CONDITIONAL.finditer(text):
@@ -81,23 +130,118 @@ def tested_macros(texts: list[str], given: set[str] = frozenset()) -> list[str]:
             rest = rest.split("//", 1)[0]
             names = _IDENT.findall(rest)[:1] if directive in ("ifdef", "ifndef") else _IDENT.findall(rest)
             for name in names:
-                if (name in _PREDEFINED or name.startswith("GL_") or name in defined or name in given
-                        or name in seen or name[0].isdigit()):
+                if (_skipped(name) or name in defined or name in given or name in seen
+                        or (_is_extension_name(name) and name not in imported)):
                     continue
                 seen.append(name)
     return seen
+
+
+def _compared(texts: list[str], name: str) -> list[tuple[str, int]]:
+    """``(op, N)`` of each comparison ``name op N`` in an ``#if``/``#elif``
+    (``N op name`` is turned round), in order, without repeats."""
+    found: list[tuple[str, int]] = []
+    pattern = _comparisons(name)
+    for text in texts:
+        for match in _CONDITIONAL.finditer(text):
+            directive, rest = match.groups()
+            if directive not in ("if", "elif"):
+                continue
+            for hit in pattern.finditer(rest.split("//", 1)[0]):
+                if hit.group("op1"):
+                    item = (hit.group("op1"), _integer(hit.group("n1")))
+                else:
+                    item = (_MIRROR[hit.group("op2")], _integer(hit.group("n2")))
+                if item not in found:
+                    found.append(item)
+    return found
+
+
+def _classes(comparisons: list[tuple[str, int]]) -> list[tuple[int, tuple[bool, ...]]]:
+    """One value per different outcome of ``comparisons``, with the outcome:
+    1 where it is one, else the least non-negative one."""
+    candidates = sorted({1} | {n + d for _, n in comparisons for d in (-1, 0, 1)})
+    classes: dict[tuple[bool, ...], list[int]] = {}
+    for value in candidates:
+        classes.setdefault(tuple(_OPS[op](value, n) for op, n in comparisons), []).append(value)
+    chosen = []
+    for outcome, members in classes.items():
+        value = 1 if 1 in members else min((v for v in members if v >= 0), default=max(members))
+        chosen.append((value, outcome))
+    return sorted(chosen, key=lambda pair: (pair[0] != 1, pair[0]))
+
+
+def macro_values(texts: list[str], name: str) -> list[str]:
+    """The values configurations give macro ``name``, undefined aside: ``1``,
+    and for each comparison of it with an integer constant in an ``#if`` or
+    ``#elif`` (``NAME > 1``, ``4 == NAME``), the values on either side of
+    the constant, one per different outcome of all its comparisons.
+
+    >>> macro_values(["#if UNITS > 1\\n#endif\\n"], "UNITS")
+    ['1', '2']
+    >>> macro_values(["#if N >= 2 && N <= 4\\n#elif N == 0\\n#endif\\n"], "N")
+    ['1', '0', '2', '5']
+    """
+    comparisons = _compared(texts, name)
+    if not comparisons:
+        return ["1"]
+    return [str(value) for value, _ in _classes(comparisons)]
+
+
+def value_ranges(texts: list[str], macros) -> dict[tuple[str, str], str]:
+    """For each value :func:`macro_values` gives a macro of ``macros``, the
+    ``#if`` expression true for every value of the same outcome: a guard of
+    a derived configuration then also holds for the values it stands for
+    (``UNITS=2`` for any ``UNITS > 1``).
+
+    >>> value_ranges(["#if UNITS > 1\\n#endif\\n"], ["UNITS"])
+    {('UNITS', '1'): 'UNITS <= 1', ('UNITS', '2'): 'UNITS > 1'}
+    """
+    out: dict[tuple[str, str], str] = {}
+    for name in macros:
+        comparisons = _compared(texts, name)
+        for value, outcome in _classes(comparisons) if comparisons else ():
+            terms = [f"{name} {op if holds else _INVERSE[op]} {n}" for (op, n), holds in zip(comparisons, outcome)]
+            out[(name, str(value))] = " && ".join(terms)
+    return out
+
+
+def _comparisons(name: str) -> re.Pattern:
+    escaped = re.escape(name)
+    return re.compile(
+        rf"(?<![\w.]){escaped}\s*(?P<op1>==|!=|>=|<=|>|<)\s*(?P<n1>[+-]?(?:0[xX][0-9a-fA-F]+|\d+))[uU]?\b"
+        rf"|(?<![\w.])(?P<n2>(?:0[xX][0-9a-fA-F]+|\d+))[uU]?\s*(?P<op2>==|!=|>=|<=|>|<)\s*{escaped}\b")
+
+
+_OPS = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, ">": lambda a, b: a > b,
+        ">=": lambda a, b: a >= b, "<": lambda a, b: a < b, "<=": lambda a, b: a <= b}
+_MIRROR = {"==": "==", "!=": "!=", ">": "<", ">=": "<=", "<": ">", "<=": ">="}
+_INVERSE = {"==": "!=", "!=": "==", ">": "<=", ">=": "<", "<": ">=", "<=": ">"}
+
+
+def _label(name: str, value: str) -> str:
+    return name if value == "1" else f"{name}={value}"
 
 
 def derive(texts: list[str], given: set[str] = frozenset()) -> tuple[list[Variant], list[str]]:
     """Every configuration of the macros ``texts`` test (see the module),
     and the macros left out because of the bound."""
     macros = tested_macros(texts, given)
-    limit = MAX_CONFIGURATIONS.bit_length() - 1
-    kept, cut = macros[:limit], macros[limit:]
+    values = {name: macro_values(texts, name) for name in macros}
+    kept: list[str] = []
+    count = 1
+    for name in macros:
+        if count * (len(values[name]) + 1) > MAX_CONFIGURATIONS:
+            break
+        count *= len(values[name]) + 1
+        kept.append(name)
+    cut = macros[len(kept):]
     variants = []
     for size in range(len(kept) + 1):
         for subset in itertools.combinations(kept, size):
-            variants.append(Variant("+".join(subset) or "default", tuple((m, "1") for m in subset)))
+            for chosen in itertools.product(*(values[name] for name in subset)):
+                defines = tuple(zip(subset, chosen))
+                variants.append(Variant("+".join(_label(n, v) for n, v in defines) or "default", defines))
     return variants, cut
 
 
@@ -123,5 +267,5 @@ def intersect(ranges_per_variant: list[list[tuple[int, int]]]) -> list[tuple[int
     return common
 
 
-__all__ = ["CODES", "MAX_CONFIGURATIONS", "Variant", "derive", "from_table", "intersect", "parse_variant",
-           "tested_macros"]
+__all__ = ["CODES", "MAX_CONFIGURATIONS", "Variant", "derive", "from_table", "intersect", "macro_values",
+           "parse_variant", "tested_macros", "value_ranges"]

@@ -162,11 +162,11 @@ def test_define_and_undefine_on_the_command_line_and_in_the_configuration(tmp_pa
     assert code == 1 and "E001" in out
 
 
-@pytest.mark.parametrize("bad", ["1X", "GL_FOO", "A-B", ""])
+@pytest.mark.parametrize("bad", ["1X", "GL_ES", "__VERSION__", "A-B", ""])
 def test_a_malformed_define_is_a_usage_error(tmp_path, capsys, bad):
     frag = write(tmp_path, "m.frag", USE_MAP)
     code, _, err = run(["check", "-D", bad, frag], capsys)
-    assert code == 2 and ("macro name" in err or "reserved" in err)
+    assert code == 2 and ("macro name" in err or "predefined" in err)
     with pytest.raises(OptionError):
         SourceOptions.build(defines=[bad])
 
@@ -500,7 +500,7 @@ def test_all_configurations_are_derived_and_dead_lines_reported(tmp_path, capsys
     code, out, _ = run(["check", "--no-link", "--output-format", "concise", "--all-configurations", frag], capsys)
     assert code == 1
     assert "`uvv` is not declared [USE_MAP, USE_MAP+USE_FOG]" in out
-    assert f"{frag}:14:5: note: P088 no configuration makes this line active" in out
+    assert f"{frag}:14:5: note: P088 no derived configuration makes this line active" in out
     assert out.count("P088") == 1
 
 

@@ -68,6 +68,9 @@ class _Config:
 
     name: str
     defines: dict[str, str]
+    #: (macro, value) -> the #if expression of the values it stands for
+    #: (:func:`glslx.variants.value_ranges`; derived configurations only)
+    ranges: dict = field(default_factory=dict)
 
 
 @record
@@ -100,7 +103,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     translation) or a list of :class:`~glslx.variants.Variant`."""
     from ..conventions import convention_for
     from ..source_options import SourceOptions
-    from ..variants import Variant, derive
+    from ..variants import Variant, derive, tested_macros, value_ranges
     from .preludes import merge_preludes, prelude_edits
     from .target import Target
     from .translation import Translation
@@ -115,8 +118,11 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     given = {name for name, _, _ in items for name, _ in (options_of(name) or SourceOptions()).defines}
     given |= {name for build in builds if build is not None for name, _ in build.defines}
     cut: list[str] = []
+    ranges: dict = {}
     if configurations in ("all", "auto"):
-        variants, cut = derive([text for _, text, _ in items], given)
+        texts = [text for _, text, _ in items]
+        variants, cut = derive(texts, given)
+        ranges = value_ranges(texts, tested_macros(texts, given))
         if configurations == "auto" and len(variants) == 1 and convention is None:
             return translate_one(sources, target, format=format, options=options, **keywords)
     else:
@@ -158,7 +164,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
             result = translate_one(program, tgt, options=options_for, _contexts=contexts, _locations=facts, **keywords)
             compiled = bool(contexts) and not any(d.code in ("M001", "M012") for d in result.diagnostics)
             label = variant.name
-            config = _Config(label, dict(variant.defines))
+            config = _Config(label, dict(variant.defines), ranges)
             per_config.append((config, result.diagnostics, compiled))
             if not compiled:
                 _active_in_failed(program, options_for, names_of, failed_active)
@@ -171,7 +177,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
                 build = build_of.get(stage.name)
                 stage_config = config if build is None else _Config(
                     f"{build.label}" + ("" if variant.name == "default" else f"+{variant.name}"),
-                    {**dict(build.defines), **config.defines})
+                    {**dict(build.defines), **config.defines}, ranges)
                 if stage.generated:
                     generated.setdefault(stage.name, {})[label] = result.sources.get(stage.name, "")
                     continue
@@ -207,7 +213,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
         out[file.name] = _line_ends_like(file.text, text)
     defines_of = {config.name: config.defines for config, _, ok in per_config if ok}
     for name, texts in generated.items():
-        text, error = _generated(name, texts, defines_of)
+        text, error = _generated(name, texts, defines_of, ranges)
         if error is not None:
             diagnostics.append(error)
         out[name] = text
@@ -229,7 +235,8 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
                        preludes=translated_preludes if ok else {})
 
 
-def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict]) -> tuple[str, Diagnostic | None]:
+def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict],
+               ranges: dict | None = None) -> tuple[str, Diagnostic | None]:
     """A generated stage (:mod:`glslx.translate.synthesize`) of every
     configuration: one text, or each configuration's under its guard after
     the one ``#version`` line."""
@@ -257,7 +264,7 @@ def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict]) ->
             continue
         inside = [defines_of[label] for label in labels]
         outside = [defines_of[label] for t, others in groups if t != text for label in others]
-        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside)}\n{body}")
+        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside, ranges)}\n{body}")
     out.append("#endif\n")
     return "".join(out), None
 
@@ -629,7 +636,8 @@ def _guarded(text: str, start: int, end: int, members: set, entries, per_entry, 
             continue
         inside = [entries[i].config.defines for i in indices]
         outside = [entries[i].config.defines for i in sorted(live - set(indices))]
-        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside)}\n{version}")
+        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside, entries[0].config.ranges)}\n"
+                   f"{version}")
     if covered != live and original:
         out.append("#else\n" + (original if original.endswith("\n") else original + "\n"))
     out.append("#endif\n")
@@ -673,7 +681,7 @@ def _header(entries) -> tuple[str, Diagnostic | None]:
             if who != everyone:
                 inside = [entries[i].config.defines for i in sorted(who)]
                 outside = [entries[i].config.defines for i in sorted(everyone - who)]
-                out.append(f"#if {condition(inside, outside)}\n")
+                out.append(f"#if {condition(inside, outside, entries[0].config.ranges)}\n")
             current = who
         out.append(entry[1])
     if current is not None and current != everyone:

@@ -39,13 +39,17 @@ def _universe(configurations: list[dict]) -> list[str]:
     return names
 
 
-def _atom(name: str, value: str | None, configurations: list[dict]) -> str:
-    """The test that macro ``name`` is ``value`` (None: undefined)."""
+def _atom(name: str, value: str | None, configurations: list[dict], ranges: dict) -> str:
+    """The test that macro ``name`` is ``value`` (None: undefined), or any
+    value of its range when ``ranges`` gives one (a derived configuration's
+    ``UNITS=2`` stands for every ``UNITS > 1``)."""
     if value is None:
         return f"!defined({name})"
     values = {d[name] for d in configurations if name in d}
     if len(values) == 1 or not _INTEGER.match(value):
         return f"defined({name})"
+    if (name, value) in ranges:
+        return f"(defined({name}) && {ranges[name, value]})"
     return f"(defined({name}) && {name} == {value})"
 
 
@@ -58,9 +62,16 @@ def _holds(term: tuple[str, str | None], defines: dict, values_differ: bool) -> 
     return defines[name] == value if values_differ else True
 
 
-def condition(inside: list[dict], outside: list[dict]) -> str:
+def condition(inside: list[dict], outside: list[dict], ranges: dict | None = None) -> str:
     """A preprocessor expression true for each macro set of ``inside`` and
-    false for each of ``outside`` (``1`` when ``outside`` is empty)."""
+    false for each of ``outside`` (``1`` when ``outside`` is empty).
+    ``ranges``: ``(name, value) -> expression`` of the values that value
+    stands for (:func:`glslx.variants.value_ranges`; only where no two
+    configurations have values of one range).
+
+    >>> condition([{"UNITS": "2"}], [{"UNITS": "1"}, {}], {("UNITS", "2"): "UNITS > 1"})
+    '(defined(UNITS) && UNITS > 1)'
+    """
     everyone = inside + outside
     names = _universe(everyone)
     differ = {n: len({d[n] for d in everyone if n in d}) > 1 for n in names}
@@ -80,7 +91,7 @@ def condition(inside: list[dict], outside: list[dict]) -> str:
         cubes.append(cube)
     if not outside or any(not cube for cube in cubes):
         return "1"
-    texts = [" && ".join(_atom(n, v, everyone) for n, v in cube) for cube in cubes]
+    texts = [" && ".join(_atom(n, v, everyone, ranges or {}) for n, v in cube) for cube in cubes]
     if len(texts) == 1:
         return texts[0]
     return " || ".join(f"({t})" if "&&" in t else t for t in texts)

@@ -382,7 +382,7 @@ def check_variants(inputs, selection_for, variants, *, options_for=None, report_
     from .diagnostics import Diagnostic, Severity
     from .source import Span
     from .source_options import SourceOptions
-    from .variants import intersect
+    from .variants import describe_cut, intersect
 
     per_variant = []
     fronts_per_variant = []
@@ -424,7 +424,7 @@ def check_variants(inputs, selection_for, variants, *, options_for=None, report_
         if fronts and cut and path == order[0]:
             merged.append(Diagnostic(
                 "P087", Severity.WARNING,
-                f"{len(variants)} configurations are checked; {', '.join(cut)} stay undefined in all of them",
+                f"{len(variants)} configurations are checked; {describe_cut(cut)}",
                 Span(0, 0), fronts[0].source,
                 help="name the configurations that matter with --variant NAME=MACRO,... or `variants`"))
         if report_never_active and fronts and all(f.preprocessed is not None for f in fronts):

@@ -18,9 +18,12 @@ their states: undefined, defined as 1, and for a macro an ``#if`` compares
 with an integer constant (``#if UNITS > 1``, ``#if MAX_BONES == 4``) the
 values that change the comparisons' outcome (:func:`macro_values`; the
 configuration is named ``UNITS=2``).  At most :data:`MAX_CONFIGURATIONS`
-(64) are made: macros are taken in order of first use while the product of
-their state counts stays within it (six macros of two states), and the rest
-stay undefined, with warning P087.  Lines that no derived configuration
+(64) are made: macros are taken in order of first use while the count
+stays within it (six macros of two states); a macro read only under
+``#ifdef P`` is defined only where ``P`` is (:func:`requirements`: elsewhere
+its state changes nothing); a macro whose values do not fit is tried as
+undefined and 1 only, and the macros after one that does not fit at all
+stay undefined, with warning P087 naming what was left out.  Lines that no derived configuration
 makes active are reported (note P088).
 
 >>> parse_variant("mapped=USE_MAP,NUM_LIGHTS=2")
@@ -223,26 +226,121 @@ def _label(name: str, value: str) -> str:
     return name if value == "1" else f"{name}={value}"
 
 
-def derive(texts: list[str], given: set[str] = frozenset()) -> tuple[list[Variant], list[str]]:
-    """Every configuration of the macros ``texts`` test (see the module),
-    and the macros left out because of the bound."""
-    macros = tested_macros(texts, given)
-    values = {name: macro_values(texts, name) for name in macros}
-    kept: list[str] = []
-    count = 1
-    for name in macros:
-        if count * (len(values[name]) + 1) > MAX_CONFIGURATIONS:
-            break
-        count *= len(values[name]) + 1
-        kept.append(name)
-    cut = macros[len(kept):]
-    variants = []
+_LINE_DIRECTIVE = re.compile(r"[ \t]*#[ \t]*(\w+)(.*)")
+_DEFINED_TERM = re.compile(r"\s*!?\s*defined\s*(?:\(\s*([A-Za-z_]\w*)\s*\)|([A-Za-z_]\w*))\s*\Z")
+
+
+def _requires(condition: str) -> set[str]:
+    """The macros an ``#if`` condition needs defined to be true: the
+    ``defined(P)`` terms of a conjunction (none where ``||`` or ``!`` makes
+    it less plain)."""
+    if "||" in condition or "?" in condition:
+        return set()
+    out = set()
+    for term in condition.split("&&"):
+        match = _DEFINED_TERM.match(term)
+        if match and not term.strip().startswith("!"):
+            out.add(match.group(1) or match.group(2))
+    return out
+
+
+def requirements(texts: list[str], macros: list[str]) -> dict[str, set[str]]:
+    """For each macro of ``macros``, the other macros of ``macros`` that
+    every line naming it lies under an ``#ifdef P`` (or ``#if defined(P)
+    && ...``) group of: where one of them is undefined those lines are
+    skipped, so the macro's own state changes nothing (``#if UNITS > 1``
+    inside ``#ifdef USE_TEX``).  A macro named in a ``#define`` (it may be
+    used anywhere through it) or ``#undef`` has none.
+
+    >>> requirements(["#ifdef USE_TEX\\n#if UNITS > 1\\nx\\n#endif\\n#endif\\n"], ["USE_TEX", "UNITS"])
+    {'USE_TEX': set(), 'UNITS': {'USE_TEX'}}
+    """
+    wanted = set(macros)
+    found: dict[str, set[str] | None] = {name: None for name in macros}
+
+    def seen(name: str, needed: set[str]) -> None:
+        before = found[name]
+        found[name] = set(needed) if before is None else before & needed
+
+    for text in texts:
+        stack: list[set[str]] = []
+        for line in text.split("\n"):
+            names = [n for n in _IDENT.findall(line.split("//", 1)[0]) if n in wanted]
+            needed = set().union(*stack) if stack else set()
+            match = _LINE_DIRECTIVE.match(line)
+            directive = match.group(1) if match else ""
+            if directive in ("define", "undef"):
+                for name in names:
+                    found[name] = set()
+                continue
+            if directive in ("elif", "else", "endif") and stack:
+                stack.pop()
+                needed = set().union(*stack) if stack else set()
+            for name in names:
+                seen(name, needed - {name})
+            if directive == "ifdef":
+                stack.append(set(_IDENT.findall(match.group(2))[:1]) & wanted)
+            elif directive == "if":
+                stack.append(_requires(match.group(2).split("//", 1)[0]) & wanted)
+            elif directive in ("ifndef", "elif", "else"):
+                stack.append(set())
+    return {name: needed or set() for name, needed in found.items()}
+
+
+def _assignments(kept: list[str], values: dict[str, list[str]], needs: dict[str, set[str]]):
+    """Every configuration of ``kept`` in order: by how many macros are
+    defined, then in order of first use; a macro is only defined where the
+    macros it needs are (see :func:`requirements`)."""
     for size in range(len(kept) + 1):
         for subset in itertools.combinations(kept, size):
+            on = set(subset)
+            if any(not needs[name] <= on for name in subset):
+                continue
             for chosen in itertools.product(*(values[name] for name in subset)):
-                defines = tuple(zip(subset, chosen))
-                variants.append(Variant("+".join(_label(n, v) for n, v in defines) or "default", defines))
+                yield tuple(zip(subset, chosen))
+
+
+def _count(kept, values, needs) -> int:
+    return sum(1 for _ in _assignments(kept, values, needs))
+
+
+def derive(texts: list[str], given: set[str] = frozenset()) -> tuple[list[Variant], list[str]]:
+    """Every configuration of the macros ``texts`` test (see the module),
+    and what the bound left out: macros (undefined in every
+    configuration) and ``NAME=VALUE`` values not tried."""
+    macros = tested_macros(texts, given)
+    values = {name: macro_values(texts, name) for name in macros}
+    needs = requirements(texts, macros)
+    kept: list[str] = []
+    cut: list[str] = []
+    for index, name in enumerate(macros):
+        if _count(kept + [name], values, needs) <= MAX_CONFIGURATIONS:
+            kept.append(name)
+            continue
+        if len(values[name]) > 1:
+            full = values[name]
+            values[name] = ["1"]
+            if _count(kept + [name], values, needs) <= MAX_CONFIGURATIONS:
+                kept.append(name)
+                cut += [f"{name}={value}" for value in full if value != "1"]
+                continue
+        cut += macros[index:]
+        break
+    variants = [Variant("+".join(_label(n, v) for n, v in defines) or "default", defines)
+                for defines in _assignments(kept, values, needs)]
     return variants, cut
+
+
+def describe_cut(cut: list[str]) -> str:
+    """What P087 says the bound left out."""
+    names = [item for item in cut if "=" not in item]
+    tried = [item for item in cut if "=" in item]
+    parts = []
+    if names:
+        parts.append(f"{', '.join(names)} stay undefined in all of them")
+    if tried:
+        parts.append(f"{', '.join(tried)} {'is' if len(tried) == 1 else 'are'} not tried")
+    return "; ".join(parts)
 
 
 def intersect(ranges_per_variant: list[list[tuple[int, int]]]) -> list[tuple[int, int]]:
@@ -268,4 +366,4 @@ def intersect(ranges_per_variant: list[list[tuple[int, int]]]) -> list[tuple[int
 
 
 __all__ = ["CODES", "MAX_CONFIGURATIONS", "Variant", "derive", "from_table", "intersect", "macro_values",
-           "parse_variant", "tested_macros", "value_ranges"]
+           "parse_variant", "requirements", "tested_macros", "value_ranges", "describe_cut"]

@@ -94,18 +94,43 @@ def test_comparisons_in_elif_count_and_each_outcome_is_tried_once():
 def test_a_derived_configuration_names_the_value_it_gives():
     variants, cut = derive([UNITS_VERT])
     assert cut == []
-    assert [v.name for v in variants] == ["default", "USE_TEX", "UNITS", "UNITS=2", "USE_TEX+UNITS",
-                                          "USE_TEX+UNITS=2"]
+    # UNITS is only read under #ifdef USE_TEX: without USE_TEX its value changes nothing
+    assert [v.name for v in variants] == ["default", "USE_TEX", "USE_TEX+UNITS", "USE_TEX+UNITS=2"]
     assert dict(variants[-1].defines) == {"USE_TEX": "1", "UNITS": "2"}
+
+
+def test_a_macro_read_only_under_another_is_not_combined_with_that_one_undefined():
+    text = "#ifdef USE_TEX\n#if UNITS > 1\nx\n#endif\n#endif\n#if UNITS == 3\n#endif\n"
+    names = [v.name for v in derive([text])[0]]
+    assert "UNITS=2" in names and "UNITS=3" in names  # the second test is outside #ifdef USE_TEX
+    text = "#ifdef USE_TEX\n#if UNITS > 1\nx\n#endif\n#endif\n#define COUNT UNITS\n"
+    assert "UNITS=2" in [v.name for v in derive([text])[0]]  # COUNT may carry it anywhere
+
+
+def test_five_switches_and_a_count_under_one_of_them_fit_the_bound():
+    # the shape of a real 3Dlabs-ShaderGen-style shader: TEXTURE_UNITS is only read under ENABLE_TEXTURES
+    text = "".join(f"#ifdef {name}\nx\n#endif\n" for name in ("SKY", "LIGHTING", "FOG")) + (
+        "#ifdef ENABLE_TEXTURES\n#if TEXTURE_UNITS > 1\nx\n#endif\n#endif\n#ifdef SHADOWS\nx\n#endif\n")
+    variants, cut = derive([text])
+    assert cut == [] and len(variants) == MAX_CONFIGURATIONS
+    assert sum("TEXTURE_UNITS=2" in v.name for v in variants) == 16
 
 
 def test_macros_of_several_states_are_kept_within_the_bound_and_the_rest_are_cut():
     text = "".join(f"#if L{i} > 1\n#endif\n" for i in range(4)) + "#ifdef LAST\n#endif\n"
     variants, cut = derive([text])
-    # each L is undefined, 1 or 2: three of them make 27 configurations, a fourth would make 81
-    assert len(variants) == 27 <= MAX_CONFIGURATIONS
-    assert cut == ["L3", "LAST"]
+    # each L is undefined, 1 or 2: three of them make 27 configurations; the fourth fits only as
+    # undefined or 1 (54), and LAST no longer fits
+    assert len(variants) == 54 <= MAX_CONFIGURATIONS
+    assert cut == ["L3=2", "LAST"]
     assert len({v.name for v in variants}) == len(variants)
+
+
+def test_the_bound_warning_names_the_values_not_tried(tmp_path, capsys):
+    text = "".join(f"#if L{i} > 1\nfloat f{i};\n#endif\n" for i in range(4)) + "void main() {}\n"
+    frag = write(tmp_path, "many.frag", text)
+    code, out, _ = run(["check", "--no-link", "--output-format", "concise", "--all-configurations", frag], capsys)
+    assert "P087 54 configurations are checked; L3=2 is not tried" in out
 
 
 def test_derived_configurations_come_in_the_same_order_every_time():

@@ -103,7 +103,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     translation) or a list of :class:`~glslx.variants.Variant`."""
     from ..conventions import convention_for
     from ..source_options import SourceOptions
-    from ..variants import Variant, derive, tested_macros, value_ranges
+    from ..variants import Variant, derive, describe_cut, tested_macros, value_ranges
     from .preludes import merge_preludes, prelude_edits
     from .target import Target
     from .translation import Translation
@@ -196,7 +196,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     if cut:
         diagnostics.append(Diagnostic(
             "P087", Severity.WARNING, f"{len(variants)} configurations are translated; "
-            f"{', '.join(cut)} stay undefined in all of them", Span(0, 0), SourceFile(items[0][0], items[0][1]),
+            f"{describe_cut(cut)}", Span(0, 0), SourceFile(items[0][0], items[0][1]),
             help="name the configurations that matter with --variant NAME=MACRO,..."))
     for name, label in mismatched:
         diagnostics.append(Diagnostic(

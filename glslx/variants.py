@@ -308,6 +308,49 @@ def derive(texts: list[str], given: set[str] = frozenset()) -> tuple[list[Varian
     """Every configuration of the macros ``texts`` test (see the module),
     and what the bound left out: macros (undefined in every
     configuration) and ``NAME=VALUE`` values not tried."""
+    kept, values, needs, cut = _plan(texts, given)
+    variants = [Variant("+".join(_label(n, v) for n, v in defines) or "default", defines)
+                for defines in _assignments(kept, values, needs)]
+    return variants, cut
+
+
+#: beyond this many macro sets, :func:`equivalents` gives none
+MAX_EQUIVALENTS = 4096
+
+
+def equivalents(texts: list[str], given: set[str] = frozenset()) -> list[tuple[dict, dict]]:
+    """``(macros, configuration)`` (each macro kept to its value, None:
+    undefined) for each combination of the derived macros' states that :func:`derive` leaves out because a macro is defined
+    where a macro it needs is not (see :func:`requirements`): its text is
+    that of the configuration with such macros undefined.  A guard made for
+    the derived configurations (:func:`glslx.translate.guards.condition`)
+    must hold in it exactly when it holds in that configuration.  Empty
+    beyond :data:`MAX_EQUIVALENTS` combinations."""
+    kept, values, needs, _ = _plan(texts, given)
+    total = 1
+    for name in kept:
+        total *= len(values[name]) + 1
+    if total > MAX_EQUIVALENTS or total == _count(kept, values, needs):
+        return []
+    out = []
+    for states in itertools.product(*([None, *values[name]] for name in kept)):
+        macros = dict(zip(kept, states))
+        canonical = dict(macros)
+        changed = True
+        while changed:
+            changed = False
+            on = {name for name, value in canonical.items() if value is not None}
+            for name in on:
+                if not needs[name] <= on:
+                    canonical[name] = None
+                    changed = True
+        if canonical != macros:
+            out.append((macros, canonical))
+    return out
+
+
+def _plan(texts: list[str], given: set[str]):
+    """The derived macros kept, their values, what each needs, and the cut."""
     macros = tested_macros(texts, given)
     values = {name: macro_values(texts, name) for name in macros}
     needs = requirements(texts, macros)
@@ -326,9 +369,7 @@ def derive(texts: list[str], given: set[str] = frozenset()) -> tuple[list[Varian
                 continue
         cut += macros[index:]
         break
-    variants = [Variant("+".join(_label(n, v) for n, v in defines) or "default", defines)
-                for defines in _assignments(kept, values, needs)]
-    return variants, cut
+    return kept, values, needs, cut
 
 
 def describe_cut(cut: list[str]) -> str:
@@ -366,4 +407,4 @@ def intersect(ranges_per_variant: list[list[tuple[int, int]]]) -> list[tuple[int
 
 
 __all__ = ["CODES", "MAX_CONFIGURATIONS", "Variant", "derive", "from_table", "intersect", "macro_values",
-           "parse_variant", "requirements", "tested_macros", "value_ranges", "describe_cut"]
+           "parse_variant", "requirements", "tested_macros", "value_ranges", "describe_cut", "equivalents"]

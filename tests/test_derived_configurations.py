@@ -243,3 +243,26 @@ def test_code_under_an_engine_gl_macro_translates_and_compiles_with_and_without_
     for defines in ({}, {"GL_LIGHTING": "1"}):
         done = _glslang(out_dir, ["lit.vert", "lit.frag"], defines)
         assert done.returncode == 0, f"{defines}: {done.stdout}{done.stderr}"
+
+
+def test_a_guard_holds_in_a_left_out_combination_exactly_where_it_holds_in_its_equivalent():
+    from glslx.translate.guards import condition
+
+    text = "#ifdef USE_TEX\n#if UNITS > 1\nx\n#endif\n#endif\n"
+    inside = [{"USE_TEX": "1", "UNITS": "2"}]
+    outside = [{}, {"USE_TEX": "1"}, {"USE_TEX": "1", "UNITS": "1"}]
+    # UNITS=2 without USE_TEX is left out of the configurations: its text is that of {} (outside)
+    assert derived.equivalents([text]) == [({"USE_TEX": None, "UNITS": "1"}, {"USE_TEX": None, "UNITS": None}),
+                                           ({"USE_TEX": None, "UNITS": "2"}, {"USE_TEX": None, "UNITS": None})]
+    guard = condition(inside, outside, derived.value_ranges([text], ["UNITS"]), derived.equivalents([text]))
+    assert guard == "defined(USE_TEX) && (defined(UNITS) && UNITS > 1)"
+
+
+@needs_glslang
+def test_a_translation_declares_a_count_dependent_input_only_where_the_switch_reads_it(tmp_path, capsys):
+    vert = write(tmp_path, "units.vert", UNITS_VERT)
+    out_dir = tmp_path / "out"
+    code, out, err = run(["translate", vert, "-o", str(out_dir)], capsys)
+    assert code == 0, out + err
+    translated = (out_dir / "units.vert").read_text()
+    assert "#if defined(USE_TEX) && (defined(UNITS) && UNITS > 1)\nout vec4 glx_TexCoord[2];" in translated

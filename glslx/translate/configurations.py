@@ -71,6 +71,9 @@ class _Config:
     #: (macro, value) -> the #if expression of the values it stands for
     #: (:func:`glslx.variants.value_ranges`; derived configurations only)
     ranges: dict = field(default_factory=dict)
+    #: macro sets no configuration has, each with the one whose text it
+    #: has (:func:`glslx.variants.equivalents`)
+    equivalents: list = field(default_factory=list)
 
 
 @record
@@ -103,7 +106,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     translation) or a list of :class:`~glslx.variants.Variant`."""
     from ..conventions import convention_for
     from ..source_options import SourceOptions
-    from ..variants import Variant, derive, describe_cut, tested_macros, value_ranges
+    from ..variants import Variant, derive, describe_cut, equivalents, tested_macros, value_ranges
     from .preludes import merge_preludes, prelude_edits
     from .target import Target
     from .translation import Translation
@@ -119,10 +122,12 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
     given |= {name for build in builds if build is not None for name, _ in build.defines}
     cut: list[str] = []
     ranges: dict = {}
+    same_as: list = []
     if configurations in ("all", "auto"):
         texts = [text for _, text, _ in items]
         variants, cut = derive(texts, given)
         ranges = value_ranges(texts, tested_macros(texts, given))
+        same_as = equivalents(texts, given)
         if configurations == "auto" and len(variants) == 1 and convention is None:
             return translate_one(sources, target, format=format, options=options, **keywords)
     else:
@@ -164,7 +169,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
             result = translate_one(program, tgt, options=options_for, _contexts=contexts, _locations=facts, **keywords)
             compiled = bool(contexts) and not any(d.code in ("M001", "M012") for d in result.diagnostics)
             label = variant.name
-            config = _Config(label, dict(variant.defines), ranges)
+            config = _Config(label, dict(variant.defines), ranges, same_as)
             per_config.append((config, result.diagnostics, compiled))
             if not compiled:
                 _active_in_failed(program, options_for, names_of, failed_active)
@@ -177,7 +182,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
                 build = build_of.get(stage.name)
                 stage_config = config if build is None else _Config(
                     f"{build.label}" + ("" if variant.name == "default" else f"+{variant.name}"),
-                    {**dict(build.defines), **config.defines}, ranges)
+                    {**dict(build.defines), **config.defines}, ranges, same_as)
                 if stage.generated:
                     generated.setdefault(stage.name, {})[label] = result.sources.get(stage.name, "")
                     continue
@@ -213,7 +218,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
         out[file.name] = _line_ends_like(file.text, text)
     defines_of = {config.name: config.defines for config, _, ok in per_config if ok}
     for name, texts in generated.items():
-        text, error = _generated(name, texts, defines_of, ranges)
+        text, error = _generated(name, texts, defines_of, ranges, same_as)
         if error is not None:
             diagnostics.append(error)
         out[name] = text
@@ -236,7 +241,7 @@ def translate_configurations(sources, target, configurations, *, translate_one, 
 
 
 def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict],
-               ranges: dict | None = None) -> tuple[str, Diagnostic | None]:
+               ranges: dict | None = None, same_as: list | None = None) -> tuple[str, Diagnostic | None]:
     """A generated stage (:mod:`glslx.translate.synthesize`) of every
     configuration: one text, or each configuration's under its guard after
     the one ``#version`` line."""
@@ -264,7 +269,7 @@ def _generated(name: str, texts: dict[str, str], defines_of: dict[str, dict],
             continue
         inside = [defines_of[label] for label in labels]
         outside = [defines_of[label] for t, others in groups if t != text for label in others]
-        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside, ranges)}\n{body}")
+        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside, ranges, same_as)}\n{body}")
     out.append("#endif\n")
     return "".join(out), None
 
@@ -636,7 +641,8 @@ def _guarded(text: str, start: int, end: int, members: set, entries, per_entry, 
             continue
         inside = [entries[i].config.defines for i in indices]
         outside = [entries[i].config.defines for i in sorted(live - set(indices))]
-        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside, entries[0].config.ranges)}\n"
+        config = entries[0].config
+        out.append(f"{'#if' if number == 0 else '#elif'} {condition(inside, outside, config.ranges, config.equivalents)}\n"
                    f"{version}")
     if covered != live and original:
         out.append("#else\n" + (original if original.endswith("\n") else original + "\n"))
@@ -681,7 +687,8 @@ def _header(entries) -> tuple[str, Diagnostic | None]:
             if who != everyone:
                 inside = [entries[i].config.defines for i in sorted(who)]
                 outside = [entries[i].config.defines for i in sorted(everyone - who)]
-                out.append(f"#if {condition(inside, outside, entries[0].config.ranges)}\n")
+                config = entries[0].config
+                out.append(f"#if {condition(inside, outside, config.ranges, config.equivalents)}\n")
             current = who
         out.append(entry[1])
     if current is not None and current != everyone:

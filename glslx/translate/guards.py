@@ -62,16 +62,22 @@ def _holds(term: tuple[str, str | None], defines: dict, values_differ: bool) -> 
     return defines[name] == value if values_differ else True
 
 
-def condition(inside: list[dict], outside: list[dict], ranges: dict | None = None) -> str:
+def condition(inside: list[dict], outside: list[dict], ranges: dict | None = None,
+              equivalents: list | None = None) -> str:
     """A preprocessor expression true for each macro set of ``inside`` and
     false for each of ``outside`` (``1`` when ``outside`` is empty).
     ``ranges``: ``(name, value) -> expression`` of the values that value
     stands for (:func:`glslx.variants.value_ranges`; only where no two
-    configurations have values of one range).
+    configurations have values of one range).  ``equivalents``: ``(macros,
+    configuration)`` pairs (:func:`glslx.variants.equivalents`): macro sets
+    no configuration has whose text is that of ``configuration`` (its
+    derived macros), so the guard must be true in them where it is in it.
 
     >>> condition([{"UNITS": "2"}], [{"UNITS": "1"}, {}], {("UNITS", "2"): "UNITS > 1"})
     '(defined(UNITS) && UNITS > 1)'
     """
+    if equivalents:
+        inside, outside = _with_equivalents(inside, equivalents), _with_equivalents(outside, equivalents)
     everyone = inside + outside
     names = _universe(everyone)
     differ = {n: len({d[n] for d in everyone if n in d}) > 1 for n in names}
@@ -95,6 +101,16 @@ def condition(inside: list[dict], outside: list[dict], ranges: dict | None = Non
     if len(texts) == 1:
         return texts[0]
     return " || ".join(f"({t})" if "&&" in t else t for t in texts)
+
+
+def _with_equivalents(sets: list[dict], equivalents: list) -> list[dict]:
+    out = list(sets)
+    for macros, canonical in equivalents:
+        for defines in sets:
+            if all(defines.get(name) == value for name, value in canonical.items()):
+                rest = {name: value for name, value in defines.items() if name not in canonical}
+                out.append({**rest, **{name: value for name, value in macros.items() if value is not None}})
+    return out
 
 
 __all__ = ["condition"]

@@ -113,7 +113,10 @@ def for_driver(text: str, path: str, options: "SourceOptions | None") -> str:
     the translated ones (:meth:`SourceOptions.with_preludes` with
     ``Translation.preludes``).  Once the lines are expanded, the include
     extensions' own ``#extension`` lines go (Mesa, for one, refuses
-    ``GL_GOOGLE_include_directive``, glslang's extension)."""
+    ``GL_GOOGLE_include_directive``, glslang's extension).  A ``GL_`` macro
+    of ``options`` (an engine's ``GL_LIGHTING``), which a driver does not let
+    the text ``#define``, is renamed (``GLXD_GL_LIGHTING``) in the text and
+    defined under that name."""
     if options is None:
         return text
     from .syntax.pp_include import expand_includes
@@ -124,12 +127,25 @@ def for_driver(text: str, path: str, options: "SourceOptions | None") -> str:
     text = _INCLUDE_EXTENSION.sub("", text)
     if not options.defines and not options.preludes:
         return text
-    lines = "".join(f"#define {name} {value}\n" for name, value in options.defines)
+    defines = []
+    for name, value in options.defines:
+        if name.startswith("GL_"):
+            # drivers refuse `#define GL_...` in the text (GLSL 1.10 §3.3 reserves the
+            # prefix; Mesa: "Macro names starting with "GL_" are reserved"), so an
+            # engine's GL_LIGHTING is renamed where the text names it
+            renamed = _DRIVER_PREFIX + name
+            text = re.sub(rf"\b{name}\b", renamed, text)
+            name = renamed
+        defines.append((name, value))
+    lines = "".join(f"#define {name} {value}\n" for name, value in defines)
     lines += "".join(body if body.endswith("\n") else body + "\n" for _, body in options.preludes)
     match = re.search(r"^[ \t]*#[ \t]*version[^\n]*\n", text, re.M)  # comments may come first
     at = match.end() if match else 0
     return text[:at] + lines + text[at:]
 
+
+#: the prefix :func:`for_driver` gives a ``GL_`` macro the application defines
+_DRIVER_PREFIX = "GLXD_"
 
 _INCLUDE_EXTENSION = re.compile(
     r"^[ \t]*#[ \t]*extension[ \t]+(?:GL_GOOGLE_include_directive|GL_ARB_shading_language_include)\b[^\n]*\n", re.M)

@@ -266,3 +266,13 @@ def test_a_translation_declares_a_count_dependent_input_only_where_the_switch_re
     assert code == 0, out + err
     translated = (out_dir / "units.vert").read_text()
     assert "#if defined(USE_TEX) && (defined(UNITS) && UNITS > 1)\nout vec4 glx_TexCoord[2];" in translated
+
+
+def test_a_gl_macro_handed_to_a_driver_is_defined_under_a_name_the_driver_allows():
+    from glslx.source_options import for_driver
+
+    text = "#version 110\nvoid main() {\n#ifdef GL_LIGHTING\n    gl_FragColor = vec4(1.0);\n#endif\n}\n"
+    out = for_driver(text, "lit.frag", SourceOptions(defines=(("GL_LIGHTING", "1"), ("USE_MAP", "1"))))
+    assert "#define GL_" not in out
+    assert out.startswith("#version 110\n#define GLXD_GL_LIGHTING 1\n#define USE_MAP 1\n")
+    assert "#ifdef GLXD_GL_LIGHTING\n" in out and "GL_LIGHTING\n" not in out.replace("GLXD_GL_LIGHTING", "")

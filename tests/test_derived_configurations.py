@@ -10,9 +10,9 @@ import subprocess
 
 import pytest
 
+from glslx import variants as derived
 from glslx.cli import main
 from glslx.source_options import OptionError, SourceOptions, parse_define
-from glslx import variants as derived
 from glslx.variants import MAX_CONFIGURATIONS, derive, macro_values, parse_variant
 
 needs_glslang = pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslangValidator missing")

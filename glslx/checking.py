@@ -382,7 +382,7 @@ def check_variants(inputs, selection_for, variants, *, options_for=None, report_
     from .diagnostics import Diagnostic, Severity
     from .source import Span
     from .source_options import SourceOptions
-    from .variants import intersect
+    from .variants import describe_cut, intersect
 
     per_variant = []
     fronts_per_variant = []
@@ -424,7 +424,7 @@ def check_variants(inputs, selection_for, variants, *, options_for=None, report_
         if fronts and cut and path == order[0]:
             merged.append(Diagnostic(
                 "P087", Severity.WARNING,
-                f"{len(variants)} configurations are checked; {', '.join(cut)} stay undefined in all of them",
+                f"{len(variants)} configurations are checked; {describe_cut(cut)}",
                 Span(0, 0), fronts[0].source,
                 help="name the configurations that matter with --variant NAME=MACRO,... or `variants`"))
         if report_never_active and fronts and all(f.preprocessed is not None for f in fronts):
@@ -439,9 +439,12 @@ def check_variants(inputs, selection_for, variants, *, options_for=None, report_
                 lines = text.strip().count("\n") + 1
                 merged.append(Diagnostic(
                     "P088", Severity.NOTE,
-                    f"no configuration makes {'this line' if lines == 1 else f'these {lines} lines'} active",
+                    f"no derived configuration makes {'this line' if lines == 1 else f'these {lines} lines'} "
+                    "active (each macro the conditions test undefined, 1, or a value its #if comparisons turn on)",
                     Span(first, line_end), source,
-                    help="remove the dead code, or add a variant that selects it (--variant NAME=MACRO)"))
+                    help="if the engine defines a macro in a way glslx did not try, name it with "
+                    "--variant NAME=MACRO=VALUE; otherwise no build reaches these lines: correct the condition "
+                    "or remove the code"))
         out.append(FileReport(path, sorted(merged, key=sort_key), suppressed.get(path, 0)))
     return out
 

@@ -117,7 +117,10 @@ def for_driver(text: str, path: str, options: "SourceOptions | None") -> str:
     the translated ones (:meth:`SourceOptions.with_preludes` with
     ``Translation.preludes``).  Once the lines are expanded, the include
     extensions' own ``#extension`` lines go (Mesa, for one, refuses
-    ``GL_GOOGLE_include_directive``, glslang's extension)."""
+    ``GL_GOOGLE_include_directive``, glslang's extension).  A ``GL_`` macro
+    of ``options`` (an engine's ``GL_LIGHTING``), which a driver does not let
+    the text ``#define``, is renamed (``GLXD_GL_LIGHTING``) in the text and
+    defined under that name."""
     if options is None:
         return text
     from .syntax.pp_include import expand_includes
@@ -128,12 +131,25 @@ def for_driver(text: str, path: str, options: "SourceOptions | None") -> str:
     text = _INCLUDE_EXTENSION.sub("", text)
     if not options.defines and not options.preludes:
         return text
-    lines = "".join(f"#define {name} {value}\n" for name, value in options.defines)
+    defines = []
+    for name, value in options.defines:
+        if name.startswith("GL_"):
+            # drivers refuse `#define GL_...` in the text (GLSL 1.10 §3.3 reserves the
+            # prefix; Mesa: "Macro names starting with "GL_" are reserved"), so an
+            # engine's GL_LIGHTING is renamed where the text names it
+            renamed = _DRIVER_PREFIX + name
+            text = re.sub(rf"\b{name}\b", renamed, text)
+            name = renamed
+        defines.append((name, value))
+    lines = "".join(f"#define {name} {value}\n" for name, value in defines)
     lines += "".join(body if body.endswith("\n") else body + "\n" for _, body in options.preludes)
     match = re.search(r"^[ \t]*#[ \t]*version[^\n]*\n", text, re.M)  # comments may come first
     at = match.end() if match else 0
     return text[:at] + lines + text[at:]
 
+
+#: the prefix :func:`for_driver` gives a ``GL_`` macro the application defines
+_DRIVER_PREFIX = "GLXD_"
 
 _INCLUDE_EXTENSION = re.compile(
     r"^[ \t]*#[ \t]*extension[ \t]+(?:GL_GOOGLE_include_directive|GL_ARB_shading_language_include)\b[^\n]*\n", re.M)
@@ -152,18 +168,35 @@ def parse_version(text: str) -> Version:
     return version
 
 
-def parse_define(text: str) -> tuple[str, str]:
-    """``NAME`` (defined as 1, as C compilers do) or ``NAME=VALUE``."""
+def parse_define(text: str, what: str = "-D") -> tuple[str, str]:
+    """``NAME`` (defined as 1, as C compilers do) or ``NAME=VALUE``;
+    ``what`` names the option in the message of a bad name."""
     name, sep, value = text.partition("=")
-    _check_name(name, "-D")
+    _check_name(name, what)
     return name, value if sep else "1"
 
 
 def _check_name(name: str, what: str) -> None:
+    """A macro the application defines before the shader is compiled.
+
+    GLSL 1.10 §3.3: "All macro names prefixed with "GL_" ... are also
+    reserved" — for ``#define`` in the shader's text.  Engines define some
+    themselves (OpenSceneGraph's ``GL_LIGHTING``, tested with ``#ifdef``),
+    and glslangValidator's ``-DGL_LIGHTING`` defines one; only the
+    predefined macros (``__VERSION__``, ``GL_ES`` ..., the extension macros)
+    are refused, as glslangValidator refuses ``-DGL_ES`` ("Macro redefined")."""
+    from .syntax.pp_extensions import KNOWN_EXTENSIONS
+
     if not _NAME.match(name):
         raise OptionError(f"{what} {name!r}: a macro name is a letter or `_` followed by letters, digits and `_`")
-    if name.startswith("GL_"):
-        raise OptionError(f"{what} {name!r}: macro names starting with GL_ are reserved")
+    if name in _PREDEFINED:
+        raise OptionError(f"{what} {name!r}: {name} is predefined by the compiler and cannot be given")
+    if name in KNOWN_EXTENSIONS:
+        raise OptionError(f"{what} {name!r}: {name} is an extension's macro, which the compiler defines where "
+                          "the extension is supported; it cannot be given")
+
+
+_PREDEFINED = frozenset(("__LINE__", "__FILE__", "__VERSION__", "GL_ES", "GL_FRAGMENT_PRECISION_HIGH"))
 
 
 __all__ = ["CODES", "DEFAULT_OPTIONS", "for_driver", "OptionError", "SourceOptions", "parse_define", "parse_version"]

@@ -223,7 +223,7 @@ def _write_result(out, args, scene, result) -> None:
                                     for u in result.uniform_sets],
                    "decided_by_set": result.decided_by.index if result.decided_by is not None else None,
                    "nonfinite": list(result.nonfinite.values()), "where": result.where or None,
-                   "covered_pixels": result.covered,
+                   "covered_pixels": result.covered, "never_assigned": result.never_assigned,
                    "scene": scene.name, "size": [scene.width, scene.height],
                    "engine_inputs": {"attributes": scene.bound_attributes or {},
                                      "uniforms": scene.bound_uniforms or {},

@@ -54,6 +54,8 @@ class VerifyResult:
     unbound_involved: list = field(default_factory=list)
     #: whether some set's non-finite value is reached by no unbound attribute (uniforms or a seed may help)
     other_nonfinite: bool = False
+    #: where the original reads a local that is never assigned (E440), when that made a FAIL inconclusive
+    never_assigned: list = field(default_factory=list)
 
     def __post_init__(self):
         if not self.verdict:
@@ -64,7 +66,11 @@ class VerifyResult:
             return f"error: {self.error}"
         verdict = self.verdict.upper()
         text = f"{verdict}: {self.comparison.summary()} (tolerance {self.comparison.tolerance})"
-        if self.verdict == INCONCLUSIVE and self.nonfinite:
+        if self.verdict == INCONCLUSIVE and self.never_assigned:
+            text += "\n  " + "\n  ".join(self.never_assigned)
+            text += ("\n  the original program's result is undefined there (a driver reads zero or garbage), "
+                     "so the difference says nothing about the translation: initialise the variable")
+        elif self.verdict == INCONCLUSIVE and self.nonfinite:
             text += "\n  " + "\n  ".join(self.nonfinite.values())
             advice = []
             if self.unbound_involved:
@@ -82,6 +88,18 @@ class VerifyResult:
         if self.verdict == FAIL and self.where:
             text += f"\n  differs: {self.where}"
         return text
+
+
+def _never_assigned_reads(program) -> list[str]:
+    """The original's reads of locals never assigned a value (E440), as
+    ``path:line:col: message`` lines."""
+    found = []
+    for front in program.shaders:
+        for d in front.diagnostics:
+            if d.code == "E440":
+                loc = d.source.location(d.span.start)
+                found.append(f"{d.source.path}:{loc.line}:{loc.column}: {d.message}")
+    return found
 
 
 def unbound_advice(names) -> str:
@@ -338,10 +356,15 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
     drawn = [o for o in outcomes if o[4] is None and o[7]]
     decided = failing[0] if failing else undefined[0] if undefined else drawn[0] if drawn else outcomes[0]
     verdict = FAIL if failing else INCONCLUSIVE if undefined or not drawn else PASS
+    unassigned = _never_assigned_reads(interp.source)
+    if verdict == FAIL and unassigned:
+        # the original's own result is undefined: a difference says nothing about the translation
+        verdict = INCONCLUSIVE
     uset, original, translated, comparison, _, owner, current, covered = decided
     result = VerifyResult(verdict == PASS, comparison, original, translated, renderer(ctx), seconds=seconds,
                           verdict=verdict, uniform_sets=chosen, decided_by=uset, covered=covered,
                           nonfinite={(o[0].index if o[0] else 0): f"{_set_name(o[0])}: {o[4]}" for o in undefined})
+    result.never_assigned = unassigned if verdict == INCONCLUSIVE and failing else []
     unbound = set(scene.unbound_attributes or ())
     result.unbound_involved = sorted({a for o in undefined for a in o[4].attributes if a in unbound})
     result.other_nonfinite = any(o[4].uniforms or not unbound.intersection(o[4].attributes) for o in undefined)

@@ -145,3 +145,17 @@ def test_an_original_that_draws_only_where_it_keeps_fragments_still_passes(progr
     assert main(["verify", *program(frag), "--json"]) == 0
     row = json.loads(capsys.readouterr().out)
     assert row["verdict"] == "pass" and row["covered_pixels"] > 0
+
+
+def test_a_difference_where_the_original_reads_a_never_assigned_local_is_inconclusive(program, capsys):
+    """E440: the original's result is undefined (the interpreter reads zero,
+    a driver may read anything), so a FAIL would blame the translation."""
+    frag = ("varying vec3 n;\nvoid main() { vec3 sum; sum += normalize(n) * 0.5 + 0.5; "
+            "gl_FragColor = vec4(sum, 1.0); }\n")
+    code = main(["verify", *program(frag), "--json"])
+    row = json.loads(capsys.readouterr().out)
+    if row["verdict"] == "pass":  # the driver happened to read zero as well
+        assert code == 0 and row["never_assigned"] == []
+    else:
+        assert code == 3 and row["verdict"] == "inconclusive"
+        assert "`sum` is read but never assigned a value" in row["never_assigned"][0]

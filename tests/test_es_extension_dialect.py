@@ -9,8 +9,9 @@ treated as targeting version 1.00"; GLSL 1.10 §3.3: "... version 1.10".
 import os
 import re
 
+from test_sources import codes, run, write  # the dialect tests' helpers
+
 from glslx import api
-from glslx.cli import main
 from glslx.source_options import SourceOptions
 
 # the glslsandbox / ISF / WebGL header: the precision line is inactive when
@@ -28,24 +29,6 @@ attribute vec4 position;
 void main() { gl_Position = position; }
 """
 PAGES = os.path.join(os.path.dirname(__file__), "..", "glslx", "docs", "codes", "P.md")
-
-
-def write(directory, name, text):
-    path = os.path.join(str(directory), name)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as handle:
-        handle.write(text)
-    return path
-
-
-def run(args, capsys):
-    code = main(args)
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
-def codes(diagnostics):
-    return [d.code for d in diagnostics]
 
 
 # -- detection ---------------------------------------------------------------

@@ -113,7 +113,14 @@ def attribute_data(name: str, legacy: str, attribute, attributes: dict, count: i
     dim = attribute.dimension
     kind = attribute.shape or "f"
     source = attributes.get(legacy, attributes.get(name))
-    if source is None:
+    columns = getattr(attribute, "rows_length", 1) or 1
+    if source is None and columns > 1:
+        # a matrix takes one generic attribute per column, each (0, 0, 0, 1)
+        # (OpenGL 3.3 §2.7.2: "its matrix columns are taken from the ... components
+        # of generic attributes i and i + 1"): a zero mat2/mat3, not (0, 0, 0, 1) spread over it
+        column = [0.0, 0.0, 0.0, 1.0][:attribute.row_length]
+        full = np.tile(np.asarray(column * columns, np.float64), (count, 1))
+    elif source is None:
         default = state.current_color if legacy == "gl_Color" else _ATTRIBUTE_DEFAULTS.get(legacy, (0, 0, 0, 1.0))
         full = np.tile(np.asarray(default, np.float64), (count, 1))
     else:

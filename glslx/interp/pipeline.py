@@ -293,10 +293,14 @@ def _draw_points(program, fb, state, viewport, vertex_data, distances, outputs, 
 
 
 def _default_attribute(t):
-    """GL 2.1 §2.7: the current generic attribute is (0, 0, 0, 1)."""
+    """GL 2.1 §2.7: the current generic attribute is (0, 0, 0, 1).  A
+    matrix attribute takes one generic attribute per column (GL 2.1 §2.15.3:
+    "the first column ... the second column ..." at consecutive locations),
+    so each column is the first rows of (0, 0, 0, 1): a zero mat2 or mat3,
+    and a mat4 whose last row is ones, not the identity."""
     full = [0.0, 0.0, 0.0, 1.0]
     if t.is_matrix:
-        return np.eye(t.col_count, t.row_count).reshape(-1)
+        return np.tile(np.array(full[:t.row_count]), t.col_count)
     return full[:t.components] if t.components < 4 else full
 
 

@@ -159,3 +159,17 @@ def test_a_difference_where_the_original_reads_a_never_assigned_local_is_inconcl
     else:
         assert code == 3 and row["verdict"] == "inconclusive"
         assert "`sum` is read but never assigned a value" in row["never_assigned"][0]
+
+
+@pytest.mark.parametrize("matrix, read", [("mat2", "vec4(m[0], m[1])"), ("mat3", "vec4(m[2], 1.0)"),
+                                          ("mat4", "m * vec4(0.2, 0.4, 0.6, 1.0) * 0.25")])
+def test_an_unfed_matrix_attribute_reads_the_same_on_both_back_ends(program, capsys, tmp_path, matrix, read):
+    """OpenGL 3.3 §2.7.2: a matrix attribute takes one generic attribute per
+    column, each (0, 0, 0, 1) when nothing feeds it (a zero mat2/mat3; a mat4
+    with a last row of ones): the interpreter gave the identity, the GL back
+    end (0, 0, 0, 1) spread over the whole matrix."""
+    args = program("varying vec4 c;\nvoid main() { gl_FragColor = vec4(c.xyz * 0.5 + 0.25, 1.0) + vec4(c.w * 0.25); }\n")
+    (tmp_path / "p.vert").write_text(f"attribute {matrix} m;\nvarying vec4 c;\n"
+                                     f"void main() {{ c = {read}; gl_Position = ftransform(); }}\n")
+    assert main(["verify", *args, "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["verdict"] == "pass"

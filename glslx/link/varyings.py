@@ -39,6 +39,7 @@ from __future__ import annotations
 from ..diagnostics import Diagnostic, Severity
 from .program import first_write, globals_by_name, paired_inputs, read_but_not_written
 from .report import diagnostic, error, label, stage_word, start_of, warning
+from ..types import ArrayType
 from .type_match import describe_pair, same_type
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
@@ -62,7 +63,7 @@ def check_varyings(program: Program) -> list[Diagnostic]:
                 found.append(_not_declared(name, frag, vertex))
             continue
         vert = writers[0]
-        if not same_type(vert.type, frag.type):
+        if not same_type(vert.type, frag.type) and not _sized_by_the_other_stage(vert, frag):
             found.append(_type_mismatch(name, vert, frag))
             continue
         found += _qualifier_mismatches(program, name, vert, frag)
@@ -76,6 +77,24 @@ def check_varyings(program: Program) -> list[Diagnostic]:
         if not any(d.symbol.uses for d in inputs.get(name, [])):
             found.append(_not_read(name, write, inputs.get(name, [None])[0]))
     return found
+
+
+def _sized_by_the_other_stage(vert, frag) -> bool:
+    """A varying array declared without a size in one stage (GLSL 1.10
+    §4.1.9: "If an array is indexed with an expression that is not an
+    integral constant expression ... then its size must be declared"; one
+    indexed only with constants is sized by them) matches the other stage's
+    sized array of the same element type when its largest index is within
+    that size, as glslang links them ("Implicit size of unsized array
+    doesn't match" only past it)."""
+    a, b = vert.type, frag.type
+    if not (isinstance(a, ArrayType) and isinstance(b, ArrayType)) or (a.size is None) == (b.size is None):
+        return False
+    if not same_type(a.element, b.element):
+        return False
+    unsized, size = (vert, b.size) if a.size is None else (frag, a.size)
+    largest = unsized.shader.analysis.max_index.get(unsized.symbol)
+    return largest is None or largest[0] < size
 
 
 def _interface(shaders, modern: str) -> dict:

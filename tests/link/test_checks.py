@@ -191,3 +191,18 @@ def test_a_program_with_a_compile_error_is_not_linked():
     broken = run_front_end(SourceFile("b.frag", "void main() { gl_FragColor = vec4(1.0) }\n"), "fragment")
     vs = run_front_end(SourceFile("a.vert", "void main() { }\n"), "vertex")
     assert link(Program([vs, broken])) == []
+
+
+@pytest.mark.parametrize("index, codes", [(3, []), (1, []), (5, ["L002"])])
+def test_an_unsized_varying_array_matches_the_sized_one_its_largest_index_fits(index, codes):
+    """GLSL 1.10 §4.1.9: an array indexed only with constants may be declared
+    without a size; glslang links it to the other stage's sized array while
+    its largest index fits ("Implicit size of unsized array doesn't match"
+    only past it)."""
+    vs = "#version 120\nvarying vec3 d[4];\nvoid main() { d[0] = vec3(1.0); gl_Position = ftransform(); }\n"
+    fs = f"#version 120\nvarying vec3 d[];\nvoid main() {{ gl_FragColor = vec4(d[{index}], 1.0); }}\n"
+    assert link_codes(("vertex", vs), ("fragment", fs)) == codes
+    # and the other way round: the vertex shader's output unsized
+    vs_unsized = f"#version 120\nvarying vec3 d[];\nvoid main() {{ d[{index}] = vec3(1.0); gl_Position = ftransform(); }}\n"
+    fs_sized = "#version 120\nvarying vec3 d[4];\nvoid main() { gl_FragColor = vec4(d[0], 1.0); }\n"
+    assert [c for c in link_codes(("vertex", vs_unsized), ("fragment", fs_sized)) if c == "L002"] == codes

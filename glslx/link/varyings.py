@@ -37,9 +37,9 @@ fragment shader"), and the messages name the geometry shader;
 from __future__ import annotations
 
 from ..diagnostics import Diagnostic, Severity
+from ..types import ArrayType
 from .program import first_write, globals_by_name, paired_inputs, read_but_not_written
 from .report import diagnostic, error, label, stage_word, start_of, warning
-from ..types import ArrayType
 from .type_match import describe_pair, same_type
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time

@@ -42,6 +42,8 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "M019": ("edit-in-included-file", "a construct to translate lies in an #include'd file or a prelude, "
                                       "which the translation of this file cannot change"),
     "M054": ("input-has-no-main", "no shader of a stage defines main: there is no program to translate"),
+    "M055": ("output-indexed-with-variable", "gl_FragData indexed with a variable, which the target's fragment "
+                                             "output arrays do not take (ES 3.00)"),
 })
 
 

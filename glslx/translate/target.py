@@ -119,6 +119,10 @@ class Target:
     #: Arrays of arrays (GLSL 4.30 §4.1.9): a geometry input that is an array
     #: per vertex (``in float x[3][2]``).
     HAS_ARRAYS_OF_ARRAYS = False
+    #: A fragment output array indexed with a variable (desktop GLSL; ES 3.00
+    #: takes constant integral expressions only: glslang "variable indexing
+    #: fragment shader output array ... not supported with this profile: es").
+    HAS_DYNAMIC_OUTPUT_INDEXING = True
 
     def reserved_words(self) -> frozenset[str]:
         """Keywords, reserved words and built-in function names of the
@@ -167,6 +171,7 @@ class Essl300(Target):
     HAS_TEXTURE_BUFFER = False
     HAS_NOPERSPECTIVE = False
     HAS_FRAGMENT_PRIMITIVE_ID = False
+    HAS_DYNAMIC_OUTPUT_INDEXING = False
     BINDS_FRAG_DATA_LOCATION = False
     EXTERNAL_IMAGE_EXTENSION = "GL_OES_EGL_image_external_essl3"
     HAS_GEOMETRY_STAGE = False

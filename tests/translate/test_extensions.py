@@ -152,3 +152,16 @@ def test_a_desktop_source_saw_no_es_extension_macro():
     result = translate([("a.frag", source, "fragment")], "300 es", synthesize=False)
     assert result.ok, [f"{d.code} {d.message}" for d in result.diagnostics]
     assert "#if 0\nthis is skipped" in result.sources["a.frag"]
+
+
+def test_gl_frag_data_indexed_with_a_loop_index_is_refused_for_es_and_translated_for_desktop(tmp_path):
+    """ES 3.00 fragment outputs take constant indices only (glslang: "variable
+    indexing fragment shader output array ... not supported with this
+    profile: es"): M055 instead of a translation that does not compile."""
+    source = (ES.replace("\n", "\n#extension GL_EXT_draw_buffers : require\n", 1)
+              + "void main() { for (int i = 0; i < 4; i++) gl_FragData[i] = vec4(float(i) / 4.0); }\n")
+    refused = translate([("a.frag", source, "fragment")], "300 es", synthesize=False)
+    assert not refused.ok and [d.code for d in refused.diagnostics if d.is_error] == ["M055"]
+    translated = translate([("a.frag", source, "fragment")], "330 core", synthesize=False)
+    assert translated.ok, [f"{d.code} {d.message}" for d in translated.diagnostics]
+    _compiles_where_glslang_is_installed(translated.sources["a.frag"], tmp_path)

@@ -78,6 +78,15 @@ def _frag_data(stage: StageContext, program: ProgramContext, data, prec: str) ->
             stage.add_interface("output", entry)
             _add_output(program, entry)
         return
+    if not stage.target.HAS_DYNAMIC_OUTPUT_INDEXING:
+        dynamic = next((parent for _use, parent, index in indexed if isinstance(parent, ast.Index) and index is None),
+                       None)
+        where = dynamic.index.span if dynamic is not None else indexed[0][0].span
+        stage.error("M055", where, f"gl_FragData is indexed with a variable, and the fragment outputs of {stage.target.name} "
+                                   "take constant indices only",
+                    help="index gl_FragData with constants (unroll the loop: `gl_FragData[0] = ...; "
+                         "gl_FragData[1] = ...;`), or translate for 330 core")
+        return
     size = constant_value("gl_MaxDrawBuffers", stage.target.version) or 8
     new = program.fresh("glx_FragData")
     stage.declare(f"layout(location = 0) out {prec}vec4 {new}[{size}];", "out")

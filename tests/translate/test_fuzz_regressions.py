@@ -206,7 +206,7 @@ def test_literal_beyond_32_bits_in_a_skipped_group_is_neutralised(target):
     src = ("#if __VERSION__ >= 130\n#error too new\n#line 10 100000000000\n#endif\n"
            "void main() { gl_FragColor = vec4(1.0); }\n")
     assert _codes(src) == []
-    assert "#line 10 0\n" in _linked({"a.frag": src}, target)["a.frag"]
+    assert "#line 11 0\n" in _linked({"a.frag": src}, target)["a.frag"]  # 10 + 1: the line rule of 3.30 and ES
 
 
 @pytest.mark.parametrize("target", TARGETS)
@@ -410,3 +410,14 @@ def test_invalid_character_between_the_hash_and_the_directive_name_is_an_error(l
 
 def test_a_pragmas_own_text_may_hold_any_character():
     assert "P001" not in _codes("void main() { gl_Position = gl_Vertex; }\n#pragma note \udcff\n", "vertex")
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_a_line_directive_keeps_the_line_numbers_of_a_desktop_source(target):
+    """GLSL 1.10 §3.3: after `#line N` the next line is N + 1; from 3.30 (and
+    in ES) it is N: the translation writes `#line N+1`."""
+    src = "#line 10\nvoid main() { gl_FragColor = vec4(float(__LINE__ - 10) * 0.5); }\n"
+    out = _linked({"a.frag": src}, target)["a.frag"]
+    assert "#line 11\n" in out and "#line 10\n" not in out
+    es = "#version 100\nprecision mediump float;\n#line 10\nvoid main() { gl_FragColor = vec4(float(__LINE__)); }\n"
+    assert "#line 10\n" in _linked({"a.frag": es}, target)["a.frag"]

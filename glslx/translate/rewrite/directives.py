@@ -25,6 +25,12 @@
   expanded, has no meaning; glslx reports such a number only where it
   reaches the compiler (S001, S007, P033, P037, P060), but glslang rejects
   it anywhere outside a comment, so it becomes ``0``.
+* ``#line N``: GLSL 1.10 §3.3 "After processing this directive (including
+  its new-line), the implementation will behave as if it is compiling at
+  line number line+1"; GLSL 3.30 §3.3 and the ES versions (as glslang reads
+  them) "at line number line": a desktop source's ``#line N`` becomes
+  ``#line N+1``, so ``__LINE__`` and the driver's line numbers stay those
+  of the source.
 * Extra tokens after ``#endif``, ``#else``, ``#ifdef NAME``, ``#ifndef
   NAME`` and ``#undef NAME``: glslx warns (P021) as C compilers do, but
   glslang rejects them in 3.30 and later, so they become a comment.
@@ -214,6 +220,8 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
         stage.replace(Span(offset, offset + 1), " ")
     source_number = str(stage.source_version.number)
     fixed = _macros_as_the_source_saw_them(stage, program)
+    # desktop GLSL before 3.30 numbers the line after `#line N` as N + 1, every target as N
+    next_line_rule = not stage.source_version.line_directive_names_next_line
     _neutralise_numbers(stage, text, sorted(lines + list(stage.pp.skipped)), comments)
     for start, end in lines:
         toks = _tokens(text, start, end, comments, continuations)
@@ -239,6 +247,11 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
             defined = fixed[name] == "1"
             active = defined if keyword == "ifdef" else not defined
             stage.replace(Span(toks[1][0], toks[2][0] + len(name)), f"if {int(active)}")
+        if keyword == "line" and next_line_rule and len(toks) > 2 and toks[2][1].isdigit():
+            # 1.10 §3.3: "as if it is compiling at line number line+1"; 3.30 §3.3 and
+            # ES: "at line number line": the same next line is one more in the target
+            offset, number = toks[2]
+            stage.replace(Span(offset, offset + len(number)), str(int(number) + 1))
         if keyword == "pragma" and len(toks) > 2 and toks[2][1] in ("optimize", "debug") and not (
                 len(toks) == 6 and toks[3][1] == "(" and toks[5][1] == ")" and (toks[4][1][0].isalpha() or toks[4][1][0] == "_")):
             stage.edits.append(insertion(toks[0][0], "// "))

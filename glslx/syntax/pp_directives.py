@@ -168,6 +168,35 @@ def pragma_directive(pp, tokens: list[Tok], span: Span, hash_pos: int, line_end:
             help=f"write `#pragma {tokens[1].text}(on)` or `#pragma {tokens[1].text}(off)`, or remove the line "
                  "(some compilers reject this form, others ignore it)",
         )
+    if pp.stage == "fragment" and is_invariant_all(tokens[1:]) and invariant_all_is_error_in_fragment(pp.version):
+        pp.error(
+            "P097",
+            span,
+            f"`#pragma STDGL invariant(all)` cannot be used in a `#version {pp.version}` fragment shader",
+            help="remove the line: invariance is set by the shader that writes an output "
+                 "(put the pragma, or `invariant` declarations, in the vertex shader)",
+        )
+
+
+def is_invariant_all(words) -> bool:
+    """True for the words after ``#pragma`` that spell ``STDGL invariant(all)``
+    (white space between the tokens is free, as in Mesa's lexer)."""
+    return [w if isinstance(w, str) else w.text for w in words] == ["STDGL", "invariant", "(", "all", ")"]
+
+
+def invariant_all_is_error_in_fragment(version: Version) -> bool:
+    """GLSL 1.20 §4.6.1 (The Invariant Qualifier): "To force all output
+    variables to be invariant, use the pragma ``#pragma STDGL
+    invariant(all)`` before all declarations in a shader. ... It is an
+    error to use this pragma in a fragment shader."  GLSL 1.30 and later,
+    and GLSL ES 3.00 §4.6.1, keep the sentence; Mesa reports it as a compile
+    error ("pragma `invariant(all)' cannot be used in a fragment shader")
+    for desktop 1.20+ and ES 3.00+.  GLSL ES 1.00 §4.6.1 has no such
+    sentence: there the pragma is allowed in a fragment shader (whose
+    outputs, gl_FragColor and gl_FragData, may be invariant), and GLSL 1.10
+    has no invariance at all (Mesa warns that the pragma is not supported
+    and ignores it)."""
+    return version.number >= 300 if version.is_es else version.number >= 120
 
 
 def _pragma_well_formed(tokens: list[Tok]) -> bool:

@@ -74,6 +74,7 @@ CODES: dict[str, tuple[str, str]] = declare(__name__, {
     "P073": ("expression-too-deep", "a preprocessor expression nests deeper than the limit"),
     "P074": ("too-many-macro-parameters", "a macro has more parameters than the limit"),
     "P090": ("malformed-pragma", "`#pragma optimize` or `#pragma debug` not in the form `(on)` / `(off)`"),
+    "P097": ("invariant-all-in-fragment-shader", "`#pragma STDGL invariant(all)` in a GLSL 1.20+ or ES 3.00+ fragment shader"),
 })
 CODES.update(pp_include.CODES)
 

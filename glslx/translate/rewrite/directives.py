@@ -33,6 +33,12 @@
   recognize the tokens following #pragma, then it will ignore that pragma",
   and Mesa does; glslang rejects it, so glslx warns (P090) and the
   translation makes the line a comment, which every compiler ignores.
+* ``#pragma STDGL invariant(all)`` in a fragment shader: GLSL ES 1.00
+  §4.6.1 allows it, but GLSL 1.20 §4.6.1 and later, and GLSL ES 3.00
+  §4.6.1, say "It is an error to use this pragma in a fragment shader"
+  (Mesa rejects it; glslang ignores pragmas), so in every target the line
+  becomes a comment and the translation notes say so.  The pragma stays in
+  a vertex shader, where it is valid in every target.
 * Backslash-newline: "line continuation" is in GLSL 4.20 §3.2 and ES 3.00
   §3.1, not in 3.30 or 4.10 (glslang rejects it there).  glslx splices it
   in every version, as C does, so the translation writes the spliced
@@ -57,6 +63,7 @@ from __future__ import annotations
 import re
 
 from ...source import Span, lone_carriage_returns_as_newlines
+from ...syntax.pp_directives import invariant_all_is_error_in_fragment, is_invariant_all
 from ...syntax.pp_extensions import KNOWN_EXTENSIONS, is_supported
 from ..context import ProgramContext, StageContext
 from ..edits import insertion
@@ -242,6 +249,11 @@ def directives(stage: StageContext, program: ProgramContext) -> None:
         if keyword == "pragma" and len(toks) > 2 and toks[2][1] in ("optimize", "debug") and not (
                 len(toks) == 6 and toks[3][1] == "(" and toks[5][1] == ")" and (toks[4][1][0].isalpha() or toks[4][1][0] == "_")):
             stage.edits.append(insertion(toks[0][0], "// "))
+        if keyword == "pragma" and stage.stage == "fragment" and is_invariant_all([w for _, w in toks[2:]]) \
+                and invariant_all_is_error_in_fragment(program.target.VERSION):
+            stage.edits.append(insertion(toks[0][0], "// "))
+            program.note(f"#pragma STDGL invariant(all) dropped from {stage.name}: an error in a "
+                         f"{program.target.name} fragment shader (the fragment outputs are no longer marked invariant)")
         if keyword in _EXTRA_AFTER:
             rest = toks[2 + _EXTRA_AFTER[keyword]:]
             if rest:

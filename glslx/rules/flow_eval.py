@@ -32,7 +32,7 @@ from .dataflow import (
     Flow,
     builtin_facts,
     carried,
-    inputs_of,
+    direct_inputs_of,
 )
 from .flow_ops import OperatorFacts, _fields, _xyz_of
 
@@ -194,7 +194,9 @@ class Evaluator(OperatorFacts):
             if isinstance(symbol, tuple):  # a struct member's key (MEMBER, symbol, path): not a variable
                 continue
             if symbol.kind == BUILTIN and symbol.name == "gl_Position":
-                found = {s for s in inputs_of(facts) if self.is_role_input(s)}
+                # the inputs gl_Position *is* (up to matrices, a scale, a sum with another vector,
+                # vec4(p, 1.0)), not those it merely derives from (a weight `1.0 - uv.y`)
+                found = {s for s in direct_inputs_of(facts) if self.is_role_input(s)}
                 result.position_inputs |= found
                 if THROUGH_MATRIX not in facts:
                     # ``gl_Position = gl_Vertex``: the application sends clip coordinates.

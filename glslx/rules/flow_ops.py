@@ -88,6 +88,8 @@ class OperatorFacts:
         facts = set(carried(base)) | (base & _ROLE_FACTS if count >= 2 else _EMPTY)
         if count == size:
             facts |= base
+        elif count >= 2:  # `p.xyz`, `uv.xy`: still the input's vector (one component is a number)
+            facts |= _directs(base)
         if POSITION_HOMOGENEOUS in base and size == 4:
             if count >= 2 and not set(components) & set("wqa"):
                 if DIVIDED_IN_PLACE in base:  # its xyz were divided by its w: a point in ordinary form
@@ -239,6 +241,9 @@ class OperatorFacts:
         if (len(args) == 2 and result_type.size == 4 and first_type.is_vector and first_type.size == 3
                 and args[0] & {POSITION_DIVIDED, POSITION_XYZ}):
             facts.add(POSITION_HOMOGENEOUS)  # vec4(p, 1.0): back to homogeneous form
+        if result_type.size == 4 and first_type.is_vector:
+            # vec4(p, 1.0), vec4(p.xy, 0.0, 1.0): the input p is the vector's point part (its role may be a position)
+            facts |= _directs(args[0])
         return frozenset(facts)
 
     def builtin_call(self, node: ast.Call, name: str, args: list[Facts], tags: Facts, record: Flow) -> Facts:

@@ -302,12 +302,26 @@ def rgba8(image) -> np.ndarray:
 
 
 def scene_textures(scene) -> dict | None:
-    """The 2D textures of a scene by texture unit (None: the scene has none),
+    """The textures of a scene by texture unit (None: the scene has none),
     ``RGBA8`` as both back ends store them: a seeded texture's random
     components are rounded to 8 bits before the interpreter samples them,
-    as they are on upload to GL."""
+    as they are on upload to GL.  A scene's own textures are 2D; the seeded
+    ones (:mod:`glslx.verify.uniform_sets`) may be 1D, 3D or cube maps too.
+    A cube map clamps to each face's edge (GL 2.1 §3.8.6: with
+    ``CLAMP_TO_EDGE`` a face's lookup stays on that face), the others
+    repeat."""
     textures = getattr(scene, "textures", None)
     if not textures:
         return None
-    return {t.unit: Texture("2D", [rgba8(t.image)[None]], min_filter=t.filter, mag_filter=t.filter,
-                            wrap=["repeat"] * 3) for t in textures}
+    made = {}
+    for t in textures:
+        target = getattr(t, "target", "2D")
+        image = rgba8(t.image)
+        if target == "Cube":
+            levels = [[face[None]] for face in image]
+            wrap = ["clamp_to_edge"] * 3
+        else:
+            levels = [image if target == "3D" else image[None]]
+            wrap = ["repeat"] * 3
+        made[t.unit] = Texture(target, levels, min_filter=t.filter, mag_filter=t.filter, wrap=wrap)
+    return made

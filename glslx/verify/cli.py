@@ -12,7 +12,7 @@ small share of pixels); see :mod:`glslx.verify.compare`.
 ``--scene`` may be given several times: each scene is verified in turn,
 its PNGs under ``--out``/<scene file stem>, and a summary line ends the run.
 
-Uniforms and 2D textures the scene does not set get ``--sets`` seeded
+Uniforms and samplers the scene does not set get ``--sets`` seeded
 sets of values (default 3, from ``--seed``, default 0), each printed,
 rendered and compared (:mod:`glslx.verify.uniform_sets`).  The verdict is
 inconclusive when the interpreter's run of the original computes NaN or an
@@ -207,7 +207,8 @@ def engine_inputs(scene) -> str:
     the attributes the program reads that no stream feeds, in words; ""
     when none."""
     parts = [f"attribute {name} = {stream}" for name, stream in (scene.bound_attributes or {}).items()]
-    parts += [f"uniform {name} = " + ("camera position" if kind == "camera" else f"{kind} matrix")
+    words = {"camera": "camera position", "viewport": "viewport size", "texel": "1 / viewport size"}
+    parts += [f"uniform {name} = " + words.get(kind, f"{kind} matrix")
               for name, kind in (scene.bound_uniforms or {}).items()]
     parts += [f"attribute {name} has no stream (reads (0, 0, 0, 1); map it under [attributes])"
               for name in scene.unbound_attributes or ()]
@@ -219,7 +220,9 @@ def _write_result(out, args, scene, result) -> None:
         payload = {"passed": result.passed, "verdict": result.verdict, "error": result.error,
                    "renderer": result.renderer,
                    "uniform_sets": [{"set": u.index, "seed": u.seed, "uniforms": u.uniforms,
-                                     "texture_units": [t.unit for t in u.textures], "unset": u.unset}
+                                     "texture_units": [t.unit for t in u.textures], "unset": u.unset,
+                                     "samplers": {name: {"unit": unit, "texture": texture}
+                                                  for name, (unit, texture) in u.samplers.items()}}
                                     for u in result.uniform_sets],
                    "decided_by_set": result.decided_by.index if result.decided_by is not None else None,
                    "nonfinite": list(result.nonfinite.values()), "where": result.where or None,

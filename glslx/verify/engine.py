@@ -23,7 +23,16 @@ name follow the convention of the names engines use, found after an
   ``modelMatrix``, ``viewMatrix``; ``uModelView``, ``u_projection``, libretro's ``MVPMatrix`` ...;
   and ``cameraPosition``/``eyePosition``/``viewPos`` (vec3): ``camera``, the
   camera's position in world space (three.js's ``cameraPosition``: the
-  translation of the inverse of the view matrix).
+  translation of the inverse of the view matrix);
+  ``resolution``/``screenSize``/``screenResolution``/``viewportSize`` and
+  Shadertoy's ``iResolution`` (vec2: width, height; vec3: width, height,
+  1.0, as Shadertoy's "viewport resolution (in pixels)" with its pixel
+  aspect ratio) -> ``viewport``, the framebuffer's size in pixels; and
+  ``texelSize``/``inverseResolution``/``invResolution`` (vec2) ->
+  ``texel``, one pixel's size in [0, 1] coordinates (1 / width,
+  1 / height).  Post-processing shaders step ``1.0 / resolution`` to the
+  next pixel: a value below one pixel, as a seeded value would be, jumps
+  whole texture repeats and tells nothing about a translation.
 
 Streams are the mesh's, padded as GL pads a vertex attribute (OpenGL 2.1
 §2.7: "the first component is x, the second y ... missing components
@@ -47,7 +56,9 @@ from .errors import SceneError
 STREAMS = ("position", "normal", "texcoord", "color", "tangent", "bitangent")
 MATRICES = {"modelview": 4, "projection": 4, "model": 4, "view": 4, "modelviewprojection": 4, "normal": 3}
 #: the engine uniforms that are vectors: kind -> size
-VECTORS = {"camera": 3}
+VECTORS = {"camera": 3, "viewport": 2, "texel": 2}
+#: engine vectors a vec3 may take too: kind -> the component added (``iResolution.z``, 1.0)
+_VEC3_TOO = {"viewport": 1.0}
 #: every kind an ``[engine_uniforms]`` entry may name
 KINDS = (*MATRICES, *VECTORS)
 
@@ -64,7 +75,10 @@ _UNIFORM_NAMES = {"modelview": "modelview", "projection": "projection", "proj": 
                   "model": "model", "world": "model", "view": "view", "normal": "normal",
                   "modelviewprojection": "modelviewprojection", "mvp": "modelviewprojection",
                   "cameraposition": "camera", "camerapos": "camera", "eyeposition": "camera", "eyepos": "camera",
-                  "viewposition": "camera", "viewpos": "camera"}
+                  "viewposition": "camera", "viewpos": "camera",
+                  "resolution": "viewport", "iresolution": "viewport", "screensize": "viewport",
+                  "screenresolution": "viewport", "viewportsize": "viewport",
+                  "texelsize": "texel", "inverseresolution": "texel", "invresolution": "texel"}
 
 
 def _stem(name: str, prefixes: tuple[str, ...]) -> str:
@@ -89,11 +103,14 @@ def _matrix_size(t) -> int | None:
 def _fits(kind: str, t) -> bool:
     """Whether a uniform of type ``t`` takes the engine value ``kind``."""
     if kind in VECTORS:
-        return bool(getattr(t, "is_vector", False)) and t.size == VECTORS[kind] and str(t).startswith("vec")
+        sizes = (VECTORS[kind], 3) if kind in _VEC3_TOO else (VECTORS[kind],)
+        return bool(getattr(t, "is_vector", False)) and t.size in sizes and str(t).startswith("vec")
     return _matrix_size(t) == MATRICES[kind]
 
 
 def _type_name(kind: str) -> str:
+    if kind in _VEC3_TOO:
+        return f"vec{VECTORS[kind]} or vec3"
     return f"vec{VECTORS[kind]}" if kind in VECTORS else f"mat{MATRICES[kind]}"
 
 
@@ -142,7 +159,7 @@ def bind(scene, program):
     for name in attributes:
         if name not in bound_attributes and _stem(name, ("a", "in")) in _ATTRIBUTE_NAMES:
             bound_attributes[name] = _ATTRIBUTE_NAMES[_stem(name, ("a", "in"))]
-    bound_uniforms = {}
+    bound_uniforms, sizes = {}, {}
     given = {n.split("[", 1)[0].split(".", 1)[0] for n in scene.uniforms}
     for name, kind in (scene.engine_uniforms or {}).items():
         if name in given:
@@ -155,14 +172,17 @@ def bind(scene, program):
             raise SceneError(f"[engine_uniforms] {name}: {kind} is a {_type_name(kind)}, "
                              f"but the program declares {name} as {uniforms[name]}")
         bound_uniforms[name] = kind
+        sizes[name] = uniforms[name].size if kind in VECTORS else None
     for name, t in uniforms.items():
         kind = _UNIFORM_NAMES.get(_stem(name, ("u",)))
         if name in bound_uniforms or name in given or kind is None:
             continue
         if _fits(kind, t):
             bound_uniforms[name] = kind
+            sizes[name] = t.size if kind in VECTORS else None
     bound = copy.copy(scene)  # the scene as given, with what it binds for this program
     bound.bound_attributes, bound.bound_uniforms = bound_attributes, bound_uniforms
+    bound.bound_sizes = {name: size for name, size in sizes.items() if size}
     bound.unbound_attributes = [name for name in read_attributes(program) if name not in bound_attributes]
     return bound
 
@@ -182,19 +202,32 @@ def stream_data(mesh, index: np.ndarray, color, streams=STREAMS) -> dict:
     return {name: data[name]() for name in streams}
 
 
-def matrices(state, model: np.ndarray, view: np.ndarray) -> dict:
+def matrices(state, model: np.ndarray, view: np.ndarray, size=(1, 1)) -> dict:
     """The matrices (GL's (row, column) form) of an object drawn under
-    ``state`` (whose model-view is ``view @ model``)."""
+    ``state`` (whose model-view is ``view @ model``), and the vectors, of a
+    framebuffer of ``size`` (width, height) pixels."""
+    width, height = size
     modelview = state.modelview
     return {"modelview": modelview, "projection": state.projection, "model": model, "view": view,
             "modelviewprojection": state.projection @ modelview,
             "normal": np.linalg.inv(modelview[:3, :3]).T,
-            "camera": np.linalg.inv(view)[:3, 3]}
+            "camera": np.linalg.inv(view)[:3, 3],
+            "viewport": np.array([width, height], float), "texel": np.array([1.0 / width, 1.0 / height])}
 
 
-def uniform_values(bound: dict, state, model: np.ndarray, view: np.ndarray) -> dict:
-    """Uniform -> numbers (matrices column-major) of the engine uniforms ``bound``."""
+def uniform_values(bound: dict, state, model: np.ndarray, view: np.ndarray, size=(1, 1),
+                   sizes: dict | None = None) -> dict:
+    """Uniform -> numbers (matrices column-major) of the engine uniforms
+    ``bound``; ``size``: the framebuffer's (width, height); ``sizes``: the
+    components of each vector uniform (a vec3 ``iResolution`` gets 1.0 as
+    its third)."""
     if not bound:
         return {}
-    all_matrices = matrices(state, model, view)
-    return {name: [float(x) for x in np.asarray(all_matrices[kind]).T.reshape(-1)] for name, kind in bound.items()}
+    all_matrices = matrices(state, model, view, size)
+    values = {}
+    for name, kind in bound.items():
+        numbers = [float(x) for x in np.asarray(all_matrices[kind]).T.reshape(-1)]
+        if kind in _VEC3_TOO and (sizes or {}).get(name) == 3:
+            numbers.append(_VEC3_TOO[kind])
+        values[name] = numbers
+    return values

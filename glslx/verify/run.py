@@ -310,7 +310,7 @@ def verify(vertex_text: str, fragment_text: str, scene: Scene, out_dir=None,
     :class:`glslx.program.Program` of the two texts read so, when built
     already (both back ends render it: no front end runs again here).
 
-    Uniforms and 2D textures the scene does not set get ``sets`` seeded
+    Uniforms and samplers the scene does not set get ``sets`` seeded
     sets of values (:mod:`.uniform_sets`; default
     :data:`~.uniform_sets.DEFAULT_SETS`), each rendered and compared.  The
     verdict: ``fail`` when a set whose original run stayed finite differs

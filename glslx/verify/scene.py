@@ -134,8 +134,11 @@ class SceneObject:
 @record
 class TextureSpec:
     unit: int
-    image: np.ndarray  # (h, w, 4) floats, row 0 at the bottom
+    #: (h, w, 4) floats, row 0 at the bottom; "1D": (1, w, 4); "3D": (d, h, w, 4);
+    #: "Cube": (6, h, w, 4), the faces +X, -X, +Y, -Y, +Z, -Z
+    image: np.ndarray
     filter: str = "linear"
+    target: str = "2D"  # "1D", "2D", "3D" or "Cube" (seeded textures only: a scene's are 2D)
 
 
 @record
@@ -157,6 +160,8 @@ class Scene:
     #: what a program's attributes and engine uniforms read, once :func:`.engine.bind` bound them
     bound_attributes: dict | None = None
     bound_uniforms: dict | None = None
+    #: the components of each bound engine vector uniform (a vec2 or vec3 ``iResolution``), once bound
+    bound_sizes: dict | None = None
     #: the attributes the program reads that no stream feeds (they read (0, 0, 0, 1)), once bound
     unbound_attributes: list | None = None
 
@@ -177,7 +182,8 @@ class Scene:
         """The engine uniforms (path -> numbers) drawing ``obj`` under ``state``."""
         from .engine import uniform_values
 
-        return uniform_values(self.bound_uniforms or {}, state, obj.model, self.camera.view_matrix())
+        return uniform_values(self.bound_uniforms or {}, state, obj.model, self.camera.view_matrix(),
+                              (self.width, self.height), self.bound_sizes)
 
     def fixed_function_state(self, obj: SceneObject):
         """The legacy GL state drawing ``obj``: model-view = view * model,

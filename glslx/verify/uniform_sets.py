@@ -15,9 +15,18 @@ and each set is printed.
   either;
 * a matrix is the identity plus components in [-0.2, 0.2] (invertible);
 * arrays and structs get a value per element and member;
-* a ``sampler2D`` the scene binds no texture to gets a free texture unit
-  and an 8x8 RGBA texture of components in [0.25, 1.0] (alpha 1).  Other
-  sampler kinds are left as they are (listed as unset).
+* every sampler the scene does not set gets a texture unit of its own,
+  distinct from every other sampler's and from the scene's textures (GL
+  2.1 §2.15.3: "it is not allowed to have variables of different sampler
+  types pointing to the same texture image unit" -- an unset sampler is
+  0, and two of them would share unit 0).  A ``sampler1D``, ``sampler2D``,
+  ``sampler3D`` or ``samplerCube`` gets a seeded RGBA texture of its own
+  kind, 8 texels a side (an 8-texel row, an 8x8 image, an 8x8x8 volume,
+  six 8x8 faces), components in [0.25, 1.0] and alpha 1; the other kinds
+  (shadow, array and rectangle samplers) an empty unit, which both back
+  ends read as (0, 0, 0, 1) (GL 2.1 §3.8.10: "if a fragment shader uses a
+  sampler whose associated texture is not complete ... (R, G, B, A) =
+  (0, 0, 0, 1)").
 """
 
 from __future__ import annotations
@@ -41,15 +50,20 @@ class UniformSet:
     seed: int
     uniforms: dict = field(default_factory=dict)
     textures: list = field(default_factory=list)
-    unset: list = field(default_factory=list)  # uniforms left as they are (other sampler kinds)
+    unset: list = field(default_factory=list)  # uniforms left as they are
+    #: sampler uniform path -> (unit, what it reads: "8x8 seeded RGBA 2D", ... or "empty")
+    samplers: dict = field(default_factory=dict)
 
     def describe(self, digits: int = 3) -> str:
         parts = []
         for name, values in self.uniforms.items():
+            if name in self.samplers:
+                unit, texture = self.samplers[name]
+                parts.append(f"{name} = unit {unit}: " + (f"{texture} texture" if texture != "empty"
+                                                            else "no texture (reads (0, 0, 0, 1))"))
+                continue
             shown = ", ".join(f"{v:.{digits}g}" if isinstance(v, float) else str(v) for v in values)
             parts.append(f"{name} = {shown if len(values) == 1 else '(' + shown + ')'}")
-        for tex in self.textures:
-            parts.append(f"texture unit {tex.unit}: 8x8 seeded RGBA")
         if self.unset:
             parts.append("not set: " + ", ".join(self.unset))
         return "; ".join(parts)
@@ -78,27 +92,71 @@ def uniform_sets(uniform_types: dict, scene: Scene, seed: int = 0, count: int = 
     for index in range(count):
         rng = np.random.default_rng((seed, index))
         chosen = UniformSet(index + 1, seed)
-        units = {t.unit for t in scene.textures}
+        units = {t.unit for t in scene.textures} | _scene_units(scene, uniform_types)
         for name, t in unset.items():
-            if isinstance(t, SamplerType):
-                if t.dim == "2D" and not t.shadow and not t.arrayed:
-                    unit = next(u for u in range(16) if u not in units)
-                    units.add(unit)
-                    chosen.uniforms[name] = [unit]
-                    image = np.ones((8, 8, 4))
-                    image[..., :3] = rng.uniform(0.25, 1.0, (8, 8, 3))
-                    chosen.textures.append(TextureSpec(unit, image, "linear"))
-                else:
-                    chosen.unset.append(name)
-                continue
             for leaf, values in _leaves(name, t, rng):
-                chosen.uniforms[leaf] = values
+                if not isinstance(values, SamplerType):
+                    chosen.uniforms[leaf] = values
+                    continue
+                sampler = values
+                unit = next((u for u in range(_UNITS) if u not in units), None)
+                if unit is None:  # more samplers than units: left as they are
+                    chosen.unset.append(leaf)
+                    continue
+                units.add(unit)
+                chosen.uniforms[leaf] = [unit]
+                shape = _SHAPES.get(sampler.dim) if not (sampler.shadow or sampler.arrayed) else None
+                if shape is None or sampler.kind is not ScalarKind.FLOAT:
+                    chosen.samplers[leaf] = (unit, "empty")
+                    continue
+                image = np.ones((*shape, 4))
+                image[..., :3] = rng.uniform(0.25, 1.0, (*shape, 3))
+                if sampler.dim == "Cube":
+                    _same_edges(image, rng)
+                chosen.textures.append(TextureSpec(unit, image, "linear", sampler.dim))
+                chosen.samplers[leaf] = (unit, f"{_SIZES[sampler.dim]} seeded RGBA {sampler.dim}")
         sets.append(chosen)
     return sets
 
 
+#: texture units verify hands out (GL 2.1's minimum of combined units is 2; Mesa has 16 and more)
+_UNITS = 16
+#: the shape of the seeded texture of each sampler kind (with the components last)
+_SHAPES = {"1D": (1, 8), "2D": (8, 8), "3D": (8, 8, 8), "Cube": (6, 8, 8)}
+_SIZES = {"1D": "8", "2D": "8x8", "3D": "8x8x8", "Cube": "6 faces 8x8"}
+
+
+def _sampler_of(t):
+    while isinstance(t, ArrayType):
+        t = t.element
+    return t
+
+
+def _same_edges(faces: np.ndarray, rng) -> None:
+    """Give the edge texels of every face of a cube map one colour.  A
+    lookup within half a texel of a face's edge filters that face's edge
+    texels (GL 2.1 §3.8.6, ``CLAMP_TO_EDGE``; the interpreter) or, where an
+    implementation filters across the seams (ARB_seamless_cube_map, as
+    llvmpipe does), those of the face next to it too: with one colour on
+    every edge both read the same."""
+    colour = rng.uniform(0.25, 1.0, 3)
+    for edge in (np.s_[:, 0, :], np.s_[:, -1, :], np.s_[:, :, 0], np.s_[:, :, -1]):
+        faces[edge + (np.s_[:3],)] = colour
+
+
+def _scene_units(scene: Scene, uniform_types: dict) -> set:
+    """The units the scene's own sampler uniforms name."""
+    units = set()
+    for name, values in scene.uniforms.items():
+        t = uniform_types.get(name.split("[", 1)[0].split(".", 1)[0])
+        if isinstance(_sampler_of(t), SamplerType):
+            units.update(int(v) for v in values)
+    return units
+
+
 def _leaves(name: str, t, rng):
-    """(uniform path, numbers) of every leaf of a uniform of type ``t``."""
+    """(uniform path, numbers) of every leaf of a uniform of type ``t``;
+    for a sampler its type instead (its unit and texture are chosen apart)."""
     if isinstance(t, ArrayType):
         for i in range(t.size or 1):
             yield from _leaves(f"{name}[{i}]", t.element, rng)
@@ -109,7 +167,7 @@ def _leaves(name: str, t, rng):
         m = np.eye(t.cols, t.rows) + rng.uniform(-0.2, 0.2, (t.cols, t.rows))
         yield name, [round(float(v), 4) for v in m.reshape(-1)]
     elif isinstance(t, SamplerType):
-        return
+        yield name, t
     else:
         size = t.size if isinstance(t, VectorType) else 1
         kind = t.kind

@@ -17,16 +17,16 @@ and each set is printed.
 * arrays and structs get a value per element and member;
 * every sampler the scene does not set gets a texture unit of its own,
   distinct from every other sampler's and from the scene's textures (GL
-  2.1 §2.15.3: "it is not allowed to have variables of different sampler
+  2.1 §2.15.3: "It is not allowed to have variables of different sampler
   types pointing to the same texture image unit" -- an unset sampler is
   0, and two of them would share unit 0).  A ``sampler1D``, ``sampler2D``,
   ``sampler3D`` or ``samplerCube`` gets a seeded RGBA texture of its own
   kind, 8 texels a side (an 8-texel row, an 8x8 image, an 8x8x8 volume,
   six 8x8 faces), components in [0.25, 1.0] and alpha 1; the other kinds
-  (shadow, array and rectangle samplers) an empty unit, which both back
-  ends read as (0, 0, 0, 1) (GL 2.1 §3.8.10: "if a fragment shader uses a
-  sampler whose associated texture is not complete ... (R, G, B, A) =
-  (0, 0, 0, 1)").
+  (shadow, array, rectangle and integer samplers) an empty unit, which both back
+  ends read as (0, 0, 0, 1): GL 2.1 §3.11.2 gives (0, 0, 0, 1) for a
+  sampler whose texture is not complete (§3.8.10), and a unit's default
+  texture object has no image.
 """
 
 from __future__ import annotations
@@ -137,8 +137,9 @@ def _same_edges(faces: np.ndarray, rng) -> None:
     lookup within half a texel of a face's edge filters that face's edge
     texels (GL 2.1 §3.8.6, ``CLAMP_TO_EDGE``; the interpreter) or, where an
     implementation filters across the seams (ARB_seamless_cube_map, as
-    llvmpipe does), those of the face next to it too: with one colour on
-    every edge both read the same."""
+    llvmpipe was seen to do: the seeded cube maps FAILed there with random
+    edges), those of the face next to it too: with one colour on every
+    edge both read the same."""
     colour = rng.uniform(0.25, 1.0, 3)
     for edge in (np.s_[:, 0, :], np.s_[:, -1, :], np.s_[:, :, 0], np.s_[:, :, -1]):
         faces[edge + (np.s_[:3],)] = colour

@@ -161,6 +161,7 @@ def bind(scene, program):
             bound_attributes[name] = _ATTRIBUTE_NAMES[_stem(name, ("a", "in"))]
     bound_uniforms, sizes = {}, {}
     given = {n.split("[", 1)[0].split(".", 1)[0] for n in scene.uniforms}
+    _check_sampler_units(scene.uniforms, uniforms)
     for name, kind in (scene.engine_uniforms or {}).items():
         if name in given:
             raise SceneError(f"[engine_uniforms] {name}: [uniforms] sets {name} too; keep one of the two")
@@ -185,6 +186,30 @@ def bind(scene, program):
     bound.bound_sizes = {name: size for name, size in sizes.items() if size}
     bound.unbound_attributes = [name for name in read_attributes(program) if name not in bound_attributes]
     return bound
+
+
+def _sampler_kind(t):
+    while getattr(t, "element", None) is not None and not getattr(t, "is_sampler", False):
+        t = t.element
+    return t if getattr(t, "is_sampler", False) else None
+
+
+def _check_sampler_units(values: dict, uniforms: dict) -> None:
+    """:class:`SceneError` when ``[uniforms]`` puts samplers of different
+    kinds on one texture unit (GL 2.1 §2.15.3: "It is not allowed to have
+    variables of different sampler types pointing to the same texture
+    image unit within a program object"; GL fails the draw)."""
+    on_unit: dict = {}
+    for path, numbers in values.items():
+        kind = _sampler_kind(uniforms.get(path.split("[", 1)[0].split(".", 1)[0]))
+        if kind is None:
+            continue
+        for unit in numbers:
+            other = on_unit.setdefault(int(unit), (path, kind))
+            if str(other[1]) != str(kind):
+                raise SceneError(f"[uniforms] {other[0]} ({other[1]}) and {path} ({kind}) are both on texture "
+                                 f"unit {int(unit)}; GL forbids samplers of different kinds on one unit: "
+                                 f"give {path} a unit of its own")
 
 
 def stream_data(mesh, index: np.ndarray, color, streams=STREAMS) -> dict:

@@ -72,3 +72,22 @@ def test_a_cube_map_looked_up_across_its_face_edges_passes(tmp_path, capsys):
     out = capsys.readouterr().out
     assert code == 0, out
     assert "env = unit 0: 6 faces 8x8 seeded RGBA Cube texture" in out
+
+
+def test_a_scene_putting_samplers_of_two_kinds_on_one_unit_is_a_usage_error(tmp_path, capsys):
+    frag = ("uniform sampler2D t;\nuniform samplerCube env;\nvarying vec3 dir;\n"
+            "void main() { gl_FragColor = texture2D(t, dir.xy) + textureCube(env, dir); }\n")
+    (tmp_path / "s.toml").write_text('[uniforms]\nt = 0\nenv = 0\n[[objects]]\nmesh = "square"\n')
+    assert _verify(tmp_path, frag, VERT, "--scene", str(tmp_path / "s.toml")) == 2
+    err = capsys.readouterr().err
+    assert "t (sampler2D) and env (samplerCube) are both on texture unit 0" in err
+    assert "Traceback" not in err
+
+
+def test_a_sampler_the_scene_leaves_unset_avoids_the_unit_the_scene_gives_another(tmp_path, capsys):
+    frag = ("uniform sampler2D t;\nuniform samplerCube env;\nvarying vec3 dir;\n"
+            "void main() { gl_FragColor = texture2D(t, dir.xy) + textureCube(env, dir); }\n")
+    (tmp_path / "s.toml").write_text('[uniforms]\nenv = 0\n[[objects]]\nmesh = "square"\n')
+    _verify(tmp_path, frag, VERT, "--scene", str(tmp_path / "s.toml"))
+    out = capsys.readouterr().out
+    assert "t = unit 1: 8x8 seeded RGBA 2D texture" in out

@@ -81,8 +81,9 @@ def _report(front, selection: FileSelection, diagnostics: list[Diagnostic], *, r
         source, diagnostics, table=table, is_enabled=selection.is_enabled, report_unused=could_report)
     relocated = [relocate(d) for d in included]
     inside, silenced = _suppressed_in_own_file(relocated, table)
+    inside_ids = {id(d) for d in inside}
     still = {id(d) for d in kept} | {id(original) for original, copy in zip(included, relocated)
-                                     if any(copy is k for k in inside)}
+                                     if id(copy) in inside_ids}
     kept = [relocate(d) for d in kept] + inside
     hidden = [d for d in errors if id(d) not in still]
     if hidden:

@@ -15,7 +15,7 @@ The visitor uses it with ``visit_``, the semantic checker with ``expr_`` and
 
 from __future__ import annotations
 
-from .nodes import Node
+from .nodes import FieldAccess, Index, Node
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing at run time
 if TYPE_CHECKING:
@@ -36,6 +36,14 @@ def method_for(walker: type, node_class: type, prefix: str) -> Callable | None:
     except KeyError:
         method = _METHODS[key] = getattr(walker, prefix + node_class.__name__, None)
         return method
+
+
+def selected_from(node: Node) -> Node:
+    """What ``a[0].x`` and ``s.b`` select from: ``node`` down through member
+    selections and indexing (the variable, or a call's result)."""
+    while isinstance(node, (FieldAccess, Index)):
+        node = node.base
+    return node
 
 
 def child_fields(cls: type[Node]) -> tuple[str, ...]:

@@ -11,6 +11,7 @@ one by one, and the work and call-depth bounds the module docstring of
 from __future__ import annotations
 
 from ..ast import nodes as ast
+from ..ast.visit import selected_from
 from ..semantic.analysis import BUILTIN, Analysis, FunctionInfo, Symbol
 from ..types import ERROR_TYPE
 from .dataflow import (
@@ -403,9 +404,7 @@ class Evaluator(OperatorFacts):
     def read_member(self, node: ast.FieldAccess, env: dict) -> Optional[Facts]:
         """The facts written to the struct member ``node`` reads, or None when
         it is not a member of a variable (a call's result, say)."""
-        root = node.base
-        while isinstance(root, (ast.FieldAccess, ast.Index)):
-            root = root.base
+        root = selected_from(node.base)
         symbol = self.analysis.symbol_of.get(root) if isinstance(root, ast.Identifier) else None
         if symbol is None:
             return None
@@ -468,9 +467,7 @@ class Evaluator(OperatorFacts):
             if member is not None:  # written member by member: its own facts, not its siblings'
                 facts = (facts - carried(values.get(node.base, _EMPTY))) | member
             if self.type(node).is_struct:  # a struct inside a struct, read as a whole
-                root = node.base
-                while isinstance(root, (ast.FieldAccess, ast.Index)):
-                    root = root.base
+                root = selected_from(node.base)
                 symbol = self.analysis.symbol_of.get(root) if isinstance(root, ast.Identifier) else None
                 if symbol is not None:
                     facts = facts | self.fields_of(symbol, env, self.member_key(node, symbol)[2])

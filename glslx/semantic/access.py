@@ -10,6 +10,7 @@ A mixin of :class:`~glslx.semantic.checker.Checker`, beside
 from __future__ import annotations
 
 from ..ast import nodes as ast
+from ..ast.visit import selected_from
 from ..source import Span
 from ..types import ERROR_TYPE, INT, ArrayType, StructType, Type, vector_of
 from .exprs import _MAX_REMEMBERED, _describe
@@ -171,9 +172,7 @@ class AccessChecks:
         return result
 
     def root_name(self, node: ast.Expr) -> str:
-        while isinstance(node, (ast.FieldAccess, ast.Index)):
-            node = node.base
-        return getattr(node, "name", "array")
+        return getattr(selected_from(node), "name", "array")
 
     def unsized_limit(self, base: ast.Expr) -> Optional[int]:
         """The bound of an unsized built-in array (gl_TexCoord: "at most

@@ -32,7 +32,8 @@ taken as the step too (glslang and ANGLE accept them).
 from __future__ import annotations
 
 from ..ast import nodes as ast
-from ..ast.visit import walk
+from ..ast.visit import selected_from, walk
+from ..source import Span
 from ..types import FLOAT, INT
 from .analysis import FunctionInfo
 
@@ -70,8 +71,6 @@ def check_appendix_a(checker, unit: ast.TranslationUnit) -> None:
 
 
 def _keyword_span(node, word: str):
-    from ..source import Span
-
     return Span(node.span.start, node.span.start + len(word))
 
 
@@ -182,9 +181,7 @@ def _indexing_not_mandated(checker, node: ast.Index):
     """What the indexed value is, where §5 mandates only
     constant-index-expressions (None: all forms are mandated, or not
     known)."""
-    root = node.base
-    while isinstance(root, (ast.Index, ast.FieldAccess)):
-        root = root.base
+    root = selected_from(node.base)
     symbol = checker.symbol_of.get(root) if type(root) is ast.Identifier else None
     indexed = checker.types.get(node.base)
     has_sampler = indexed is not None and indexed.contains_sampler

@@ -7,7 +7,7 @@ GLSL 1.10 §6 (1.20 §6, ES 1.00 §6).
 from __future__ import annotations
 
 from ..ast import nodes as ast
-from ..ast.visit import method_for, walk
+from ..ast.visit import method_for, selected_from, walk
 from ..diagnostics import Label
 from ..types import BOOL, Type
 from . import returns
@@ -323,7 +323,7 @@ class StatementChecks:
         if not candidates:
             return
         # `a.length()` reads no element (1.20 §4.1.9: the array's size, a constant)
-        sizes_only = {id(_root(node.base)) for node in walk(self.unit) if type(node) is ast.MethodCall}
+        sizes_only = {id(selected_from(node.base)) for node in walk(self.unit) if type(node) is ast.MethodCall}
         for symbol in candidates:
             reads = [u for u in symbol.uses if u.is_read and id(u.node) not in sizes_only]
             if not reads:
@@ -396,10 +396,3 @@ def _initialise_help(symbol) -> str:
     if t.is_float_based and (t.is_vector or t.is_matrix):
         return f"initialise it where it is declared, e.g. `{t} {symbol.name} = {t}(0.0);` for a sum"
     return "initialise it where it is declared"
-
-
-def _root(node):
-    """The variable ``a[0].x`` and ``a.b`` select from."""
-    while isinstance(node, (ast.FieldAccess, ast.Index)):
-        node = node.base
-    return node

@@ -64,13 +64,14 @@ CASES = {
 }
 
 
-def _compiles_where_glslang_is_installed(text: str, tmp_path) -> None:
+def _compiles_with_glslang(text: str, tmp_path) -> None:
     validator = shutil.which("glslangValidator")
-    if validator:
-        path = tmp_path / "a.frag"
-        path.write_text(text)
-        done = subprocess.run([validator, str(path)], capture_output=True, text=True)
-        assert done.returncode == 0, done.stdout + done.stderr
+    if validator is None:  # never a silent pass: scripts/setup installs it
+        pytest.fail("glslangValidator is not installed (run scripts/setup)")
+    path = tmp_path / "a.frag"
+    path.write_text(text)
+    done = subprocess.run([validator, str(path)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
 
 
 def _cases():
@@ -89,7 +90,7 @@ def test_extension_maps_onto_the_target_core(source, target, lines, tmp_path):
     for legacy in ("texture2DRect", "GradARB", "LodEXT", "GradEXT", "gl_FragDepthEXT", "texture2DArray(",
                    "#extension GL_EXT_", "#extension GL_ARB_", "#extension GL_OES_standard", "#extension GL_OES_texture_3D"):
         assert legacy not in text, f"{legacy!r} left in the {target} translation:\n{text}"
-    _compiles_where_glslang_is_installed(text, tmp_path)
+    _compiles_with_glslang(text, tmp_path)
 
 
 @pytest.mark.parametrize("source, target, what", [
@@ -143,7 +144,7 @@ def test_tests_of_a_core_extension_macro_keep_the_branch_the_source_compiled(tar
     text = result.sources["a.frag"]
     assert "GL_OES_standard_derivatives" not in text and "GL_EXT_frag_depth" not in text, text
     assert "#if 1\n#endif" in text and "#if 1 && 1\n" in text and "#elif !1\n" in text and "#if 0\n    w = 1.0;" in text
-    _compiles_where_glslang_is_installed(text, tmp_path)
+    _compiles_with_glslang(text, tmp_path)
 
 
 def test_a_desktop_source_saw_no_es_extension_macro():
@@ -164,4 +165,4 @@ def test_gl_frag_data_indexed_with_a_loop_index_is_refused_for_es_and_translated
     assert not refused.ok and [d.code for d in refused.diagnostics if d.is_error] == ["M055"]
     translated = translate([("a.frag", source, "fragment")], "330 core", synthesize=False)
     assert translated.ok, [f"{d.code} {d.message}" for d in translated.diagnostics]
-    _compiles_where_glslang_is_installed(translated.sources["a.frag"], tmp_path)
+    _compiles_with_glslang(translated.sources["a.frag"], tmp_path)
